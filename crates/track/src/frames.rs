@@ -1,0 +1,1 @@
+//! Moving coordinate systems, seed eq. (1)–(3) (skeleton).
