@@ -108,5 +108,7 @@ pub fn modal_basis(
     _route: &Route,
     _settings: &ModalSettings,
 ) -> Result<ModalBasis, BridgeError> {
-    Err(BridgeError::Invalid("bridge model not implemented yet".into()))
+    Err(BridgeError::Invalid(
+        "bridge model not implemented yet".into(),
+    ))
 }

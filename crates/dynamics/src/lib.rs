@@ -54,5 +54,7 @@ pub struct SimulationResult {
 
 /// Run one case in process.
 pub fn simulate(_case: &SimulationCase) -> Result<SimulationResult, DynamicsError> {
-    Err(DynamicsError::Invalid("simulate not implemented yet".into()))
+    Err(DynamicsError::Invalid(
+        "simulate not implemented yet".into(),
+    ))
 }

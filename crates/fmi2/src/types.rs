@@ -153,8 +153,7 @@ pub type fmi2SetStringTYPE = unsafe extern "C" fn(
     usize,
     *const fmi2String,
 ) -> fmi2Status;
-pub type fmi2GetFMUstateTYPE =
-    unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
+pub type fmi2GetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
 pub type fmi2SetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
 pub type fmi2FreeFMUstateTYPE =
     unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
