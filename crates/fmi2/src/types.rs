@@ -3,7 +3,7 @@
 //! needs libclang at build time, which a fresh machine lacks); a test compiles a C file
 //! against the official headers to catch drift.
 
-#![allow(non_camel_case_types, non_upper_case_globals)]
+#![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
 use std::os::raw::{c_char, c_int, c_uint, c_void};
 
