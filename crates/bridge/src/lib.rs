@@ -4,6 +4,9 @@
 //! (Skeleton: the implementation lands with the bridge work. The public items below are
 //! the contract the coupled solver and the study code against.)
 
+pub mod assembly;
+pub mod eigen;
+pub mod element;
 pub mod features;
 
 pub use features::{DesignFeatures, FEATURE_NAMES};
