@@ -51,8 +51,8 @@ pub struct PointMass {
     pub node: usize,
     /// Mass (kg).
     pub mass_kg: f64,
-    /// Rotary inertia about global X, Y, Z (kg·m²).
-    pub inertia_kg_m2: [f64; 3],
+    /// Rotary inertia tensor in global axes (kg·m²).
+    pub inertia_kg_m2: [[f64; 3]; 3],
     pub part: Part,
 }
 
@@ -143,8 +143,10 @@ impl Frame {
                 if let Some(i) = dof[pm.node][d] {
                     m[(i, i)] += pm.mass_kg;
                 }
-                if let Some(i) = dof[pm.node][3 + d] {
-                    m[(i, i)] += pm.inertia_kg_m2[d];
+                for e in 0..3 {
+                    if let (Some(i), Some(j)) = (dof[pm.node][3 + d], dof[pm.node][3 + e]) {
+                        m[(i, j)] += pm.inertia_kg_m2[d][e];
+                    }
                 }
             }
         }

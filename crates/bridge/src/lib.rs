@@ -1,15 +1,30 @@
 //! Beam finite-element model of simply supported railway bridges on curves, modal
 //! analysis, and the 22 design features of seed §3.2.
 //!
-//! (Skeleton: the implementation lands with the bridge work. The public items below are
-//! the contract the coupled solver and the study code against.)
+//! Pipeline: [`catalogue`] (standard girders and piers) → [`geometry`] (girder chords
+//! under the curved track) → [`model`] (3D frame: [`element`], [`assembly`]) →
+//! [`eigen`] (K φ = ω² M φ) → [`modal`] (selection, [`classify`], monitors,
+//! [`shapes`] on the track) → [`features`]. The public items of this file are the
+//! contract the coupled solver and the study code against.
 
 pub mod assembly;
+pub mod catalogue;
+pub mod classify;
 pub mod eigen;
 pub mod element;
 pub mod features;
+pub mod geometry;
+pub mod modal;
+pub mod model;
+pub mod shapes;
 
-pub use features::{DesignFeatures, FEATURE_NAMES};
+pub use classify::ModeClass;
+pub use eigen::Parallelism;
+pub use features::{
+    DesignFeatures, FEATURE_NAMES, RIGID_PIER_HZ, design_features, design_features_with,
+};
+pub use modal::Analysis;
+pub use model::{FoundationSprings, ModelOptions};
 
 use curvebridge_track::Route;
 
@@ -82,11 +97,17 @@ pub struct Monitor {
 /// One mode.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Mode {
+    /// Natural frequency (Hz).
     pub frequency_hz: f64,
+    /// Modal damping ratio ζ (–).
     pub damping_ratio: f64,
+    /// Girder/pier family and direction (see [`classify`]).
+    #[serde(default)]
+    pub class: ModeClass,
 }
 
-/// Mass-normalised modes with everything the coupled solver needs.
+/// Mass-normalised modes (φᵀMφ = 1, modal coordinates in kg^½) with everything the
+/// coupled solver needs: it integrates q̈ + 2ζωq̇ + ω²q = φᵀF.
 #[derive(Debug, Clone)]
 pub struct ModalBasis {
     pub modes: Vec<Mode>,
@@ -94,24 +115,84 @@ pub struct ModalBasis {
     /// Chainage range carried by the bridge (m).
     pub start_chainage_m: f64,
     pub end_chainage_m: f64,
+    /// Spline tables of the track-level shapes.
+    pub shapes: shapes::TrackShapes,
 }
 
 impl ModalBasis {
     /// Mode-shape values at rail-head level on the track centreline at chainage `s`, in
     /// the moving track frame: `[vertical (y, up), lateral (z, right), roll (about x)]`
-    /// per mode, written into `out` (length = number of modes). Zero off the bridge.
-    pub fn track_shapes(&self, _s: f64, out: &mut [[f64; 3]]) {
-        out.fill([0.0; 3]);
+    /// per mode, written into `out` (length = number of modes; m or rad per unit modal
+    /// coordinate). Zero off the bridge. Cost: one division and 12 flops per mode.
+    pub fn track_shapes(&self, s: f64, out: &mut [[f64; 3]]) {
+        self.shapes.eval(s, out);
+    }
+
+    /// The analytic basis of a simply supported Euler–Bernoulli beam on a straight track
+    /// (vertical modes only): φ_n(x) = √(2/(mL))·sin(nπx/L), f_n = n²π/(2L²)·√(EI/m),
+    /// with one midspan-vertical monitor. For verification cases (Frýba, Yang & Yau).
+    pub fn simply_supported_beam(
+        start_chainage_m: f64,
+        span_m: f64,
+        ei_n_m2: f64,
+        mass_kg_per_m: f64,
+        n_modes: usize,
+        damping_ratio: f64,
+    ) -> ModalBasis {
+        use std::f64::consts::PI;
+        let amp = (2.0 / (mass_kg_per_m * span_m)).sqrt();
+        let intervals = 400;
+        let knots: Vec<Vec<[f64; 3]>> = (0..=intervals)
+            .map(|k| {
+                let x = span_m * k as f64 / intervals as f64;
+                (1..=n_modes)
+                    .map(|n| [amp * (n as f64 * PI * x / span_m).sin(), 0.0, 0.0])
+                    .collect()
+            })
+            .collect();
+        let modes = (1..=n_modes)
+            .map(|n| Mode {
+                frequency_hz: (n * n) as f64 * PI / (2.0 * span_m * span_m)
+                    * (ei_n_m2 / mass_kg_per_m).sqrt(),
+                damping_ratio,
+                class: ModeClass::GirderVertical,
+            })
+            .collect();
+        let shape = (1..=n_modes)
+            .map(|n| amp * (n as f64 * PI / 2.0).sin())
+            .collect();
+        ModalBasis {
+            modes,
+            monitors: vec![Monitor {
+                name: "span0_midspan_vertical".into(),
+                kind: MonitorKind::MidspanVertical,
+                index: 0,
+                shape,
+            }],
+            start_chainage_m,
+            end_chainage_m: start_chainage_m + span_m,
+            shapes: shapes::TrackShapes::from_knots(start_chainage_m, span_m, n_modes, &[knots]),
+        }
     }
 }
 
-/// Build the FE model of `spec` on `route` and solve its modes.
+/// Build the FE model of `spec` on `route` and solve its modes (default
+/// [`ModelOptions`]: sequential solver, standard mesh).
 pub fn modal_basis(
-    _spec: &BridgeSpec,
-    _route: &Route,
-    _settings: &ModalSettings,
+    spec: &BridgeSpec,
+    route: &Route,
+    settings: &ModalSettings,
 ) -> Result<ModalBasis, BridgeError> {
-    Err(BridgeError::Invalid(
-        "bridge model not implemented yet".into(),
-    ))
+    modal_basis_with(spec, route, settings, &ModelOptions::default())
+}
+
+/// [`modal_basis`] with explicit modelling options (mesh, foundation, threads).
+pub fn modal_basis_with(
+    spec: &BridgeSpec,
+    route: &Route,
+    settings: &ModalSettings,
+    options: &ModelOptions,
+) -> Result<ModalBasis, BridgeError> {
+    model::validate(spec, route.length())?;
+    Ok(Analysis::new(spec, route, settings, options)?.basis)
 }
