@@ -33,6 +33,10 @@ pub struct RailIrregularity {
 #[derive(Debug, Clone)]
 pub struct Irregularity {}
 
+/// Sampling settings.
+#[derive(Debug, Clone)]
+pub struct Sampling {}
+
 impl Irregularity {
     /// Generate a sample.
     pub fn generate(_p: &IrregularityParams) -> Result<Irregularity, TrackError> {

@@ -1,0 +1,466 @@
+//! The route file schema (TOML) and its validation into resolved elements.
+//!
+//! ```toml
+//! name = "My line"
+//! [cant]                    # optional; the design rule of the arcs without cant_mm
+//! design_speed_kmh = 60.0   # h = 11.8 V²/R mm ...
+//! round_mm = 5.0            # ... rounded to the nearest 5 mm (0: no rounding) ...
+//! max_mm = 150.0            # ... and capped; an explicit cant_mm above it is an error
+//! [start]                   # optional; plan position and heading of chainage 0
+//! x_m = 0.0
+//! z_m = 0.0
+//! heading_deg = 0.0
+//! [[element]]
+//! kind = "tangent"          # tangent | transition | arc
+//! length_m = 500.0
+//! [[element]]
+//! kind = "transition"       # curvature and cant ramp between the two neighbours
+//! length_m = 50.0
+//! [[element]]
+//! kind = "arc"
+//! length_m = 1000.0
+//! radius_m = 400.0
+//! hand = "left"             # left | right, seen in the direction of travel
+//! cant_mm = 100.0           # optional; else the [cant] rule
+//! ```
+//!
+//! Elements are numbered from 1 in messages. Rules: lengths and radii > 0; cant 0 to
+//! `max_mm` (≤ 200 mm); curvature and cant must be continuous at every join, so a
+//! tangent and an arc, or two arcs of different curvature, need a transition between
+//! them; a transition's neighbours must be tangents or arcs (a missing neighbour at the
+//! route ends counts as a tangent).
+
+use super::{Element, ElementKind, Hand};
+use crate::TrackError;
+use serde::{Deserialize, Serialize};
+
+/// Cant design rule of the arcs that give no `cant_mm`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CantRule {
+    /// Design speed V in h = 11.8 V²/R (km/h).
+    pub design_speed_kmh: f64,
+    /// Rounding of the rule's cant (mm); 0 for none.
+    pub round_mm: f64,
+    /// Largest cant (mm), both for the rule and for explicit values.
+    pub max_mm: f64,
+}
+
+impl Default for CantRule {
+    fn default() -> Self {
+        CantRule {
+            design_speed_kmh: 60.0,
+            round_mm: 5.0,
+            max_mm: 150.0,
+        }
+    }
+}
+
+impl CantRule {
+    /// Design cant of an arc of radius `radius_m` (mm, ≥ 0).
+    pub fn cant_mm(&self, radius_m: f64) -> f64 {
+        let h = 11.8 * self.design_speed_kmh * self.design_speed_kmh / radius_m;
+        let h = if self.round_mm > 0.0 {
+            (h / self.round_mm).round() * self.round_mm
+        } else {
+            h
+        };
+        h.min(self.max_mm)
+    }
+}
+
+/// Plan position and heading of chainage 0.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Start {
+    pub x_m: f64,
+    pub z_m: f64,
+    /// Heading from global X towards global Z (degrees).
+    pub heading_deg: f64,
+}
+
+/// One element as written in a route file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum ElementSpec {
+    Tangent {
+        length_m: f64,
+    },
+    Transition {
+        length_m: f64,
+    },
+    Arc {
+        length_m: f64,
+        radius_m: f64,
+        hand: Hand,
+        /// Cant (mm, ≥ 0, raised outer rail); `None`: the [`CantRule`].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        cant_mm: Option<f64>,
+    },
+}
+
+impl ElementSpec {
+    pub fn kind(&self) -> ElementKind {
+        match self {
+            ElementSpec::Tangent { .. } => ElementKind::Tangent,
+            ElementSpec::Transition { .. } => ElementKind::Transition,
+            ElementSpec::Arc { .. } => ElementKind::Arc,
+        }
+    }
+    pub fn length_m(&self) -> f64 {
+        match self {
+            ElementSpec::Tangent { length_m }
+            | ElementSpec::Transition { length_m }
+            | ElementSpec::Arc { length_m, .. } => *length_m,
+        }
+    }
+}
+
+/// A whole route description.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RouteSpec {
+    pub name: String,
+    pub cant: CantRule,
+    pub start: Start,
+    pub elements: Vec<ElementSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile {
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(default)]
+    cant: CantRule,
+    #[serde(default)]
+    start: Start,
+    #[serde(default)]
+    element: Vec<toml::Table>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LengthOnly {
+    length_m: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ArcFields {
+    length_m: f64,
+    radius_m: f64,
+    hand: Hand,
+    #[serde(default)]
+    cant_mm: Option<f64>,
+}
+
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// Parse the TOML text of a route file (schema only; [`resolve`] validates values).
+pub(super) fn parse(text: &str, origin: &str) -> Result<RouteSpec, TrackError> {
+    let raw: RawFile = toml::from_str(text).map_err(|e| TrackError::Parse {
+        origin: origin.to_string(),
+        message: match e.span() {
+            Some(span) => format!("line {}: {}", line_of(text, span.start), e.message()),
+            None => e.message().to_string(),
+        }
+        .replace('\n', " ")
+        .trim()
+        .to_string(),
+    })?;
+    let mut elements = Vec::with_capacity(raw.element.len());
+    for (i, mut table) in raw.element.into_iter().enumerate() {
+        let number = i + 1;
+        let kind = match table.remove("kind") {
+            Some(toml::Value::String(k)) => k,
+            Some(other) => {
+                return Err(element_err(
+                    origin,
+                    number,
+                    "?",
+                    "kind",
+                    other,
+                    "must be \"tangent\", \"transition\" or \"arc\"",
+                ));
+            }
+            None => {
+                return Err(element_err(
+                    origin,
+                    number,
+                    "?",
+                    "kind",
+                    "(missing)",
+                    "every [[element]] needs kind = \"tangent\", \"transition\" or \"arc\"",
+                ));
+            }
+        };
+        let schema_err = |e: toml::de::Error| TrackError::Parse {
+            origin: origin.to_string(),
+            message: format!("element {number} ({kind}): {}", e.message().trim()),
+        };
+        let value = toml::Value::Table(table);
+        let spec = match kind.as_str() {
+            "tangent" => ElementSpec::Tangent {
+                length_m: value.try_into::<LengthOnly>().map_err(schema_err)?.length_m,
+            },
+            "transition" => ElementSpec::Transition {
+                length_m: value.try_into::<LengthOnly>().map_err(schema_err)?.length_m,
+            },
+            "arc" => {
+                let a: ArcFields = value.try_into().map_err(schema_err)?;
+                ElementSpec::Arc {
+                    length_m: a.length_m,
+                    radius_m: a.radius_m,
+                    hand: a.hand,
+                    cant_mm: a.cant_mm,
+                }
+            }
+            other => {
+                return Err(element_err(
+                    origin,
+                    number,
+                    other,
+                    "kind",
+                    format!("\"{other}\""),
+                    "unknown element kind (expected tangent, transition or arc)",
+                ));
+            }
+        };
+        elements.push(spec);
+    }
+    Ok(RouteSpec {
+        name: raw.name.unwrap_or_else(|| "route".to_string()),
+        cant: raw.cant,
+        start: raw.start,
+        elements,
+    })
+}
+
+fn element_err(
+    origin: &str,
+    number: usize,
+    kind: &str,
+    field: &str,
+    value: impl ToString,
+    reason: &str,
+) -> TrackError {
+    TrackError::Element(Box::new(crate::ElementError {
+        origin: origin.to_string(),
+        number,
+        kind: kind.to_string(),
+        field: field.to_string(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    }))
+}
+
+/// Validate a description and resolve each element's curvature and cant at both ends and
+/// its chainage. Plan positions are filled in by the caller.
+pub(super) fn resolve(spec: &RouteSpec, origin: &str) -> Result<Vec<Element>, TrackError> {
+    let rule = &spec.cant;
+    let v = rule.design_speed_kmh;
+    if !(v.is_finite() && v > 0.0 && v <= 400.0) {
+        return Err(TrackError::field(
+            origin,
+            "cant.design_speed_kmh",
+            v,
+            "must be in (0, 400] km/h",
+        ));
+    }
+    if !(rule.max_mm.is_finite() && rule.max_mm > 0.0 && rule.max_mm <= 200.0) {
+        return Err(TrackError::field(
+            origin,
+            "cant.max_mm",
+            rule.max_mm,
+            "must be in (0, 200] mm",
+        ));
+    }
+    if !(rule.round_mm.is_finite() && rule.round_mm >= 0.0) {
+        return Err(TrackError::field(
+            origin,
+            "cant.round_mm",
+            rule.round_mm,
+            "must be ≥ 0",
+        ));
+    }
+    for (field, value) in [
+        ("start.x_m", spec.start.x_m),
+        ("start.z_m", spec.start.z_m),
+        ("start.heading_deg", spec.start.heading_deg),
+    ] {
+        if !value.is_finite() {
+            return Err(TrackError::field(origin, field, value, "must be finite"));
+        }
+    }
+    if spec.elements.is_empty() {
+        return Err(TrackError::field(
+            origin,
+            "element",
+            "[]",
+            "a route needs at least one [[element]]",
+        ));
+    }
+
+    // Curvature and cant height of each non-transition element (constant along it).
+    let mut fixed: Vec<Option<(f64, f64)>> = Vec::with_capacity(spec.elements.len());
+    for (i, el) in spec.elements.iter().enumerate() {
+        let (n, kind) = (i + 1, el.kind().name());
+        let l = el.length_m();
+        if !(l.is_finite() && l > 0.0) {
+            return Err(element_err(origin, n, kind, "length_m", l, "must be > 0"));
+        }
+        fixed.push(match el {
+            ElementSpec::Tangent { .. } => Some((0.0, 0.0)),
+            ElementSpec::Transition { .. } => None,
+            ElementSpec::Arc {
+                radius_m,
+                hand,
+                cant_mm,
+                ..
+            } => {
+                let r = *radius_m;
+                if !(r.is_finite() && r > 0.0) {
+                    return Err(element_err(origin, n, kind, "radius_m", r, "must be > 0"));
+                }
+                let h_mm = match cant_mm {
+                    Some(c) if !(c.is_finite() && *c >= 0.0) => {
+                        return Err(element_err(
+                            origin,
+                            n,
+                            kind,
+                            "cant_mm",
+                            c,
+                            "must be ≥ 0 (the outer rail is raised; `hand` picks the side)",
+                        ));
+                    }
+                    Some(c) if *c > rule.max_mm => {
+                        return Err(element_err(
+                            origin,
+                            n,
+                            kind,
+                            "cant_mm",
+                            c,
+                            &format!(
+                                "exceeds the maximum cant of {} mm ([cant] max_mm)",
+                                rule.max_mm
+                            ),
+                        ));
+                    }
+                    Some(c) => *c,
+                    None => rule.cant_mm(r),
+                };
+                Some((hand.sign() / r, hand.sign() * h_mm * 1e-3))
+            }
+        });
+    }
+
+    let mut out = Vec::with_capacity(spec.elements.len());
+    let mut s = 0.0;
+    for (i, el) in spec.elements.iter().enumerate() {
+        let (n, kind) = (i + 1, el.kind());
+        let (start, end) = match fixed[i] {
+            Some(v) => {
+                if let Some(Some(prev)) = i.checked_sub(1).map(|j| fixed[j]) {
+                    check_join(origin, &spec.elements, i, prev, v, s)?;
+                }
+                (v, v)
+            }
+            None => {
+                let neighbour = |j: Option<usize>| -> Result<(f64, f64), TrackError> {
+                    match j.and_then(|j| fixed.get(j).map(|f| (j, *f))) {
+                        None => Ok((0.0, 0.0)),
+                        Some((_, Some(v))) => Ok(v),
+                        Some((j, None)) => Err(element_err(
+                            origin,
+                            n,
+                            kind.name(),
+                            "kind",
+                            "\"transition\"",
+                            &format!(
+                                "a transition must lie between tangents or arcs, not next to element {} (transition)",
+                                j + 1
+                            ),
+                        )),
+                    }
+                };
+                (neighbour(i.checked_sub(1))?, neighbour(Some(i + 1))?)
+            }
+        };
+        let (radius_m, hand) = match el {
+            ElementSpec::Arc { radius_m, hand, .. } => (Some(*radius_m), Some(*hand)),
+            _ => (None, None),
+        };
+        let l = el.length_m();
+        out.push(Element {
+            kind,
+            start_m: s,
+            end_m: s + l,
+            radius_m,
+            hand,
+            curvature_start_1_per_m: start.0,
+            curvature_end_1_per_m: end.0,
+            cant_start_m: start.1,
+            cant_end_m: end.1,
+            x_start_m: 0.0,
+            z_start_m: 0.0,
+            heading_start_rad: 0.0,
+        });
+        s += l;
+    }
+    Ok(out)
+}
+
+/// Curvature and cant must not jump where two non-transition elements meet.
+fn check_join(
+    origin: &str,
+    elements: &[ElementSpec],
+    i: usize,
+    prev: (f64, f64),
+    this: (f64, f64),
+    s: f64,
+) -> Result<(), TrackError> {
+    let (el, before) = (&elements[i], &elements[i - 1]);
+    let (kind, field, value) = match el {
+        ElementSpec::Arc { radius_m, .. } => ("arc", "radius_m", radius_m.to_string()),
+        _ => (
+            el.kind().name(),
+            "kind",
+            format!("\"{}\"", el.kind().name()),
+        ),
+    };
+    let join = format!(
+        "at the join with element {} ({}) at s = {s} m",
+        i,
+        before.kind().name()
+    );
+    if (prev.0 - this.0).abs() > 1e-12 {
+        return Err(element_err(
+            origin,
+            i + 1,
+            kind,
+            field,
+            value,
+            &format!(
+                "curvature jumps from {:.6} to {:.6} 1/m {join}: insert a transition",
+                prev.0, this.0
+            ),
+        ));
+    }
+    if (prev.1 - this.1).abs() > 1e-9 {
+        return Err(element_err(
+            origin,
+            i + 1,
+            kind,
+            "cant_mm",
+            format!("{:.1}", this.1.abs() * 1e3),
+            &format!(
+                "cant jumps from {:.1} to {:.1} mm {join}: insert a transition",
+                prev.1 * 1e3,
+                this.1 * 1e3
+            ),
+        ));
+    }
+    Ok(())
+}
