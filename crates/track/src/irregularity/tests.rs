@@ -1,0 +1,269 @@
+//! Validation of the irregularity generator.
+
+use super::*;
+
+fn channel(r: &RailIrregularity, c: usize) -> f64 {
+    [r.profile, r.alignment, r.crosslevel][c]
+}
+
+/// Welch PSD (Hann window, 50 % overlap, one-sided, m²/(rad/m)) of `x` sampled every
+/// `ds`; returns (ΔΩ of the bins, PSD per bin k = 0..m/2).
+fn welch(x: &[f64], ds: f64, m: usize) -> (f64, Vec<f64>) {
+    let fft = Fft::new(m);
+    let w: Vec<f64> = (0..m)
+        .map(|j| 0.5 * (1.0 - (2.0 * PI * j as f64 / m as f64).cos()))
+        .collect();
+    let w2: f64 = w.iter().map(|v| v * v).sum();
+    let mut acc = vec![0.0; m / 2 + 1];
+    let mut segments = 0;
+    let mut start = 0;
+    while start + m <= x.len() {
+        let seg = &x[start..start + m];
+        let mean = seg.iter().sum::<f64>() / m as f64;
+        let mut buf: Vec<C64> = seg
+            .iter()
+            .zip(&w)
+            .map(|(v, w)| [(v - mean) * w, 0.0])
+            .collect();
+        fft.forward(&mut buf);
+        for (k, a) in acc.iter_mut().enumerate() {
+            *a += buf[k][0] * buf[k][0] + buf[k][1] * buf[k][1];
+        }
+        segments += 1;
+        start += m / 2;
+    }
+    // One-sided PSD in cycles/m: 2|X|²Δs/Σw²; per rad/m divide by 2π.
+    let scale = 2.0 * ds / w2 / (2.0 * PI) / segments as f64;
+    (
+        2.0 * PI / (m as f64 * ds),
+        acc.iter().map(|a| a * scale).collect(),
+    )
+}
+
+/// Welch PSD of a 5 km sample within ±25 % of the FRA target spectrum (physics.md §2.1)
+/// in every octave band inside the 1–50 m band, classes 1, 3, 5 and 6, all channels.
+#[test]
+fn welch_psd_within_25_percent_per_octave_classes_1_3_5_6() {
+    let ds = 0.05;
+    for class in [1u8, 3, 5, 6] {
+        let p = IrregularityParams::fra(class, 5000.0, 7 + class as u64);
+        let fra = FraClass::get(class).unwrap();
+        let irr = Irregularity::generate(&p).unwrap();
+        let n = (5000.0 / ds) as usize;
+        let samples: Vec<RailIrregularity> = (0..n).map(|j| irr.at(j as f64 * ds)).collect();
+        for (c, ch) in Channel::ALL.into_iter().enumerate() {
+            let x: Vec<f64> = samples.iter().map(|r| channel(r, c)).collect();
+            let (dw, psd) = welch(&x, ds, 1 << 15);
+            let (lo, hi) = (2.0 * PI / 50.0, 2.0 * PI / 1.0);
+            let mut o_lo = lo;
+            while o_lo * 2.0 <= hi * (1.0 + 1e-12) {
+                let o_hi = o_lo * 2.0;
+                let est: f64 = psd
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, _)| {
+                        let w = *k as f64 * dw;
+                        w >= o_lo && w < o_hi
+                    })
+                    .map(|(_, s)| s * dw)
+                    .sum();
+                let want = fra.band_variance(ch, o_lo, o_hi);
+                let ratio = est / want;
+                assert!(
+                    (ratio - 1.0).abs() < 0.25,
+                    "class {class} {ch:?} octave {o_lo:.3}-{o_hi:.3} rad/m: ratio {ratio:.3}"
+                );
+                o_lo = o_hi;
+            }
+        }
+    }
+}
+
+/// Over one full period the sample variance equals the closed-form band variance
+/// (physics.md §2.3) to 1e-9 relative: the a_k = √(2σ_k²) convention, not √(4…) or √(…).
+#[test]
+fn full_period_variance_equals_closed_form_tol_1e9() {
+    let s = Sampling {
+        fade_m: 0.0,
+        ..Sampling::default()
+    };
+    for class in [1u8, 5, 6] {
+        let p = IrregularityParams::fra(class, 3000.0, 3);
+        let irr = Irregularity::generate_with(&p, &s).unwrap();
+        let g = irr.grid.as_ref().unwrap();
+        let target = p.target_rms().unwrap();
+        for c in 0..3 {
+            let var =
+                g.nodes.iter().map(|v| v[2 * c] * v[2 * c]).sum::<f64>() / g.nodes.len() as f64;
+            let rel = (var - target[c] * target[c]).abs() / (target[c] * target[c]);
+            assert!(rel < 1e-9, "class {class} channel {c}: rel {rel}");
+        }
+    }
+}
+
+/// RMS of a 2 km class-5 sample (the CLI's example) against physics.md §2.3
+/// (5.71 / 3.45 / 4.03 mm over 1–50 m), tolerance 5 % (finite-length scatter).
+#[test]
+fn class5_sample_rms_vs_table_tol_5_percent() {
+    let p = IrregularityParams::fra(5, 2000.0, 1);
+    let irr = Irregularity::generate(&p).unwrap();
+    let want = [5.71e-3, 3.45e-3, 4.03e-3];
+    let n = 40_000;
+    for (c, w) in want.iter().enumerate() {
+        let ms = (0..n)
+            .map(|j| channel(&irr.at(20.0 + j as f64 * 0.0495), c).powi(2))
+            .sum::<f64>()
+            / n as f64;
+        let rms = ms.sqrt();
+        assert!(((rms - w) / w).abs() < 0.05, "channel {c}: {rms} vs {w}");
+    }
+}
+
+/// Interpolation error: Δs = 0.05 m against Δs = 0.0125 m (same period, so the same
+/// series) at off-grid points, below 1e-3 of the RMS; slopes against central differences.
+#[test]
+fn hermite_interpolation_and_slope_accuracy() {
+    let p = IrregularityParams::fra(5, 1000.0, 11);
+    let coarse = Irregularity::generate(&p).unwrap();
+    let fine = Irregularity::generate_with(
+        &p,
+        &Sampling {
+            step_m: 0.0125,
+            ..Sampling::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(coarse.period_m(), fine.period_m());
+    let rms = p.target_rms().unwrap();
+    let slope_scale = 2.0 * PI / 1.0 * rms[0]; // slope of the shortest wave
+    for k in 0..2000 {
+        let s = 25.0 + k as f64 * 0.4837;
+        let (a, b) = (coarse.at(s), fine.at(s));
+        for (c, r) in rms.iter().enumerate() {
+            assert!(
+                (channel(&a, c) - channel(&b, c)).abs() < 1e-3 * r,
+                "s = {s}"
+            );
+        }
+        let h = 1e-4;
+        let fd = (coarse.at(s + h).profile - coarse.at(s - h).profile) / (2.0 * h);
+        assert!((fd - coarse.slope_at(s).profile).abs() < 1e-4 * slope_scale);
+        let fd = (fine.at(s + h).crosslevel - fine.at(s - h).crosslevel) / (2.0 * h);
+        assert!((fd - fine.slope_at(s).crosslevel).abs() < 1e-4 * slope_scale);
+    }
+}
+
+#[test]
+fn fade_in_rails_and_zero() {
+    let p = IrregularityParams::default();
+    let irr = Irregularity::generate(&p).unwrap();
+    assert_eq!(irr.at(0.0), RailIrregularity::default());
+    assert_eq!(irr.at(-3.0), RailIrregularity::default());
+    assert_eq!(irr.at(f64::NAN), RailIrregularity::default());
+    assert!(irr.slope_at(1e-6).profile.abs() < 1e-9);
+    // Continuous across the end of the fade (20 m).
+    let (a, b) = (irr.at(20.0 - 1e-9), irr.at(20.0 + 1e-9));
+    assert!((a.profile - b.profile).abs() < 1e-9);
+    let r = irr.at(123.4);
+    assert!((r.left_vertical - (r.profile - 0.5 * r.crosslevel)).abs() < 1e-15);
+    assert!((r.right_vertical - (r.profile + 0.5 * r.crosslevel)).abs() < 1e-15);
+    assert_eq!(r.left_lateral, r.alignment);
+    assert_eq!(r.right_lateral, r.alignment);
+    assert!((r.crosslevel_angle() - r.crosslevel / 1.5).abs() < 1e-18);
+    // Periodic beyond P.
+    let per = irr.period_m();
+    assert!(per >= 2000.0);
+    assert!((irr.at(300.0).profile - irr.at(300.0 + per).profile).abs() < 1e-12);
+    let z = Irregularity::zero();
+    assert_eq!(z.at(10.0), RailIrregularity::default());
+    assert_eq!(z.slope_at(10.0), RailIrregularity::default());
+}
+
+/// Same seed, same sample (bit for bit); another seed, another sample; the three channels
+/// use independent phases (class 6 has A_v = A_a, yet profile and alignment differ).
+#[test]
+fn deterministic_and_independent_channels() {
+    let p = IrregularityParams::fra(6, 1500.0, 42);
+    let a = Irregularity::generate(&p).unwrap();
+    let b = Irregularity::generate(&p).unwrap();
+    let c = Irregularity::generate(&IrregularityParams {
+        seed: 43,
+        ..p.clone()
+    })
+    .unwrap();
+    let (mut same, mut diff, mut corr, mut pp, mut aa) = (true, 0.0f64, 0.0, 0.0, 0.0);
+    for k in 0..20_000 {
+        let s = 30.0 + k as f64 * 0.0713;
+        let (x, y, z) = (a.at(s), b.at(s), c.at(s));
+        same &= x == y;
+        diff = diff.max((x.profile - z.profile).abs());
+        corr += x.profile * x.alignment;
+        pp += x.profile * x.profile;
+        aa += x.alignment * x.alignment;
+    }
+    assert!(same);
+    assert!(diff > 1e-4);
+    assert!((corr / (pp * aa).sqrt()).abs() < 0.2);
+}
+
+#[test]
+fn bad_parameters_name_the_field() {
+    let e = |p: IrregularityParams| Irregularity::generate(&p).unwrap_err().to_string();
+    let d = IrregularityParams::default();
+    assert_eq!(
+        e(IrregularityParams {
+            class: 7,
+            ..d.clone()
+        }),
+        "irregularity: class = 7: FRA classes are 1 to 6"
+    );
+    assert_eq!(
+        e(IrregularityParams {
+            class: 0,
+            ..d.clone()
+        }),
+        "irregularity: class = 0: FRA classes are 1 to 6"
+    );
+    assert_eq!(
+        e(IrregularityParams {
+            band_min_m: 50.0,
+            band_max_m: 1.0,
+            ..d.clone()
+        }),
+        "irregularity: band (m) = 50,1: the longest wavelength must exceed the shortest"
+    );
+    assert_eq!(
+        e(IrregularityParams {
+            band_min_m: -1.0,
+            ..d.clone()
+        }),
+        "irregularity: band (m) = -1,50: the shortest wavelength must be > 0"
+    );
+    assert_eq!(
+        e(IrregularityParams {
+            length_m: 0.0,
+            ..d.clone()
+        }),
+        "irregularity: length_m = 0: must be > 0"
+    );
+    let err = Irregularity::generate_with(
+        &d,
+        &Sampling {
+            step_m: 0.5,
+            ..Sampling::default()
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert_eq!(
+        err,
+        "irregularity: step_m = 0.5: must be > 0 and ≤ a quarter of the shortest wavelength (0.25 m)"
+    );
+    let err = Irregularity::generate(&IrregularityParams { length_m: 1e7, ..d })
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.starts_with("irregularity: length_m = 10000000: needs"),
+        "{err}"
+    );
+}
