@@ -1,4 +1,44 @@
-//! The study of seed §4: the 80-bridge inventory on the S-curve, the code limits of seed
-//! §3.1 (`assess`), the 400-case sweep, figures and report.
+//! The study of seed §4: the 80-bridge inventory on the S-curve (`inventory`), the code
+//! limits and performance levels of seed §3.1 (`assess`), the resumable, shardable
+//! 400-case sweep (`case`, `config`, `store`, `sweep`, `runner`), figures (`figures`) and
+//! the Markdown report (`report`).
 //!
-//! (Skeleton: the implementation lands with the study work.)
+//! Everything here is library code: the `curvebridge inventory | study | merge | plot`
+//! commands are thin layers over it.
+
+pub mod assess;
+pub mod inventory;
+
+pub use inventory::{Inventory, InventoryRow};
+
+/// Errors of study input, bookkeeping and runs. Every message names the file, row, column
+/// or field it concerns.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// Bad user input (inventory, config, case file, arguments).
+    #[error("{0}")]
+    Input(String),
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    /// A case failed to run.
+    #[error("{0}")]
+    Run(String),
+}
+
+impl StudyError {
+    /// An I/O error on `path`.
+    pub fn io(path: impl AsRef<std::path::Path>, source: std::io::Error) -> StudyError {
+        StudyError::Io {
+            path: path.as_ref().display().to_string(),
+            source,
+        }
+    }
+}
+
+/// Result alias of this crate.
+pub type Result<T, E = StudyError> = std::result::Result<T, E>;

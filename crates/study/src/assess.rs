@@ -1,0 +1,1 @@
+//! Code limits (placeholder).

@@ -1,0 +1,244 @@
+//! The seeded inventory generator behind `curvebridge inventory --seed N`.
+//!
+//! Procedure (all draws from one ChaCha8 stream seeded with `seed`, so the same seed gives
+//! the same inventory on every platform):
+//! 1. a smooth terrain profile (ground depth below formation level, 5–30 m, see
+//!    [`super::terrain`]);
+//! 2. per bridge, at its provisional place (route cut into `count` equal lots): the number
+//!    of spans (1–5, weights 15/30/30/15/10 %) and the span length from {16, 20, 24, 32} m,
+//!    longer spans being likelier over deeper ground (weights in [`span_weights`]) — the
+//!    usual economics of pier height against span;
+//! 3. the bridges are laid along the route between end margins (room for the train's
+//!    run-in and run-out) with random gaps of at least `min_gap_m` (embankment between
+//!    bridges), the gaps sharing the free length in random proportions (0.25–1.75);
+//! 4. every pier takes the terrain depth at its chainage (rounded to 0.1 m); Δh, the
+//!    corrected height of seed eq. (12), is drawn uniformly in `delta_h_range_m` per bridge
+//!    (soil correction of pile foundations; an engineering estimate [E], no site data);
+//! 5. radius, hand and cant at the midpoint and the alignment kind are read off the route.
+//!
+//! Girder B2 = 1.8 m (physics.md §5.2, the T-beam centre spacing of the brief) and pier B2 =
+//! 1.8 m (the bearing spacing on the pier cap: seed eq. 12 defines B2 as "the spacing between
+//! supports"; physics.md §8 item 5 lists this as unconfirmed).
+
+use curvebridge_track::{Route, TrackPoint};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::terrain::Terrain;
+use super::{AlignmentKind, CATALOGUE_SPANS_M, CurveHand, Inventory, InventoryRow, PierType};
+use crate::{Result, StudyError};
+
+/// What the generator needs of a route: its length and the geometry at a chainage.
+pub trait RouteGeometry {
+    /// Total length (m).
+    fn length(&self) -> f64;
+    /// Geometry at chainage `s` (m).
+    fn point(&self, s: f64) -> TrackPoint;
+}
+
+impl RouteGeometry for Route {
+    fn length(&self) -> f64 {
+        Route::length(self)
+    }
+    fn point(&self, s: f64) -> TrackPoint {
+        Route::point(self, s)
+    }
+}
+
+/// Generator knobs. [`Default`] gives the embedded inventory's settings except the seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeneratorSettings {
+    /// Seed of every random draw.
+    pub seed: u64,
+    /// Number of bridges.
+    pub count: usize,
+    /// Free route kept before the first and after the last bridge (m).
+    pub margin_m: f64,
+    /// Minimum gap between neighbouring bridges (m).
+    pub min_gap_m: f64,
+    /// Band of the terrain depth, hence of the pier heights (m).
+    pub pier_height_range_m: (f64, f64),
+    /// Girder B2 (m).
+    pub girder_b2_m: f64,
+    /// Pier B2 of seed eq. (12) (m).
+    pub pier_b2_m: f64,
+    /// Band of the corrected height Δh (m).
+    pub delta_h_range_m: (f64, f64),
+}
+
+/// The seed of the embedded default inventory.
+pub const DEFAULT_SEED: u64 = 2024;
+
+impl Default for GeneratorSettings {
+    fn default() -> Self {
+        GeneratorSettings {
+            seed: DEFAULT_SEED,
+            count: 80,
+            margin_m: 150.0,
+            min_gap_m: 15.0,
+            pier_height_range_m: (5.0, 30.0),
+            girder_b2_m: 1.8,
+            pier_b2_m: 1.8,
+            delta_h_range_m: (0.5, 3.0),
+        }
+    }
+}
+
+/// Probabilities of `n_spans` = 1, 2, 3, 4, 5.
+const N_SPAN_WEIGHTS: [f64; 5] = [0.15, 0.30, 0.30, 0.15, 0.10];
+
+/// Probabilities of the catalogue spans (16, 20, 24, 32 m) over ground `depth_m` deep.
+pub fn span_weights(depth_m: f64) -> [f64; 4] {
+    if depth_m < 10.0 {
+        [0.40, 0.30, 0.20, 0.10]
+    } else if depth_m < 20.0 {
+        [0.15, 0.30, 0.35, 0.20]
+    } else {
+        [0.05, 0.15, 0.35, 0.45]
+    }
+}
+
+/// Index drawn with the given probabilities (which sum to 1).
+fn pick(rng: &mut impl Rng, weights: &[f64]) -> usize {
+    let u: f64 = rng.random();
+    let mut acc = 0.0;
+    for (i, w) in weights.iter().enumerate() {
+        acc += w;
+        if u < acc {
+            return i;
+        }
+    }
+    weights.len() - 1
+}
+
+/// `x` rounded to one decimal, as the nearest double to that decimal (prints short).
+fn round1(x: f64) -> f64 {
+    (x * 10.0).round() / 10.0
+}
+
+/// Generate an inventory along `route`.
+pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Result<Inventory> {
+    let s = settings;
+    if s.count == 0 {
+        return Err(StudyError::Input("inventory: count must be ≥ 1".into()));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
+    let (h_min, h_max) = s.pier_height_range_m;
+    let terrain = Terrain::random(&mut rng, h_min, h_max);
+
+    let start = s.margin_m;
+    let available = route.length() - 2.0 * s.margin_m;
+    let lot = available / s.count as f64;
+    let mut layout: Vec<(usize, f64)> = Vec::with_capacity(s.count);
+    for i in 0..s.count {
+        let provisional = start + (i as f64 + 0.5) * lot;
+        let n_spans = 1 + pick(&mut rng, &N_SPAN_WEIGHTS);
+        let span = CATALOGUE_SPANS_M[pick(&mut rng, &span_weights(terrain.depth_m(provisional)))];
+        layout.push((n_spans, span));
+    }
+    let built: f64 = layout.iter().map(|&(n, l)| n as f64 * l).sum();
+    let n_gaps = s.count + 1;
+    let free = available - built - n_gaps as f64 * s.min_gap_m;
+    if free < 0.0 {
+        return Err(StudyError::Input(format!(
+            "inventory: the route ({:.0} m) is too short for {} bridges of {:.0} m in all: \
+             it needs at least {:.0} m with {:.0} m margins and {:.0} m gaps",
+            route.length(),
+            s.count,
+            built,
+            built + n_gaps as f64 * s.min_gap_m + 2.0 * s.margin_m,
+            s.margin_m,
+            s.min_gap_m
+        )));
+    }
+    let shares: Vec<f64> = (0..n_gaps)
+        .map(|_| 0.25 + 1.5 * rng.random::<f64>())
+        .collect();
+    let share_sum: f64 = shares.iter().sum();
+
+    let width = s.count.to_string().len().max(2);
+    let mut rows = Vec::with_capacity(s.count);
+    let mut cursor = start;
+    for (i, &(n_spans, span_m)) in layout.iter().enumerate() {
+        cursor += s.min_gap_m + free * shares[i] / share_sum;
+        let start_chainage_m = round1(cursor);
+        cursor += n_spans as f64 * span_m;
+        let pier_heights_m: Vec<f64> = (1..n_spans)
+            .map(|k| {
+                let depth = terrain.depth_m(start_chainage_m + k as f64 * span_m);
+                round1(depth).clamp(h_min, h_max)
+            })
+            .collect();
+        let (dh_lo, dh_hi) = s.delta_h_range_m;
+        let delta_h_m = round1(dh_lo + (dh_hi - dh_lo) * rng.random::<f64>());
+        let end = start_chainage_m + n_spans as f64 * span_m;
+        let place = describe_place(route, start_chainage_m, end);
+        rows.push(InventoryRow {
+            id: format!("B{:0width$}", i + 1),
+            start_chainage_m,
+            n_spans,
+            span_m,
+            pier_heights_m,
+            pier_type: PierType::RoundEndedSolid,
+            girder_b2_m: s.girder_b2_m,
+            pier_b2_m: s.pier_b2_m,
+            delta_h_m,
+            radius_m: place.radius_m,
+            hand: place.hand,
+            cant_mm: place.cant_mm,
+            alignment: place.alignment,
+        });
+    }
+    Inventory::from_rows(rows, "generated inventory")
+}
+
+/// Where a bridge sits on the route.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Place {
+    /// Radius at the midpoint (m), `None` on a straight.
+    pub radius_m: Option<f64>,
+    pub hand: CurveHand,
+    /// Cant at the midpoint on the 1.5 m rail-centre base (mm).
+    pub cant_mm: f64,
+    pub alignment: AlignmentKind,
+}
+
+/// Curvature below which the track counts as straight (1/m): a radius of 10⁶ m.
+const STRAIGHT_CURVATURE: f64 = 1e-6;
+
+/// Classify the stretch `[start, end]` of `route` by sampling its curvature every metre:
+/// all straight → tangent; constant non-zero curvature → arc; otherwise → transition.
+pub fn describe_place(route: &impl RouteGeometry, start: f64, end: f64) -> Place {
+    let n = ((end - start).ceil() as usize).max(1);
+    let curvatures: Vec<f64> = (0..=n)
+        .map(|k| {
+            route
+                .point(start + (end - start) * k as f64 / n as f64)
+                .curvature
+        })
+        .collect();
+    let hi = curvatures.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let lo = curvatures.iter().copied().fold(f64::INFINITY, f64::min);
+    let peak = hi.abs().max(lo.abs());
+    let alignment = if peak < STRAIGHT_CURVATURE {
+        AlignmentKind::Tangent
+    } else if hi - lo <= 1e-6 * peak {
+        AlignmentKind::Arc
+    } else {
+        AlignmentKind::Transition
+    };
+    let mid = route.point(0.5 * (start + end));
+    let (radius_m, hand) = if mid.curvature.abs() < STRAIGHT_CURVATURE {
+        (None, CurveHand::None)
+    } else if mid.curvature > 0.0 {
+        (Some(round1(1.0 / mid.curvature)), CurveHand::Left)
+    } else {
+        (Some(round1(-1.0 / mid.curvature)), CurveHand::Right)
+    };
+    Place {
+        radius_m,
+        hand,
+        cant_mm: round1(1500.0 * mid.cant.sin()),
+        alignment,
+    }
+}
