@@ -1,0 +1,539 @@
+//! The generic bodies of the 34 FMI 2.0 co-simulation functions. [`crate::export_fmu!`]
+//! emits the `#[no_mangle] extern "C"` symbols, each forwarding here.
+//!
+//! Every function: checks the instance pointer (NULL → fmi2Error), the calling sequence
+//! ([`crate::instance::mask`]), its pointer arguments and value references, then calls the
+//! subsystem inside `catch_unwind`, so no panic ever crosses the C boundary (a panic
+//! becomes fmi2Fatal with the panic message logged). Illegal calls are logged and answered
+//! with fmi2Error, after which the instance is in the error state (FMI 2.0.5 §2.1.3).
+
+use std::ffi::{CStr, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use curvebridge_cosim::VarType;
+
+use crate::fmu_state::SavedState;
+use crate::instance::{Category, Instance, Logger, MachineState, Mask, log_raw, mask};
+use crate::types::*;
+use crate::{Constructor, model_description};
+
+pub use crate::state_fns::*;
+pub use crate::value_fns::*;
+
+/// Borrow the instance behind `c`, or `None` for NULL.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by [`instantiate`] and not yet freed.
+pub(crate) unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+    // SAFETY: per the function contract.
+    unsafe { c.cast::<Instance>().as_mut() }
+}
+
+/// Run `body` on the instance behind `c` if `func` is allowed in its current state,
+/// catching any panic (→ fmi2Fatal, logged).
+///
+/// # Safety
+/// `c` as for [`instance`].
+pub(crate) unsafe fn guarded(
+    c: fmi2Component,
+    func: &str,
+    allowed: Mask,
+    body: impl FnOnce(&mut Instance) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: per the function contract.
+    let Some(inst) = (unsafe { instance(c) }) else {
+        return fmi2Status::fmi2Error;
+    };
+    let ptr: *mut Instance = inst;
+    let result = catch_unwind(AssertUnwindSafe(|| match inst.allow(func, allowed) {
+        Ok(()) => body(inst),
+        Err(status) => status,
+    }));
+    match result {
+        Ok(status) => status,
+        Err(payload) => {
+            // SAFETY: the borrow inside the closure ended with the unwind.
+            let inst = unsafe { &mut *ptr };
+            inst.state = MachineState::Fatal;
+            let msg = panic_text(&payload);
+            inst.log(
+                fmi2Status::fmi2Fatal,
+                Category::StatusFatal,
+                &format!("{func}: internal error (panic): {msg}"),
+            );
+            fmi2Status::fmi2Fatal
+        }
+    }
+}
+
+fn panic_text(payload: &Box<dyn std::any::Any + Send>) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string())
+}
+
+/// A NUL-terminated C string as `&str`, if non-null and UTF-8.
+///
+/// # Safety
+/// `s` must be NULL or point to a NUL-terminated string.
+pub(crate) unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        // SAFETY: per the function contract.
+        unsafe { CStr::from_ptr(s) }.to_str().ok()
+    }
+}
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`: build the subsystem from the resources, check the GUID against the
+/// model description generated from the same variable table, and return the instance (or
+/// NULL with the reason logged).
+///
+/// # Safety
+/// The pointers must be NULL or valid for the duration of the call (FMI 2.0.5 §2.1.5).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate(
+    construct: Constructor,
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: per the function contract.
+    let Some(functions) = (unsafe { functions.as_ref() }) else {
+        return std::ptr::null_mut();
+    };
+    if functions.logger.is_none() {
+        return std::ptr::null_mut();
+    }
+    let logger = Logger {
+        callback: functions.logger,
+        environment: functions.componentEnvironment,
+    };
+    let name_ptr = if instance_name.is_null() {
+        c"".as_ptr()
+    } else {
+        instance_name
+    };
+    let fail = |msg: &str| {
+        // SAFETY: `name_ptr` is the importer's string or a static empty one.
+        unsafe {
+            log_raw(
+                &logger,
+                name_ptr,
+                fmi2Status::fmi2Error,
+                Category::StatusError,
+                &format!("fmi2Instantiate: {msg}"),
+            )
+        };
+        std::ptr::null_mut()
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| -> Result<Box<Instance>, String> {
+        // SAFETY: per the function contract.
+        let name = unsafe { c_str(instance_name) }
+            .filter(|n| !n.trim().is_empty())
+            .ok_or("instanceName is NULL, blank or not UTF-8")?;
+        if fmu_type != fmi2Type::fmi2CoSimulation {
+            return Err(
+                "this FMU supports co-simulation only (fmuType = fmi2ModelExchange)".into(),
+            );
+        }
+        // SAFETY: per the function contract.
+        let guid = unsafe { c_str(fmu_guid) }.ok_or("fmuGUID is NULL or not UTF-8")?;
+        // SAFETY: per the function contract.
+        let uri = unsafe { c_str(resource_location) }
+            .ok_or("fmuResourceLocation is NULL or not UTF-8: the FMU needs its resources/")?;
+        let dir = crate::uri::resource_path(uri)?;
+        if !dir.is_dir() {
+            return Err(format!(
+                "resource directory '{}' (from '{uri}') does not exist",
+                dir.display()
+            ));
+        }
+        let model = construct(&dir)
+            .map_err(|e| format!("cannot build the model from '{}': {e}", dir.display()))?;
+        let md = model_description::generate(&model.info, model.subsystem.as_ref())?;
+        if md.guid != guid {
+            return Err(format!(
+                "fmuGUID '{guid}' does not match this FMU's GUID '{}' (for the resources in '{}')",
+                md.guid,
+                dir.display()
+            ));
+        }
+        let index = Instance::build_index(model.subsystem.variables());
+        let mut inst = Box::new(Instance {
+            name: std::ffi::CString::new(name).map_err(|_| "bad instance name")?,
+            guid: md.guid,
+            logger,
+            enabled: if logging_on != 0 { u32::MAX } else { 0 },
+            state: MachineState::Instantiated,
+            model: model.subsystem,
+            index,
+            setup_done: false,
+            initialized: false,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            last_step_status: fmi2Status::fmi2OK,
+            states: Default::default(),
+            strings: Vec::new(),
+        });
+        inst.enabled &= (1 << crate::instance::LOG_CATEGORIES.len()) - 1;
+        inst.log(
+            fmi2Status::fmi2OK,
+            Category::Events,
+            &format!(
+                "fmi2Instantiate: '{name}' of model '{}' with resources in '{}'",
+                inst.model.model_name(),
+                dir.display()
+            ),
+        );
+        Ok(inst)
+    }));
+    match result {
+        Ok(Ok(inst)) => Box::into_raw(inst).cast(),
+        Ok(Err(msg)) => fail(&msg),
+        Err(payload) => fail(&format!("internal error (panic): {}", panic_text(&payload))),
+    }
+}
+
+/// `fmi2FreeInstance`: frees the instance and every FMU state it handed out that the
+/// importer did not free. Allowed in every state (freeing never hurts).
+///
+/// # Safety
+/// `c` must be NULL or a live instance; it is dangling afterwards.
+pub unsafe fn free_instance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` came from `Box::into_raw` in `instantiate`.
+        let inst = unsafe { Box::from_raw(c.cast::<Instance>()) };
+        inst.log(fmi2Status::fmi2OK, Category::Events, "fmi2FreeInstance");
+        for &s in &inst.states {
+            // SAFETY: registered states came from `Box::into_raw::<SavedState>`.
+            drop(unsafe { Box::from_raw(s as *mut SavedState) });
+        }
+        drop(inst);
+    }));
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// `categories` must be NULL or hold `n` string pointers.
+pub unsafe fn set_debug_logging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    let f = "fmi2SetDebugLogging";
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, f, mask::SET_DEBUG_LOGGING, |inst| {
+            let all = (1u32 << crate::instance::LOG_CATEGORIES.len()) - 1;
+            let mut bits = 0u32;
+            if n == 0 {
+                bits = all;
+            } else {
+                if categories.is_null() {
+                    return inst.error(f, "categories is NULL with nCategories > 0");
+                }
+                for i in 0..n {
+                    let name = c_str(*categories.add(i));
+                    let Some(k) = name.and_then(|nm| {
+                        crate::instance::LOG_CATEGORIES
+                            .iter()
+                            .position(|(cat, _)| *cat == nm)
+                    }) else {
+                        return inst.error(
+                            f,
+                            &format!("unknown log category {name:?} (see LogCategories)"),
+                        );
+                    };
+                    bits |= 1 << k;
+                }
+            }
+            if logging_on != 0 {
+                inst.enabled |= bits;
+            } else {
+                inst.enabled &= !bits;
+            }
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// `fmi2SetupExperiment`.
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn setup_experiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    let f = "fmi2SetupExperiment";
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, f, mask::SETUP_EXPERIMENT, |inst| {
+            let stop = (stop_time_defined != 0).then_some(stop_time);
+            if !start_time.is_finite() {
+                return inst.error(f, &format!("startTime = {start_time} is not finite"));
+            }
+            if let Some(s) = stop
+                && !(s.is_finite() && s >= start_time)
+            {
+                return inst.error(
+                    f,
+                    &format!("stopTime = {s} is not a finite time ≥ startTime = {start_time}"),
+                );
+            }
+            if let Err(e) = inst.model.setup(start_time, stop) {
+                return inst.error(f, &e.to_string());
+            }
+            inst.setup_done = true;
+            inst.start_time = start_time;
+            inst.stop_time = stop;
+            inst.time = start_time;
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode` (an experiment starting at 0 with no stop time is set up
+/// if `fmi2SetupExperiment` was skipped).
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn enter_initialization_mode(c: fmi2Component) -> fmi2Status {
+    let f = "fmi2EnterInitializationMode";
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, f, mask::ENTER_INITIALIZATION_MODE, |inst| {
+            if !inst.setup_done {
+                if let Err(e) = inst.model.setup(0.0, None) {
+                    return inst.error(f, &e.to_string());
+                }
+                inst.setup_done = true;
+                inst.time = 0.0;
+            }
+            inst.state = MachineState::InitializationMode;
+            inst.log(fmi2Status::fmi2OK, Category::Events, f);
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// Run `Subsystem::initialize` once, in initialization mode (at the first output read or at
+/// `fmi2ExitInitializationMode`).
+pub(crate) fn ensure_initialized(inst: &mut Instance, f: &str) -> Result<(), fmi2Status> {
+    if inst.state == MachineState::InitializationMode && !inst.initialized {
+        if let Err(e) = inst.model.initialize() {
+            return Err(inst.error(f, &e.to_string()));
+        }
+        inst.initialized = true;
+    }
+    Ok(())
+}
+
+/// `fmi2ExitInitializationMode`.
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn exit_initialization_mode(c: fmi2Component) -> fmi2Status {
+    let f = "fmi2ExitInitializationMode";
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, f, mask::EXIT_INITIALIZATION_MODE, |inst| {
+            if let Err(s) = ensure_initialized(inst, f) {
+                return s;
+            }
+            inst.state = MachineState::StepComplete;
+            inst.log(fmi2Status::fmi2OK, Category::Events, f);
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn terminate(c: fmi2Component) -> fmi2Status {
+    let f = "fmi2Terminate";
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, f, mask::TERMINATE, |inst| {
+            inst.state = MachineState::Terminated;
+            inst.log(fmi2Status::fmi2OK, Category::Events, f);
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// `fmi2Reset`: back to the state right after instantiation, start values included.
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn reset(c: fmi2Component) -> fmi2Status {
+    let f = "fmi2Reset";
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, f, mask::RESET, |inst| {
+            if let Err(e) = inst.model.reset() {
+                return inst.error(f, &e.to_string());
+            }
+            inst.state = MachineState::Instantiated;
+            inst.setup_done = false;
+            inst.initialized = false;
+            inst.start_time = 0.0;
+            inst.stop_time = None;
+            inst.time = 0.0;
+            inst.last_step_status = fmi2Status::fmi2OK;
+            inst.log(fmi2Status::fmi2OK, Category::Events, f);
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// `fmi2DoStep`: advance exactly to `tc + h`. `tc` must be the current time (relative and
+/// absolute tolerance 1e-9), `h > 0`, and `tc + h` must not pass a defined stop time.
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn do_step(
+    c: fmi2Component,
+    tc: fmi2Real,
+    h: fmi2Real,
+    _no_prior: fmi2Boolean,
+) -> fmi2Status {
+    let f = "fmi2DoStep";
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, f, mask::DO_STEP, |inst| {
+            let tol = 1e-9 * inst.time.abs().max(1.0);
+            if !(tc.is_finite() && h.is_finite() && h > 0.0) {
+                return inst.error(
+                    f,
+                    &format!("currentCommunicationPoint = {tc}, step = {h}: need finite values and step > 0"),
+                );
+            }
+            if (tc - inst.time).abs() > tol {
+                let msg = format!(
+                    "currentCommunicationPoint = {tc} s but the instance is at t = {} s",
+                    inst.time
+                );
+                return inst.error(f, &msg);
+            }
+            if let Some(stop) = inst.stop_time
+                && tc + h > stop + tol
+            {
+                return inst.error(
+                    f,
+                    &format!("t + h = {} s passes stopTime = {stop} s", tc + h),
+                );
+            }
+            match inst.model.do_step(inst.time, tc + h - inst.time) {
+                Ok(()) => {
+                    inst.time = tc + h;
+                    inst.last_step_status = fmi2Status::fmi2OK;
+                    fmi2Status::fmi2OK
+                }
+                Err(e) => {
+                    inst.last_step_status = fmi2Status::fmi2Error;
+                    inst.error(f, &e.to_string())
+                }
+            }
+        })
+    }
+}
+
+/// Log "not supported" and return fmi2Error, for the functions whose capability flags are
+/// false (FMI 2.0.5 §2.3; CATIA-Systems/FMPy#735).
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn unsupported(c: fmi2Component, func: &str, allowed: Mask, why: &str) -> fmi2Status {
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, func, allowed, |inst| {
+            inst.error(func, &format!("not supported: {why}"))
+        })
+    }
+}
+
+/// `fmi2CancelStep`: only legal while an asynchronous step is pending, which never happens.
+///
+/// # Safety
+/// `c` as for [`guarded`].
+pub unsafe fn cancel_step(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, "fmi2CancelStep", mask::CANCEL_STEP, |_| {
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// The status functions (`fmi2Get*Status`): `fmi2DoStepStatus` (status of the last step),
+/// `fmi2LastSuccessfulTime` (s) and `fmi2Terminated` (always false); every other kind is
+/// only meaningful for asynchronous steps and answers fmi2Error.
+///
+/// # Safety
+/// `value` must be NULL or writable.
+pub unsafe fn get_status<T>(
+    c: fmi2Component,
+    func: &str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    read: impl FnOnce(&Instance, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
+    // SAFETY: per the function contract.
+    unsafe {
+        guarded(c, func, mask::GET_STATUS, |inst| {
+            if value.is_null() {
+                return inst.error(func, "value is NULL");
+            }
+            match read(inst, kind) {
+                Some(v) => {
+                    *value = v;
+                    fmi2Status::fmi2OK
+                }
+                None => inst.error(
+                    func,
+                    &format!(
+                        "status kind {kind:?} is not provided (this FMU never returns fmi2Pending)"
+                    ),
+                ),
+            }
+        })
+    }
+}
+
+/// Which variable types the value functions handle.
+pub(crate) fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}

@@ -1,0 +1,301 @@
+//! One FMU instance: the wrapped subsystem, the calling-sequence state machine of FMI 2.0.5
+//! §4.2.4 (as one bitmask of allowed states per function, like the Reference FMUs'
+//! `fmi2Functions.c`), the copied logger callback and the enabled log categories.
+//!
+//! Nothing here is global: every piece of mutable data lives in the `Instance` behind one
+//! `fmi2Component`, so any number of instances can live in one process.
+
+use std::collections::{HashMap, HashSet};
+use std::ffi::CString;
+
+use curvebridge_cosim::{Causality, Initial, Subsystem, VarType, Variability, Variable};
+
+use crate::types::{
+    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2FMUstate, fmi2Status, fmi2String,
+};
+
+/// States of the co-simulation calling sequence (FMI 2.0.5 §4.2.4). `stepInProgress` and
+/// `stepCanceled` never occur: every step is synchronous.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MachineState {
+    Instantiated = 1 << 0,
+    InitializationMode = 1 << 1,
+    StepComplete = 1 << 2,
+    StepFailed = 1 << 3,
+    Terminated = 1 << 4,
+    Error = 1 << 5,
+    Fatal = 1 << 6,
+}
+
+impl MachineState {
+    pub(crate) fn from_code(code: u8) -> Option<Self> {
+        use MachineState::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .into_iter()
+        .find(|s| *s as u8 == code)
+    }
+}
+
+/// A set of [`MachineState`]s: where a function may be called.
+pub type Mask = u8;
+
+/// Allowed states per function (FMI 2.0.5 §4.2.4 table; fmi.md §3).
+pub mod mask {
+    use super::MachineState::*;
+    use super::Mask;
+    const ALL_BUT_FATAL: Mask = Instantiated as u8
+        | InitializationMode as u8
+        | StepComplete as u8
+        | StepFailed as u8
+        | Terminated as u8
+        | Error as u8;
+    pub const SET_DEBUG_LOGGING: Mask = ALL_BUT_FATAL;
+    pub const SETUP_EXPERIMENT: Mask = Instantiated as u8;
+    pub const ENTER_INITIALIZATION_MODE: Mask = Instantiated as u8;
+    pub const EXIT_INITIALIZATION_MODE: Mask = InitializationMode as u8;
+    pub const TERMINATE: Mask = StepComplete as u8 | StepFailed as u8;
+    pub const RESET: Mask = ALL_BUT_FATAL;
+    pub const GET: Mask = InitializationMode as u8
+        | StepComplete as u8
+        | StepFailed as u8
+        | Terminated as u8
+        | Error as u8;
+    pub const SET: Mask = Instantiated as u8 | InitializationMode as u8 | StepComplete as u8;
+    pub const GET_FMU_STATE: Mask =
+        Instantiated as u8 | InitializationMode as u8 | StepComplete as u8 | Terminated as u8;
+    pub const SET_FMU_STATE: Mask = ALL_BUT_FATAL;
+    pub const FREE_FMU_STATE: Mask = ALL_BUT_FATAL;
+    pub const SERIALIZE: Mask = ALL_BUT_FATAL;
+    pub const DIRECTIONAL_DERIVATIVE: Mask = InitializationMode as u8
+        | StepComplete as u8
+        | StepFailed as u8
+        | Terminated as u8
+        | Error as u8;
+    pub const SET_INPUT_DERIVATIVES: Mask =
+        Instantiated as u8 | InitializationMode as u8 | StepComplete as u8;
+    pub const GET_OUTPUT_DERIVATIVES: Mask =
+        StepComplete as u8 | StepFailed as u8 | Terminated as u8 | Error as u8;
+    pub const DO_STEP: Mask = StepComplete as u8;
+    /// Only in stepInProgress, which never occurs.
+    pub const CANCEL_STEP: Mask = 0;
+    pub const GET_STATUS: Mask = StepComplete as u8 | StepFailed as u8 | Terminated as u8;
+}
+
+/// The log categories every curvebridge FMU declares (modelDescription `LogCategories`).
+pub const LOG_CATEGORIES: [(&str, &str); 5] = [
+    (
+        "logEvents",
+        "Instantiation, initialisation, termination and reset",
+    ),
+    ("logCalls", "Every FMI function call with its arguments"),
+    ("logStatusWarning", "Calls that returned fmi2Warning"),
+    (
+        "logStatusError",
+        "Calls that returned fmi2Error (always logged)",
+    ),
+    (
+        "logStatusFatal",
+        "Calls that returned fmi2Fatal (always logged)",
+    ),
+];
+
+/// Index of a category in [`LOG_CATEGORIES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    Events = 0,
+    Calls = 1,
+    StatusWarning = 2,
+    StatusError = 3,
+    StatusFatal = 4,
+}
+
+/// The logger callback and environment, copied from `fmi2CallbackFunctions` at
+/// instantiation (the struct pointer is only valid during that call).
+#[derive(Clone, Copy)]
+pub struct Logger {
+    pub callback: fmi2CallbackLogger,
+    pub environment: fmi2ComponentEnvironment,
+}
+
+/// An FMU instance.
+pub struct Instance {
+    pub name: CString,
+    pub guid: String,
+    pub logger: Logger,
+    /// Enabled categories, bit i = `LOG_CATEGORIES[i]`.
+    pub enabled: u32,
+    pub state: MachineState,
+    pub model: Box<dyn Subsystem>,
+    /// (type, value reference) → index into `model.variables()`.
+    pub index: HashMap<(VarType, u32), usize>,
+    pub setup_done: bool,
+    /// `Subsystem::initialize` has run (lazily in initialization mode, at the latest at exit).
+    pub initialized: bool,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// Current communication point (s).
+    pub time: f64,
+    /// Status of the last `fmi2DoStep`.
+    pub last_step_status: fmi2Status,
+    /// FMU states handed out by this instance and not yet freed.
+    pub states: HashSet<usize>,
+    /// Strings returned by `fmi2GetString`, valid until the next call.
+    pub strings: Vec<CString>,
+}
+
+// SAFETY: the raw pointers held (logger environment, FMU state addresses) are opaque
+// handles owned by the importer or by this instance; the standard allows different
+// instances to be used from different threads, one thread per instance at a time.
+unsafe impl Send for Instance {}
+
+impl Instance {
+    /// Build the (type, vr) index of a variable table.
+    pub fn build_index(vars: &[Variable]) -> HashMap<(VarType, u32), usize> {
+        vars.iter()
+            .enumerate()
+            .map(|(i, v)| ((v.var_type, v.value_reference), i))
+            .collect()
+    }
+
+    pub fn is_enabled(&self, cat: Category) -> bool {
+        self.enabled & (1 << cat as u32) != 0
+    }
+
+    /// Send a message through the logger: errors and fatal always, other statuses only
+    /// when their category is enabled. The text goes as the argument of a fixed `"%s"`
+    /// format, so a `%` in it cannot be misread by the host's printf.
+    pub fn log(&self, status: fmi2Status, cat: Category, msg: &str) {
+        let cat = match status {
+            fmi2Status::fmi2Error => Category::StatusError,
+            fmi2Status::fmi2Fatal => Category::StatusFatal,
+            _ => cat,
+        };
+        let always = matches!(cat, Category::StatusError | Category::StatusFatal);
+        if !always && !self.is_enabled(cat) {
+            return;
+        }
+        // SAFETY: the name is a live CString.
+        unsafe { log_raw(&self.logger, self.name.as_ptr(), status, cat, msg) };
+    }
+
+    /// Log an error and return fmi2Error, moving the instance to the error state
+    /// (FMI 2.0.5 §2.1.3: after fmi2Error only reset, set-state or free may follow).
+    pub fn error(&mut self, func: &str, msg: &str) -> fmi2Status {
+        self.log(
+            fmi2Status::fmi2Error,
+            Category::StatusError,
+            &format!("{func}: {msg}"),
+        );
+        if self.state != MachineState::Fatal {
+            self.state = MachineState::Error;
+        }
+        fmi2Status::fmi2Error
+    }
+
+    /// Check the calling sequence: `Ok` when `func` may be called now, otherwise the
+    /// logged fmi2Error.
+    pub fn allow(&mut self, func: &str, allowed: Mask) -> Result<(), fmi2Status> {
+        if self.is_enabled(Category::Calls) {
+            self.log(fmi2Status::fmi2OK, Category::Calls, func);
+        }
+        if self.state as u8 & allowed != 0 {
+            Ok(())
+        } else {
+            let msg = format!(
+                "illegal call sequence (instance is in state {:?})",
+                self.state
+            );
+            // An illegal call is reported but does not itself end a fatal instance.
+            Err(self.error(func, &msg))
+        }
+    }
+
+    /// The variable with this type and value reference, if any.
+    pub fn variable(&self, t: VarType, vr: u32) -> Option<&Variable> {
+        self.index
+            .get(&(t, vr))
+            .map(|&i| &self.model.variables()[i])
+    }
+
+    /// Why a variable cannot be set in the current state, if it cannot (FMI 2.0.5 §4.2.4:
+    /// instantiated: non-constant with initial exact/approx or inputs; initialization mode:
+    /// initial=exact or inputs; stepComplete: inputs and tunable parameters).
+    pub fn set_refusal(&self, v: &Variable) -> Option<String> {
+        let initial = v.initial.or(match v.causality {
+            Causality::Parameter => Some(Initial::Exact),
+            Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
+            _ => None,
+        });
+        let input = v.causality == Causality::Input;
+        let ok = match self.state {
+            MachineState::Instantiated => {
+                v.variability != Variability::Constant
+                    && (input || matches!(initial, Some(Initial::Exact | Initial::Approx)))
+            }
+            MachineState::InitializationMode => {
+                input || (initial == Some(Initial::Exact) && !self.initialized)
+            }
+            MachineState::StepComplete => {
+                input
+                    || (v.causality == Causality::Parameter
+                        && v.variability == Variability::Tunable)
+            }
+            _ => false,
+        };
+        (!ok).then(|| {
+            format!(
+                "variable '{}' ({:?}, {:?}) cannot be set in state {:?}{}",
+                v.name,
+                v.causality,
+                v.variability,
+                self.state,
+                if self.initialized && self.state == MachineState::InitializationMode {
+                    " after outputs were computed"
+                } else {
+                    ""
+                }
+            )
+        })
+    }
+
+    /// Register a new FMU state handed to the importer.
+    pub fn register_state(&mut self, s: fmi2FMUstate) {
+        self.states.insert(s as usize);
+    }
+}
+
+/// Call the logger, if any, with a non-null category and a `"%s"` format.
+///
+/// # Safety
+/// `instance_name` must point to a NUL-terminated string.
+pub unsafe fn log_raw(
+    logger: &Logger,
+    instance_name: fmi2String,
+    status: fmi2Status,
+    cat: Category,
+    msg: &str,
+) {
+    let Some(cb) = logger.callback else { return };
+    let category = CString::new(LOG_CATEGORIES[cat as usize].0).unwrap_or_default();
+    let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+    // SAFETY: the importer gave this callback for this purpose; every pointer passed is a
+    // valid NUL-terminated string that outlives the call.
+    unsafe {
+        cb(
+            logger.environment,
+            instance_name,
+            status,
+            category.as_ptr(),
+            c"%s".as_ptr(),
+            text.as_ptr(),
+        );
+    }
+}

@@ -1,0 +1,510 @@
+//! modelDescription.xml (FMI 2.0.5 §2.2, §4.3) generated with quick-xml from a subsystem's
+//! variable table, so the XML, the value references the code answers to, and the
+//! ModelStructure can never disagree (fmi.md §8.2).
+//!
+//! * `UnitDefinitions` from the SI unit strings of the variables (`m`, `N.m`, `m/s2`, ...).
+//! * `ModelStructure`: every output in `Outputs` and in `InitialUnknowns`, each with an
+//!   explicit `dependencies` attribute (an empty string when there is no direct
+//!   feedthrough: a coupled master then needs no algebraic-loop iteration).
+//! * The GUID is derived from the content: a 128-bit FNV-1a hash of the XML written with an
+//!   empty guid. The FMU recomputes it at `fmi2Instantiate` from the same table.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use curvebridge_cosim::{Causality, Initial, Start, Subsystem, VarType, Variability, Variable};
+use quick_xml::Writer;
+
+use crate::instance::LOG_CATEGORIES;
+
+/// The preferred experiment (`DefaultExperiment`; for CS, `stepSize` is the preferred
+/// communication step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DefaultExperiment {
+    /// s
+    pub start_time: f64,
+    /// s
+    pub stop_time: f64,
+    /// Preferred communication step (s).
+    pub step_size: f64,
+}
+
+/// What an FMU says about itself besides its variables.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelInfo {
+    /// C identifier; also the name of `binaries/linux64/<id>.so`.
+    pub model_identifier: String,
+    pub description: String,
+    pub default_experiment: Option<DefaultExperiment>,
+}
+
+/// A generated model description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelDescription {
+    pub xml: String,
+    /// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`
+    pub guid: String,
+}
+
+/// Generate the model description of a subsystem.
+pub fn generate(info: &ModelInfo, model: &dyn Subsystem) -> Result<ModelDescription, String> {
+    generate_from(info, model.model_name(), model.variables())
+}
+
+/// Generate from a name and a variable table.
+pub fn generate_from(
+    info: &ModelInfo,
+    model_name: &str,
+    vars: &[Variable],
+) -> Result<ModelDescription, String> {
+    check_variables(vars)?;
+    if !is_c_identifier(&info.model_identifier) {
+        return Err(format!(
+            "modelIdentifier '{}' is not a C identifier",
+            info.model_identifier
+        ));
+    }
+    let body = write_xml(info, model_name, vars).map_err(|e| format!("writing XML: {e}"))?;
+    let guid = guid_of(&body);
+    let xml = body.replacen("guid=\"\"", &format!("guid=\"{guid}\""), 1);
+    Ok(ModelDescription { xml, guid })
+}
+
+fn is_c_identifier(s: &str) -> bool {
+    let mut c = s.chars();
+    c.next()
+        .is_some_and(|f| f.is_ascii_alphabetic() || f == '_')
+        && c.all(|x| x.is_ascii_alphanumeric() || x == '_')
+}
+
+/// 128-bit FNV-1a of the text, formatted as a braced UUID.
+pub fn guid_of(text: &str) -> String {
+    let mut h: u128 = 0x6c62272e07bb014262b821756295c58d;
+    for &b in text.as_bytes() {
+        h ^= b as u128;
+        h = h.wrapping_mul(0x0000000001000000000000000000013B);
+    }
+    let x = format!("{h:032x}");
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &x[0..8],
+        &x[8..12],
+        &x[12..16],
+        &x[16..20],
+        &x[20..32]
+    )
+}
+
+/// Check the table against the FMI 2.0 rules the XML would otherwise break (§2.2.7):
+/// unique names and value references, allowed causality/variability/initial combinations,
+/// start values where required and only there, known units, valid dependencies.
+pub fn check_variables(vars: &[Variable]) -> Result<(), String> {
+    let mut names = std::collections::HashSet::new();
+    let mut refs = std::collections::HashSet::new();
+    for v in vars {
+        let at = format!("variable '{}' (vr {})", v.name, v.value_reference);
+        if v.name.is_empty() || !names.insert(v.name.as_str()) {
+            return Err(format!("{at}: empty or duplicate name"));
+        }
+        if !refs.insert((v.var_type, v.value_reference)) {
+            return Err(format!("{at}: duplicate {:?} value reference", v.var_type));
+        }
+        use Causality::*;
+        use Variability::*;
+        let ok = match v.causality {
+            Parameter | CalculatedParameter => matches!(v.variability, Fixed | Tunable),
+            Input => matches!(v.variability, Discrete | Continuous),
+            Output => matches!(v.variability, Constant | Discrete | Continuous),
+            Local => true,
+            Independent => v.variability == Continuous,
+        };
+        if !ok {
+            return Err(format!(
+                "{at}: causality {:?} with variability {:?} is not allowed",
+                v.causality, v.variability
+            ));
+        }
+        if v.var_type != VarType::Real && v.variability == Continuous {
+            return Err(format!("{at}: only Real variables can be continuous"));
+        }
+        let initial = effective_initial(v);
+        if matches!(v.causality, Input | Independent) && v.initial.is_some() {
+            return Err(format!("{at}: inputs must not have an initial attribute"));
+        }
+        if v.causality == Parameter && initial != Some(Initial::Exact) {
+            return Err(format!("{at}: a parameter must have initial=exact"));
+        }
+        let needs_start =
+            v.causality == Input || matches!(initial, Some(Initial::Exact | Initial::Approx));
+        let forbids_start = v.causality == Independent || initial == Some(Initial::Calculated);
+        match (&v.start, needs_start, forbids_start) {
+            (None, true, _) => return Err(format!("{at}: a start value is required")),
+            (Some(_), _, true) => return Err(format!("{at}: a start value is not allowed")),
+            _ => {}
+        }
+        if let Some(s) = &v.start {
+            let type_ok = matches!(
+                (s, v.var_type),
+                (Start::Real(_), VarType::Real)
+                    | (Start::Integer(_), VarType::Integer)
+                    | (Start::Boolean(_), VarType::Boolean)
+                    | (Start::String(_), VarType::String)
+            );
+            if !type_ok {
+                return Err(format!("{at}: start value {s:?} has the wrong type"));
+            }
+            if let Start::Real(x) = s
+                && !x.is_finite()
+            {
+                return Err(format!("{at}: start value {x} is not finite"));
+            }
+        }
+        if let Some(u) = &v.unit {
+            base_units(u).map_err(|e| format!("{at}: {e}"))?;
+        }
+        if let Some(deps) = &v.dependencies {
+            for d in deps {
+                let found = vars.iter().any(|w| {
+                    w.var_type == VarType::Real
+                        && w.value_reference == *d
+                        && w.causality == Causality::Input
+                });
+                if !found {
+                    return Err(format!(
+                        "{at}: dependency on vr {d}, which is no Real input"
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `initial` as written or as defaulted by the causality/variability pair (§2.2.7).
+fn effective_initial(v: &Variable) -> Option<Initial> {
+    v.initial.or(match (v.causality, v.variability) {
+        (Causality::Parameter, _) => Some(Initial::Exact),
+        (_, Variability::Constant) => Some(Initial::Exact),
+        (Causality::CalculatedParameter, _) | (Causality::Output, _) => Some(Initial::Calculated),
+        (Causality::Local, _) => Some(Initial::Calculated),
+        _ => None,
+    })
+}
+
+/// SI base-unit exponents of a unit string such as `N.m`, `m/s2`, `rad/s`, `1/m`, `kg/m`.
+/// Order: kg, m, s, A, K, mol, cd, rad.
+pub fn base_units(unit: &str) -> Result<[i32; 8], String> {
+    let mut exp = [0i32; 8];
+    let (num, den) = match unit.split_once('/') {
+        Some((n, d)) => (n, Some(d)),
+        None => (unit, None),
+    };
+    for (part, sign) in [(num, 1), (den.unwrap_or("1"), -1)] {
+        for factor in part.split('.') {
+            let split = factor
+                .find(|c: char| c.is_ascii_digit() || c == '-')
+                .unwrap_or(factor.len());
+            let (sym, pow) = factor.split_at(split);
+            let pow: i32 = if pow.is_empty() {
+                1
+            } else {
+                pow.parse()
+                    .map_err(|_| format!("bad exponent in unit '{unit}'"))?
+            };
+            let base: [i32; 8] = match sym {
+                "" if pow == 1 => [0; 8], // the "1" of "1/m"
+                "kg" => [1, 0, 0, 0, 0, 0, 0, 0],
+                "m" => [0, 1, 0, 0, 0, 0, 0, 0],
+                "s" => [0, 0, 1, 0, 0, 0, 0, 0],
+                "rad" => [0, 0, 0, 0, 0, 0, 0, 1],
+                "N" => [1, 1, -2, 0, 0, 0, 0, 0],
+                "Pa" => [1, -1, -2, 0, 0, 0, 0, 0],
+                "J" => [1, 2, -2, 0, 0, 0, 0, 0],
+                "Hz" => [0, 0, -1, 0, 0, 0, 0, 0],
+                _ => return Err(format!("unit '{unit}': unknown symbol '{factor}'")),
+            };
+            for k in 0..8 {
+                exp[k] += sign * pow * base[k];
+            }
+        }
+    }
+    Ok(exp)
+}
+
+fn causality_str(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability_str(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial_str(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+fn num(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn write_xml(info: &ModelInfo, model_name: &str, vars: &[Variable]) -> std::io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(quick_xml::events::Event::Decl(
+        quick_xml::events::BytesDecl::new("1.0", Some("UTF-8"), None),
+    ))?;
+    let tool = format!("curvebridge-fmi2 {}", env!("CARGO_PKG_VERSION"));
+    // Units, in name order.
+    let mut units: BTreeMap<&str, [i32; 8]> = BTreeMap::new();
+    for v in vars {
+        if let Some(u) = &v.unit
+            && let Ok(e) = base_units(u)
+        {
+            units.insert(u, e);
+        }
+    }
+    // 1-based index of each Real input vr, for dependencies.
+    let input_index: BTreeMap<u32, usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input && v.var_type == VarType::Real)
+        .map(|(i, v)| (v.value_reference, i + 1))
+        .collect();
+    let exact_known: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            v.causality != Causality::Input && effective_initial(v) == Some(Initial::Exact)
+        })
+        .map(|(i, _)| i + 1)
+        .collect();
+
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", model_name),
+            ("guid", ""),
+            ("description", info.description.as_str()),
+            ("generationTool", tool.as_str()),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", info.model_identifier.as_str()),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "false"),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
+            if !units.is_empty() {
+                w.create_element("UnitDefinitions")
+                    .write_inner_content(|w| {
+                        for (name, e) in &units {
+                            let labels = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+                            let vals: Vec<(String, String)> = labels
+                                .iter()
+                                .zip(e)
+                                .filter(|(_, x)| **x != 0)
+                                .map(|(l, x)| (l.to_string(), x.to_string()))
+                                .collect();
+                            w.create_element("Unit")
+                                .with_attribute(("name", *name))
+                                .write_inner_content(|w| {
+                                    w.create_element("BaseUnit")
+                                        .with_attributes(
+                                            vals.iter().map(|(l, x)| (l.as_str(), x.as_str())),
+                                        )
+                                        .write_empty()?;
+                                    Ok(())
+                                })?;
+                        }
+                        Ok(())
+                    })?;
+            }
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, desc) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", name), ("description", desc)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            if let Some(d) = &info.default_experiment {
+                w.create_element("DefaultExperiment")
+                    .with_attributes([
+                        ("startTime", num(d.start_time).as_str()),
+                        ("stopTime", num(d.stop_time).as_str()),
+                        ("stepSize", num(d.step_size).as_str()),
+                    ])
+                    .write_empty()?;
+            }
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for v in vars {
+                        write_variable(w, v)?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    let outputs: Vec<(usize, &Variable)> = vars
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| v.causality == Causality::Output)
+                        .map(|(i, v)| (i + 1, v))
+                        .collect();
+                    let deps_of = |v: &Variable| -> Vec<usize> {
+                        match &v.dependencies {
+                            Some(d) => d
+                                .iter()
+                                .filter_map(|r| input_index.get(r).copied())
+                                .collect(),
+                            None => input_index.values().copied().collect(),
+                        }
+                    };
+                    let join = |mut d: Vec<usize>| {
+                        d.sort_unstable();
+                        d.dedup();
+                        d.iter().fold(String::new(), |mut s, i| {
+                            if !s.is_empty() {
+                                s.push(' ');
+                            }
+                            let _ = write!(s, "{i}");
+                            s
+                        })
+                    };
+                    if !outputs.is_empty() {
+                        w.create_element("Outputs").write_inner_content(|w| {
+                            for (i, v) in &outputs {
+                                w.create_element("Unknown")
+                                    .with_attributes([
+                                        ("index", i.to_string().as_str()),
+                                        ("dependencies", join(deps_of(v)).as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                    }
+                    let initial: Vec<(usize, &Variable)> = vars
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| {
+                            (v.causality == Causality::Output
+                                && matches!(
+                                    effective_initial(v),
+                                    Some(Initial::Approx | Initial::Calculated)
+                                ))
+                                || v.causality == Causality::CalculatedParameter
+                        })
+                        .map(|(i, v)| (i + 1, v))
+                        .collect();
+                    if !initial.is_empty() {
+                        w.create_element("InitialUnknowns")
+                            .write_inner_content(|w| {
+                                for (i, v) in &initial {
+                                    // Knowns at initialisation: the inputs it feeds through and
+                                    // every initial=exact variable (the parameters).
+                                    let mut d = deps_of(v);
+                                    d.extend(&exact_known);
+                                    w.create_element("Unknown")
+                                        .with_attributes([
+                                            ("index", i.to_string().as_str()),
+                                            ("dependencies", join(d).as_str()),
+                                        ])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut xml = String::from_utf8(w.into_inner()).map_err(std::io::Error::other)?;
+    xml.push('\n');
+    Ok(xml)
+}
+
+fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> std::io::Result<()> {
+    let vr = v.value_reference.to_string();
+    let mut attrs: Vec<(&str, &str)> =
+        vec![("name", v.name.as_str()), ("valueReference", vr.as_str())];
+    if !v.description.is_empty() {
+        attrs.push(("description", v.description.as_str()));
+    }
+    attrs.push(("causality", causality_str(v.causality)));
+    attrs.push(("variability", variability_str(v.variability)));
+    if let Some(i) = v.initial {
+        attrs.push(("initial", initial_str(i)));
+    }
+    let (tag, start) = match (&v.var_type, &v.start) {
+        (VarType::Real, s) => (
+            "Real",
+            s.as_ref().map(|s| match s {
+                Start::Real(x) => num(*x),
+                _ => String::new(),
+            }),
+        ),
+        (VarType::Integer, s) => (
+            "Integer",
+            s.as_ref().map(|s| match s {
+                Start::Integer(x) => x.to_string(),
+                _ => String::new(),
+            }),
+        ),
+        (VarType::Boolean, s) => (
+            "Boolean",
+            s.as_ref().map(|s| match s {
+                Start::Boolean(x) => x.to_string(),
+                _ => String::new(),
+            }),
+        ),
+        (VarType::String, s) => (
+            "String",
+            s.as_ref().map(|s| match s {
+                Start::String(x) => x.clone(),
+                _ => String::new(),
+            }),
+        ),
+    };
+    let mut child: Vec<(&str, &str)> = Vec::new();
+    if let Some(s) = &start {
+        child.push(("start", s.as_str()));
+    }
+    if let Some(u) = &v.unit {
+        child.push(("unit", u.as_str()));
+    }
+    w.create_element("ScalarVariable")
+        .with_attributes(attrs)
+        .write_inner_content(|w| {
+            w.create_element(tag).with_attributes(child).write_empty()?;
+            Ok(())
+        })?;
+    Ok(())
+}
