@@ -47,7 +47,10 @@ pub type Constructor = fn(&std::path::Path) -> Result<Model, String>;
 macro_rules! export_fmu {
     ($construct:path) => {
         const __CURVEBRIDGE_FMI2_CONSTRUCT: $crate::Constructor = $construct;
-        mod __curvebridge_fmi2_exports {
+        /// The 34 exported FMI 2.0 functions (also callable from Rust, e.g. in tests).
+        pub use __curvebridge_fmi2_exports::*;
+        #[doc(hidden)]
+        pub mod __curvebridge_fmi2_exports {
             use ::std::os::raw::c_char;
             use $crate::export as x;
             use $crate::types::*;
