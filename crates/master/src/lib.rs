@@ -3,4 +3,15 @@
 //! reads modelDescription.xml and SSP 1.0 system files, and runs them with the
 //! `curvebridge_cosim::master` algorithms.
 //!
-//! (Skeleton: the implementation lands with the co-simulation master work.)
+//! * [`fmu::FmuSubsystem`] — one FMU instance as a `curvebridge_cosim::Subsystem`.
+//! * [`model_description`] — modelDescription.xml → variable table and capabilities.
+//! * [`ssp`] — SSP 1.0 system structure: read (.ssp zip or directory, .ssd, .ssv) and write.
+
+pub mod api;
+pub mod fmu;
+pub mod logger;
+pub mod model_description;
+pub mod python;
+
+pub use fmu::{FmuSubsystem, LoadOptions};
+pub use model_description::ModelDescription;

@@ -1,0 +1,512 @@
+//! An FMI 2.0 co-simulation FMU as a [`curvebridge_cosim::Subsystem`], so the master
+//! algorithms of `curvebridge_cosim::master` drive FMUs exactly as they drive in-process
+//! subsystems.
+//!
+//! Loading: the `.fmu` is unzipped to a temporary directory (removed on drop; an already
+//! unpacked FMU directory is used in place), modelDescription.xml is read
+//! ([`ModelDescription`]), `binaries/linux64/<modelIdentifier>.so` is opened RTLD_LOCAL
+//! ([`Api`]) and instantiated with the C logger shim ([`crate::logger`]) and
+//! `calloc`/`free` as memory callbacks.
+//!
+//! Mapping of the [`Subsystem`] calls (FMI 2.0.5 §4.2.4 calling sequence):
+//! `set_*` → `fmi2Set*` (parameters while instantiated, inputs later); `setup` →
+//! `fmi2SetupExperiment` + `fmi2EnterInitializationMode`; `initialize` →
+//! `fmi2ExitInitializationMode`; `do_step` → `fmi2DoStep`; `save_state` → `fmi2GetFMUstate`
+//! into one FMU-owned state kept by the importer (the bytes handed to the master are a
+//! ticket naming that state, since most FMUs cannot serialise: PythonFMU cannot);
+//! `restore_state` → `fmi2SetFMUstate` of that state; `reset` → `fmi2Reset`. Drop frees the
+//! saved state, terminates and frees the instance — except after fmi2Fatal, when the
+//! standard allows no further call.
+
+use crate::api::{Api, status_name};
+use crate::logger::{LogEnv, curvebridge_fmi2_logger};
+use crate::model_description::ModelDescription;
+use curvebridge_cosim::state::{StateReader, StateWriter};
+use curvebridge_cosim::{Result, Subsystem, SubsystemError, Variable, check_len};
+use curvebridge_fmi2::types::*;
+use std::cell::Cell;
+use std::ffi::{CStr, CString};
+use std::os::raw::c_void;
+use std::path::{Path, PathBuf};
+
+unsafe extern "C" {
+    fn calloc(n: usize, size: usize) -> *mut c_void;
+    fn free(p: *mut c_void);
+}
+
+/// Options for loading an FMU.
+#[derive(Debug, Clone, Default)]
+pub struct LoadOptions {
+    /// Turn the FMU's debug logging on and print its informational messages.
+    pub debug_logging: bool,
+}
+
+/// Where the calling sequence is (FMI 2.0.5 §4.2.4), as far as drop needs to know.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    Instantiated,
+    Initialization,
+    StepComplete,
+    Failed,
+    Fatal,
+}
+
+/// A loaded and instantiated FMI 2.0 co-simulation FMU.
+pub struct FmuSubsystem {
+    instance_name: String,
+    md: ModelDescription,
+    component: fmi2Component,
+    mode: Mode,
+    /// Passed to fmi2DoStep: true when no state restore will follow (non-iterative runs).
+    no_set_prior: bool,
+    saved: Cell<fmi2FMUstate>,
+    generation: Cell<u64>,
+    // Drop order matters: the instance is freed in Drop, then these go.
+    _callbacks: Box<fmi2CallbackFunctions>,
+    log: Box<LogEnv>,
+    api: Api,
+    _unpacked: Option<tempfile::TempDir>,
+    dir: PathBuf,
+}
+
+// SAFETY: the raw pointers are owned by this value alone; FMI 2.0 allows an instance to be
+// used from another thread as long as calls are not concurrent, which &mut / !Sync ensure.
+unsafe impl Send for FmuSubsystem {}
+
+impl FmuSubsystem {
+    /// Unzip (or use the unpacked directory), read, load and instantiate an FMU.
+    pub fn load(
+        path: &Path,
+        instance_name: &str,
+        options: &LoadOptions,
+    ) -> std::result::Result<Self, String> {
+        let (unpacked, dir) = unpack(path)?;
+        let md_path = dir.join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&md_path)
+            .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", path.display()))?;
+        let md = ModelDescription::parse(&xml, &path.display().to_string())?;
+        let id = &md.co_simulation.model_identifier;
+        let binary = dir
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{id}.so"));
+        if !binary.is_file() {
+            return Err(format!(
+                "{}: no binary for this platform (expected binaries/linux64/{id}.so)",
+                path.display()
+            ));
+        }
+        if md
+            .generation_tool
+            .as_deref()
+            .is_some_and(|t| t.starts_with("PythonFMU"))
+        {
+            crate::python::ensure_libpython().map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+        let api = Api::load(&binary).map_err(|e| format!("{}: {e}", path.display()))?;
+        let log = LogEnv::new(options.debug_logging);
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(curvebridge_fmi2_logger),
+            allocateMemory: Some(calloc),
+            freeMemory: Some(free),
+            stepFinished: None,
+            componentEnvironment: &*log as *const LogEnv as *mut c_void,
+        });
+        let c_name = CString::new(instance_name)
+            .map_err(|_| format!("instance name '{instance_name}' contains a NUL byte"))?;
+        let c_guid = CString::new(md.guid.clone())
+            .map_err(|_| format!("{}: guid contains a NUL byte", path.display()))?;
+        let c_uri = CString::new(resource_uri(&dir.join("resources")))
+            .map_err(|_| format!("{}: path contains a NUL byte", dir.display()))?;
+        let flag = |b: bool| if b { fmi2True } else { fmi2False };
+        // SAFETY: arguments are valid NUL-terminated strings and a callback struct that
+        // outlives the instance.
+        let component = unsafe {
+            (api.instantiate)(
+                c_name.as_ptr(),
+                fmi2Type::fmi2CoSimulation,
+                c_guid.as_ptr(),
+                c_uri.as_ptr(),
+                &*callbacks,
+                fmi2False,
+                flag(options.debug_logging),
+            )
+        };
+        if component.is_null() {
+            let said = log.take_messages();
+            return Err(format!(
+                "{}: fmi2Instantiate of '{instance_name}' failed{}",
+                path.display(),
+                if said.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (FMU said: {said})")
+                }
+            ));
+        }
+        Ok(FmuSubsystem {
+            instance_name: instance_name.to_string(),
+            md,
+            component,
+            mode: Mode::Instantiated,
+            no_set_prior: false,
+            saved: Cell::new(std::ptr::null_mut()),
+            generation: Cell::new(0),
+            _callbacks: callbacks,
+            log,
+            api,
+            _unpacked: unpacked,
+            dir,
+        })
+    }
+
+    /// The FMU's model description.
+    pub fn model_description(&self) -> &ModelDescription {
+        &self.md
+    }
+
+    /// The instance name given at load.
+    pub fn instance_name(&self) -> &str {
+        &self.instance_name
+    }
+
+    /// Directory the FMU is unpacked in.
+    pub fn directory(&self) -> &Path {
+        &self.dir
+    }
+
+    /// The FMI version string the binary reports (`fmi2GetVersion`).
+    pub fn binary_version(&self) -> String {
+        // SAFETY: returns a static NUL-terminated string.
+        let p = unsafe { (self.api.get_version)() };
+        if p.is_null() {
+            String::new()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    }
+
+    /// Promise the FMU that no earlier state will be restored (`noSetFMUStatePriorToCurrentPoint`
+    /// of fmi2DoStep); set it for Jacobi / Gauss–Seidel runs.
+    pub fn set_no_rollback(&mut self, promise: bool) {
+        self.no_set_prior = promise;
+    }
+
+    /// Turn an FMI status into a result; warnings pass (the logger printed them).
+    fn check(&mut self, function: &str, status: fmi2Status) -> std::result::Result<(), String> {
+        match status {
+            fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
+            s => {
+                self.mode = if s == fmi2Status::fmi2Fatal {
+                    Mode::Fatal
+                } else {
+                    Mode::Failed
+                };
+                Err(self.failure(function, s))
+            }
+        }
+    }
+
+    fn check_ref(&self, function: &str, status: fmi2Status) -> std::result::Result<(), String> {
+        match status {
+            fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
+            s => Err(self.failure(function, s)),
+        }
+    }
+
+    fn failure(&self, function: &str, s: fmi2Status) -> String {
+        let said = self.log.take_messages();
+        format!(
+            "FMU '{}' ({}): {function} returned {}{}",
+            self.instance_name,
+            self.md.model_name,
+            status_name(s),
+            if said.is_empty() {
+                String::new()
+            } else {
+                format!("; FMU said: {said}")
+            }
+        )
+    }
+
+    fn invalid(&self, reason: String) -> SubsystemError {
+        SubsystemError::InvalidValue {
+            name: self.instance_name.clone(),
+            reason,
+        }
+    }
+}
+
+/// Unzip an FMU into a fresh temporary directory, or take an unpacked FMU directory as is.
+fn unpack(path: &Path) -> std::result::Result<(Option<tempfile::TempDir>, PathBuf), String> {
+    if path.is_dir() {
+        return Ok((None, path.to_path_buf()));
+    }
+    let file = std::fs::File::open(path)
+        .map_err(|e| format!("cannot open FMU {}: {e}", path.display()))?;
+    let mut zip = zip::ZipArchive::new(file)
+        .map_err(|e| format!("{}: not a valid FMU (zip) archive: {e}", path.display()))?;
+    let tmp = tempfile::Builder::new()
+        .prefix("curvebridge-fmu-")
+        .tempdir()
+        .map_err(|e| format!("cannot create a temporary directory: {e}"))?;
+    zip.extract(tmp.path())
+        .map_err(|e| format!("{}: cannot unzip: {e}", path.display()))?;
+    let dir = tmp.path().to_path_buf();
+    Ok((Some(tmp), dir))
+}
+
+/// `file:///abs/path` with every byte outside the URI unreserved set and `/` percent-encoded
+/// (FMI 2.0.5 §2.1.5: resourceLocation is a URI).
+pub fn resource_uri(dir: &Path) -> String {
+    let abs = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
+    let mut out = String::from("file://");
+    for &b in abs.as_os_str().as_encoded_bytes() {
+        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
+
+const TICKET_TAG: [u8; 4] = *b"FMUS";
+
+impl Subsystem for FmuSubsystem {
+    fn model_name(&self) -> &str {
+        &self.instance_name
+    }
+
+    fn variables(&self) -> &[Variable] {
+        &self.md.variables
+    }
+
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
+        check_len("set_real", vr.len(), values.len())?;
+        // SAFETY: slices of equal length; the instance is alive.
+        let s =
+            unsafe { (self.api.set_real)(self.component, vr.as_ptr(), vr.len(), values.as_ptr()) };
+        self.check("fmi2SetReal", s).map_err(|e| self.invalid(e))
+    }
+
+    fn get_real(&self, vr: &[u32], values: &mut [f64]) -> Result<()> {
+        check_len("get_real", vr.len(), values.len())?;
+        let s = unsafe {
+            (self.api.get_real)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr())
+        };
+        self.check_ref("fmi2GetReal", s)
+            .map_err(|e| self.invalid(e))
+    }
+
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
+        check_len("set_integer", vr.len(), values.len())?;
+        let s = unsafe {
+            (self.api.set_integer)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
+        };
+        self.check("fmi2SetInteger", s).map_err(|e| self.invalid(e))
+    }
+
+    fn get_integer(&self, vr: &[u32], values: &mut [i32]) -> Result<()> {
+        check_len("get_integer", vr.len(), values.len())?;
+        let s = unsafe {
+            (self.api.get_integer)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr())
+        };
+        self.check_ref("fmi2GetInteger", s)
+            .map_err(|e| self.invalid(e))
+    }
+
+    fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
+        check_len("set_boolean", vr.len(), values.len())?;
+        let v: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
+        let s =
+            unsafe { (self.api.set_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        self.check("fmi2SetBoolean", s).map_err(|e| self.invalid(e))
+    }
+
+    fn get_boolean(&self, vr: &[u32], values: &mut [bool]) -> Result<()> {
+        check_len("get_boolean", vr.len(), values.len())?;
+        let mut v = vec![0 as fmi2Boolean; vr.len()];
+        let s = unsafe {
+            (self.api.get_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_mut_ptr())
+        };
+        self.check_ref("fmi2GetBoolean", s)
+            .map_err(|e| self.invalid(e))?;
+        for (o, x) in values.iter_mut().zip(v) {
+            *o = x != 0;
+        }
+        Ok(())
+    }
+
+    fn set_string(&mut self, vr: &[u32], values: &[&str]) -> Result<()> {
+        check_len("set_string", vr.len(), values.len())?;
+        let owned: Vec<CString> = values
+            .iter()
+            .map(|s| {
+                CString::new(*s)
+                    .map_err(|_| self.invalid(format!("string '{s}' contains a NUL byte")))
+            })
+            .collect::<Result<_>>()?;
+        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        let s =
+            unsafe { (self.api.set_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
+        self.check("fmi2SetString", s).map_err(|e| self.invalid(e))
+    }
+
+    fn get_string(&self, vr: &[u32], values: &mut [String]) -> Result<()> {
+        check_len("get_string", vr.len(), values.len())?;
+        let mut ptrs: Vec<fmi2String> = vec![std::ptr::null(); vr.len()];
+        let s = unsafe {
+            (self.api.get_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr())
+        };
+        self.check_ref("fmi2GetString", s)
+            .map_err(|e| self.invalid(e))?;
+        for (o, p) in values.iter_mut().zip(ptrs) {
+            *o = if p.is_null() {
+                String::new()
+            } else {
+                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+            };
+        }
+        Ok(())
+    }
+
+    fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
+        let init = |e| SubsystemError::Initialization(e);
+        let s = unsafe {
+            (self.api.setup_experiment)(
+                self.component,
+                fmi2False,
+                0.0,
+                start_time,
+                if stop_time.is_some() {
+                    fmi2True
+                } else {
+                    fmi2False
+                },
+                stop_time.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s).map_err(init)?;
+        let s = unsafe { (self.api.enter_initialization_mode)(self.component) };
+        self.check("fmi2EnterInitializationMode", s).map_err(init)?;
+        self.mode = Mode::Initialization;
+        Ok(())
+    }
+
+    fn initialize(&mut self) -> Result<()> {
+        let s = unsafe { (self.api.exit_initialization_mode)(self.component) };
+        self.check("fmi2ExitInitializationMode", s)
+            .map_err(SubsystemError::Initialization)?;
+        self.mode = Mode::StepComplete;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        let flag = if self.no_set_prior {
+            fmi2True
+        } else {
+            fmi2False
+        };
+        let s = unsafe { (self.api.do_step)(self.component, t, h, flag) };
+        match s {
+            fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
+            fmi2Status::fmi2Discard => {
+                let mut last = f64::NAN;
+                let q = unsafe {
+                    (self.api.get_real_status)(
+                        self.component,
+                        fmi2StatusKind::fmi2LastSuccessfulTime,
+                        &mut last,
+                    )
+                };
+                let reached = if q == fmi2Status::fmi2OK {
+                    format!(" after reaching t = {last} s")
+                } else {
+                    String::new()
+                };
+                self.mode = Mode::Failed;
+                Err(SubsystemError::Step {
+                    t,
+                    reason: format!("{}{reached} (h = {h} s)", self.failure("fmi2DoStep", s)),
+                })
+            }
+            s => {
+                let reason = format!("{} (h = {h} s)", self.failure("fmi2DoStep", s));
+                self.mode = if s == fmi2Status::fmi2Fatal {
+                    Mode::Fatal
+                } else {
+                    Mode::Failed
+                };
+                Err(SubsystemError::Step { t, reason })
+            }
+        }
+    }
+
+    fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        if !self.md.co_simulation.can_get_and_set_fmu_state {
+            return Err(SubsystemError::Unsupported(format!(
+                "FMU '{}' ({}) cannot save its state (canGetAndSetFMUstate is not true in its \
+                 modelDescription.xml), so it cannot be stepped iteratively: use the jacobi or \
+                 gauss-seidel algorithm",
+                self.instance_name, self.md.model_name
+            )));
+        }
+        let mut state = self.saved.get();
+        // SAFETY: `state` is null or a state this instance returned; the FMU overwrites it.
+        let s = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
+        self.saved.set(state);
+        self.check_ref("fmi2GetFMUstate", s)
+            .map_err(SubsystemError::State)?;
+        let g = self.generation.get() + 1;
+        self.generation.set(g);
+        StateWriter::new(out, TICKET_TAG, 1)
+            .u64(self.component as usize as u64)
+            .u64(g);
+        Ok(())
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        let mut r = StateReader::new(bytes, TICKET_TAG, 1)?;
+        let (owner, g) = (r.u64()?, r.u64()?);
+        r.finish()?;
+        if owner != self.component as usize as u64 || g != self.generation.get() {
+            return Err(SubsystemError::State(format!(
+                "FMU '{}': this importer keeps only the latest saved state of its own instance; \
+                 the ticket names another one",
+                self.instance_name
+            )));
+        }
+        let s = unsafe { (self.api.set_fmu_state)(self.component, self.saved.get()) };
+        self.check("fmi2SetFMUstate", s)
+            .map_err(SubsystemError::State)?;
+        self.mode = Mode::StepComplete;
+        Ok(())
+    }
+
+    fn reset(&mut self) -> Result<()> {
+        let s = unsafe { (self.api.reset)(self.component) };
+        self.check("fmi2Reset", s).map_err(SubsystemError::State)?;
+        self.mode = Mode::Instantiated;
+        Ok(())
+    }
+}
+
+impl Drop for FmuSubsystem {
+    fn drop(&mut self) {
+        if self.mode == Mode::Fatal {
+            // FMI 2.0.5 §2.1.3: after fmi2Fatal no function may be called; leak it.
+            return;
+        }
+        unsafe {
+            let mut state = self.saved.get();
+            if !state.is_null() {
+                (self.api.free_fmu_state)(self.component, &mut state);
+            }
+            if self.mode == Mode::StepComplete {
+                (self.api.terminate)(self.component);
+            }
+            (self.api.free_instance)(self.component);
+        }
+    }
+}
