@@ -12,6 +12,7 @@ pub mod fmu;
 pub mod logger;
 pub mod model_description;
 pub mod python;
+pub mod ssp;
 
 pub use fmu::{FmuSubsystem, LoadOptions};
 pub use model_description::ModelDescription;

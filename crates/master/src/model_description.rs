@@ -94,6 +94,28 @@ impl ModelDescription {
         })
     }
 
+    /// Read modelDescription.xml from an `.fmu` archive (or an unpacked FMU directory).
+    pub fn from_fmu(path: &std::path::Path) -> Result<Self, String> {
+        let origin = path.display().to_string();
+        let xml = if path.is_dir() {
+            std::fs::read_to_string(path.join("modelDescription.xml"))
+                .map_err(|e| format!("{origin}: cannot read modelDescription.xml: {e}"))?
+        } else {
+            let file =
+                std::fs::File::open(path).map_err(|e| format!("cannot open FMU {origin}: {e}"))?;
+            let mut zip = zip::ZipArchive::new(file)
+                .map_err(|e| format!("{origin}: not a valid FMU (zip) archive: {e}"))?;
+            let mut entry = zip
+                .by_name("modelDescription.xml")
+                .map_err(|e| format!("{origin}: no modelDescription.xml: {e}"))?;
+            let mut xml = String::new();
+            std::io::Read::read_to_string(&mut entry, &mut xml)
+                .map_err(|e| format!("{origin}: cannot read modelDescription.xml: {e}"))?;
+            xml
+        };
+        Self::parse(&xml, &origin)
+    }
+
     /// The variable of this name.
     pub fn variable(&self, name: &str) -> Option<&Variable> {
         self.variables.iter().find(|v| v.name == name)
