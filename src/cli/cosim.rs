@@ -1,10 +1,197 @@
-//! `curvebridge cosim` (not yet implemented).
+//! `curvebridge cosim`: run FMI 2.0 co-simulation FMUs described by an SSP 1.0 system
+//! (`.ssp`, an unpacked SSP directory or a `.ssd`) with a fixed-step master
+//! (`curvebridge_master::CoSimulation`).
+
+use anyhow::Context;
+use curvebridge_cosim::Algorithm;
+use curvebridge_master::run::Extremes;
+use curvebridge_master::{CoSimulation, LoadOptions, Settings};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+/// Coupling algorithm.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AlgorithmArg {
+    /// Every FMU steps with the inputs of the last communication point.
+    Jacobi,
+    /// FMUs step in system order, each with its predecessors' new outputs.
+    GaussSeidel,
+    /// Repeat each step from saved FMU states until the exchanged values converge.
+    Iterative,
+}
 
 /// Arguments of `curvebridge cosim`.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+#[command(after_help = "Examples:\n  \
+    curvebridge cosim build/fmu/system.ssp --stop 2 --out results.csv\n  \
+    curvebridge cosim system.ssp --algorithm iterative --tolerance 1e-8 --json\n  \
+    curvebridge cosim sys/ --step 0.01 --stop 10 --output-interval 0.1 --outputs a.x,b.y\n\n\
+    FMUs made with PythonFMU need libpython: it is found through `python3` (or env \
+    CURVEBRIDGE_PYTHON), or give its path in env CURVEBRIDGE_LIBPYTHON.")]
+pub struct Args {
+    /// The system: an .ssp archive, an unpacked SSP directory or a SystemStructure.ssd.
+    pub system: PathBuf,
+    /// Communication step (s).
+    #[arg(long, default_value_t = 0.001)]
+    pub step: f64,
+    /// Start time (s) [default: the SSD's DefaultExperiment, else 0].
+    #[arg(long)]
+    pub start: Option<f64>,
+    /// Stop time (s) [default: the SSD's DefaultExperiment].
+    #[arg(long)]
+    pub stop: Option<f64>,
+    /// Coupling algorithm.
+    #[arg(long, value_enum, default_value_t = AlgorithmArg::Jacobi)]
+    pub algorithm: AlgorithmArg,
+    /// Iterative: largest change of an exchanged value between passes, relative to the
+    /// largest magnitude that connection has carried.
+    #[arg(long, default_value_t = 1e-6)]
+    pub tolerance: f64,
+    /// Iterative: most passes per step.
+    #[arg(long, default_value_t = 20)]
+    pub max_iterations: usize,
+    /// Write the recorded variables to this CSV file [default: stdout, unless --json].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Time between recorded rows (s), a multiple of --step [default: every step].
+    #[arg(long)]
+    pub output_interval: Option<f64>,
+    /// Recorded variables as <component>.<variable>, comma-separated [default: every Real output].
+    #[arg(long, value_delimiter = ',')]
+    pub outputs: Vec<String>,
+    /// Print a JSON summary (steps, iterations, wall time, extremes of every column).
+    #[arg(long)]
+    pub json: bool,
+    /// Turn the FMUs' debug logging on and print their messages.
+    #[arg(long)]
+    pub fmu_logging: bool,
+}
+
+#[derive(serde::Serialize)]
+struct Report<'a> {
+    system: String,
+    algorithm: &'static str,
+    out: Option<String>,
+    #[serde(flatten)]
+    summary: &'a curvebridge_master::Summary,
+    extremes: Vec<Extremes>,
+}
 
 /// Run `curvebridge cosim`.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("`curvebridge cosim` is not implemented yet")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let algorithm = match args.algorithm {
+        AlgorithmArg::Jacobi => Algorithm::Jacobi,
+        AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
+        AlgorithmArg::Iterative => {
+            anyhow::ensure!(
+                args.tolerance > 0.0 && args.max_iterations >= 1,
+                "--tolerance must be > 0 and --max-iterations ≥ 1"
+            );
+            Algorithm::Iterative {
+                tolerance: args.tolerance,
+                max_iterations: args.max_iterations,
+            }
+        }
+    };
+    let settings = Settings {
+        step: args.step,
+        start_time: args.start,
+        stop_time: args.stop,
+        algorithm,
+        output_interval: args.output_interval,
+        outputs: args.outputs.clone(),
+        load: LoadOptions {
+            debug_logging: args.fmu_logging,
+        },
+    };
+    let shown = args.system.display().to_string();
+    let mut sim = CoSimulation::open(&args.system, &settings)
+        .map_err(anyhow::Error::msg)
+        .with_context(|| format!("cosim {shown}"))?;
+    let bar = progress_bar(&sim);
+    let start = sim.time_span().0;
+    let mut last = 0u64;
+    let (rec, summary) = sim
+        .run(&settings, &mut |t| {
+            if let Some(b) = &bar {
+                let ms = ((t - start) * 1000.0) as u64;
+                if ms >= last + 10 {
+                    last = ms;
+                    b.set_position(ms);
+                }
+            }
+        })
+        .map_err(anyhow::Error::msg)
+        .with_context(|| format!("cosim {shown}"))?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    // Free every instance before writing.
+    drop(sim);
+    match &args.out {
+        Some(path) => {
+            let file = std::fs::File::create(path)
+                .with_context(|| format!("cannot create {}", path.display()))?;
+            rec.write_csv(std::io::BufWriter::new(file))
+                .map_err(anyhow::Error::msg)
+                .with_context(|| path.display().to_string())?;
+        }
+        None if !args.json => rec
+            .write_csv(std::io::stdout().lock())
+            .map_err(anyhow::Error::msg)?,
+        None => {}
+    }
+    let name = match args.algorithm {
+        AlgorithmArg::Jacobi => "jacobi",
+        AlgorithmArg::GaussSeidel => "gauss-seidel",
+        AlgorithmArg::Iterative => "iterative",
+    };
+    if args.json {
+        return super::print_json(&Report {
+            system: shown,
+            algorithm: name,
+            out: args.out.as_ref().map(|p| p.display().to_string()),
+            summary: &summary,
+            extremes: rec.extremes(),
+        });
+    }
+    let line = format!(
+        "cosim: {} FMUs, {} connections, {} steps of {} s ({name}, {} passes) in {:.3} s (+{:.3} s setup){}",
+        summary.components,
+        summary.connections,
+        summary.steps,
+        summary.step_s,
+        summary.iterations_total,
+        summary.run_wall_s,
+        summary.setup_wall_s,
+        if summary.unconverged_steps > 0 {
+            format!("; {} steps did not converge", summary.unconverged_steps)
+        } else {
+            String::new()
+        }
+    );
+    if args.out.is_some() {
+        println!("{line}");
+        if let Some(p) = &args.out {
+            println!("wrote {} ({} rows)", p.display(), rec.times.len());
+        }
+    } else {
+        eprintln!("{line}");
+    }
+    Ok(())
+}
+
+/// A bar over simulated time (ms) when stderr is a terminal; nothing otherwise.
+fn progress_bar(sim: &CoSimulation) -> Option<indicatif::ProgressBar> {
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let (start, stop) = sim.time_span();
+    let bar = indicatif::ProgressBar::new(((stop - start) * 1000.0) as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{spinner} cosim [{bar:40}] {pos}/{len} ms simulated, {elapsed} elapsed, ETA {eta}",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    Some(bar)
 }

@@ -5,6 +5,7 @@
 //!
 //! * [`fmu::FmuSubsystem`] — one FMU instance as a `curvebridge_cosim::Subsystem`.
 //! * [`model_description`] — modelDescription.xml → variable table and capabilities.
+//! * [`run`] — load an SSP system's FMUs, check and connect them, step and record.
 //! * [`ssp`] — SSP 1.0 system structure: read (.ssp zip or directory, .ssd, .ssv) and write.
 
 pub mod api;
@@ -12,7 +13,9 @@ pub mod fmu;
 pub mod logger;
 pub mod model_description;
 pub mod python;
+pub mod run;
 pub mod ssp;
 
 pub use fmu::{FmuSubsystem, LoadOptions};
 pub use model_description::ModelDescription;
+pub use run::{CoSimulation, Recording, Settings, Summary};

@@ -1,0 +1,504 @@
+//! Running an SSP system: load every FMU of the description as an [`FmuSubsystem`], check
+//! each connection and parameter against the FMUs' modelDescription.xml, apply the
+//! parameter values, and step the system with a `curvebridge_cosim::master` algorithm at a
+//! fixed communication step, recording chosen variables at an output interval.
+//!
+//! Communication points are `t_k = start + k·h` (computed, not accumulated, so no drift
+//! reaches the FMUs). Any failure — a missing FMU, an unknown connector, a type or
+//! causality mismatch, a failing fmi2DoStep — is an error naming the component and,
+//! for steps, the time and status; dropping the [`CoSimulation`] frees every instance.
+
+use crate::fmu::{FmuSubsystem, LoadOptions};
+use crate::ssp::SspSystem;
+use curvebridge_cosim::{
+    Algorithm, Causality, Connection, Start, Subsystem, System, VarType, Variable,
+};
+use std::path::Path;
+use std::time::Instant;
+
+/// Numerical and recording settings of a run.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Communication step h (s).
+    pub step: f64,
+    /// Start time (s); `None` = the SSD's DefaultExperiment, else 0.
+    pub start_time: Option<f64>,
+    /// Stop time (s); `None` = the SSD's DefaultExperiment (required then).
+    pub stop_time: Option<f64>,
+    pub algorithm: Algorithm,
+    /// Time between recorded rows (s), a multiple of `step`; `None` = every step.
+    pub output_interval: Option<f64>,
+    /// Recorded variables as `<component>.<variable>`; empty = every Real output.
+    pub outputs: Vec<String>,
+    pub load: LoadOptions,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            step: 1e-3,
+            start_time: None,
+            stop_time: None,
+            algorithm: Algorithm::Jacobi,
+            output_interval: None,
+            outputs: Vec::new(),
+            load: LoadOptions::default(),
+        }
+    }
+}
+
+/// A recorded column.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Column {
+    /// `<component>.<variable>`.
+    pub name: String,
+    pub unit: Option<String>,
+}
+
+/// The recorded time series: `rows[i][j]` is column `j` at `times[i]` (s).
+#[derive(Debug, Clone, Default)]
+pub struct Recording {
+    pub columns: Vec<Column>,
+    pub times: Vec<f64>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+/// Extremes of one recorded column over the run.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Extremes {
+    pub name: String,
+    pub unit: Option<String>,
+    pub min: f64,
+    pub max: f64,
+    /// max |value|.
+    pub peak_abs: f64,
+    pub last: f64,
+}
+
+impl Recording {
+    /// Min, max, peak |value| and last value of every column.
+    pub fn extremes(&self) -> Vec<Extremes> {
+        self.columns
+            .iter()
+            .enumerate()
+            .map(|(j, c)| {
+                let vals = self.rows.iter().map(|r| r[j]);
+                let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
+                for v in vals {
+                    min = min.min(v);
+                    max = max.max(v);
+                }
+                Extremes {
+                    name: c.name.clone(),
+                    unit: c.unit.clone(),
+                    min,
+                    max,
+                    peak_abs: min.abs().max(max.abs()),
+                    last: self.rows.last().map_or(f64::NAN, |r| r[j]),
+                }
+            })
+            .collect()
+    }
+
+    /// Column headers: `time_s`, then `<component>.<variable>` with ` [unit]` when known.
+    pub fn headers(&self) -> Vec<String> {
+        let mut h = vec!["time_s".to_string()];
+        h.extend(self.columns.iter().map(|c| match &c.unit {
+            Some(u) => format!("{} [{u}]", c.name),
+            None => c.name.clone(),
+        }));
+        h
+    }
+
+    /// Write as CSV with a header row.
+    pub fn write_csv<W: std::io::Write>(&self, out: W) -> Result<(), String> {
+        let mut w = csv::Writer::from_writer(out);
+        let e = |e: csv::Error| format!("writing CSV: {e}");
+        w.write_record(self.headers()).map_err(e)?;
+        for (t, row) in self.times.iter().zip(&self.rows) {
+            let mut rec = vec![t.to_string()];
+            rec.extend(row.iter().map(|v| v.to_string()));
+            w.write_record(rec).map_err(e)?;
+        }
+        w.flush().map_err(|e| format!("writing CSV: {e}"))
+    }
+}
+
+/// What the run cost and how the coupling converged.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct Summary {
+    pub components: usize,
+    pub connections: usize,
+    pub steps: usize,
+    pub start_time_s: f64,
+    pub stop_time_s: f64,
+    pub step_s: f64,
+    /// Passes over the components, summed over the steps.
+    pub iterations_total: usize,
+    /// Most passes in one step.
+    pub iterations_max: usize,
+    /// Largest residual of a step's last pass (0 for the explicit algorithms).
+    pub residual_max: f64,
+    /// Iterative steps that stopped at the iteration limit above the tolerance.
+    pub unconverged_steps: usize,
+    /// Loading, instantiating and initialising (s, wall clock).
+    pub setup_wall_s: f64,
+    /// The stepping loop including recording (s, wall clock).
+    pub run_wall_s: f64,
+}
+
+/// A loaded system, ready to run.
+pub struct CoSimulation {
+    system: System,
+    component_names: Vec<String>,
+    /// (component index, value reference) of each recorded column.
+    probes: Vec<(usize, u32)>,
+    columns: Vec<Column>,
+    start: f64,
+    stop: f64,
+    setup_wall_s: f64,
+}
+
+fn find_var<'a>(
+    vars: &'a [Variable],
+    comp: &str,
+    name: &str,
+    what: &str,
+) -> Result<&'a Variable, String> {
+    vars.iter().find(|v| v.name == name).ok_or_else(|| {
+        format!("{what}: unknown connector, component '{comp}' (its FMU) has no variable '{name}'")
+    })
+}
+
+fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+impl CoSimulation {
+    /// Read the system file and load its FMUs.
+    pub fn open(path: &Path, settings: &Settings) -> Result<Self, String> {
+        let ssp = SspSystem::open(path)?;
+        Self::from_ssp(&ssp, settings)
+    }
+
+    /// Load, parameterise, connect and initialise the FMUs of `ssp`.
+    pub fn from_ssp(ssp: &SspSystem, settings: &Settings) -> Result<Self, String> {
+        let t0 = Instant::now();
+        if ssp.components.is_empty() {
+            return Err(format!("system '{}' has no components", ssp.name));
+        }
+        let iterative = matches!(settings.algorithm, Algorithm::Iterative { .. });
+        let mut fmus = Vec::with_capacity(ssp.components.len());
+        for c in &ssp.components {
+            if !c.source.exists() {
+                return Err(format!(
+                    "component '{}': FMU {} does not exist",
+                    c.name,
+                    c.source.display()
+                ));
+            }
+            let mut f = FmuSubsystem::load(&c.source, &c.name, &settings.load)
+                .map_err(|e| format!("component '{}': {e}", c.name))?;
+            if iterative
+                && !f
+                    .model_description()
+                    .co_simulation
+                    .can_get_and_set_fmu_state
+            {
+                return Err(format!(
+                    "component '{}' ({}) cannot save and restore its state (canGetAndSetFMUstate \
+                     is not true), which the iterative algorithm needs: use --algorithm jacobi or gauss-seidel",
+                    c.name,
+                    f.model_description().model_name
+                ));
+            }
+            f.set_no_rollback(!iterative);
+            fmus.push(f);
+        }
+        let index = |name: &str| ssp.components.iter().position(|c| c.name == name);
+        // Connections, checked against the FMUs.
+        let mut connections = Vec::new();
+        for (i, c) in ssp.connections.iter().enumerate() {
+            let what = format!(
+                "connection {} ({}.{} -> {}.{})",
+                i + 1,
+                c.from.0,
+                c.from.1,
+                c.to.0,
+                c.to.1
+            );
+            let dangling =
+                |n: &str| format!("{what}: dangling connection, there is no component '{n}'");
+            let a = index(&c.from.0).ok_or_else(|| dangling(&c.from.0))?;
+            let b = index(&c.to.0).ok_or_else(|| dangling(&c.to.0))?;
+            let va = find_var(fmus[a].variables(), &c.from.0, &c.from.1, &what)?;
+            let vb = find_var(fmus[b].variables(), &c.to.0, &c.to.1, &what)?;
+            for (v, comp, want) in [
+                (va, &c.from.0, Causality::Output),
+                (vb, &c.to.0, Causality::Input),
+            ] {
+                if v.causality != want {
+                    return Err(format!(
+                        "{what}: causality mismatch, '{comp}.{}' is an {} of its FMU but must be an {}",
+                        v.name,
+                        causality_name(v.causality),
+                        causality_name(want)
+                    ));
+                }
+            }
+            if va.var_type != vb.var_type {
+                return Err(format!(
+                    "{what}: type mismatch, '{}.{}' is {:?} but '{}.{}' is {:?}",
+                    c.from.0, va.name, va.var_type, c.to.0, vb.name, vb.var_type
+                ));
+            }
+            if va.var_type != VarType::Real {
+                return Err(format!(
+                    "{what}: only Real connections are supported, this one is {:?}",
+                    va.var_type
+                ));
+            }
+            connections.push(Connection {
+                from: (a, va.value_reference),
+                to: (b, vb.value_reference),
+            });
+        }
+        // Parameter values (set while instantiated, before fmi2SetupExperiment).
+        for p in &ssp.parameters {
+            let what = format!("parameter '{}.{}'", p.component, p.variable);
+            let k = index(&p.component)
+                .ok_or_else(|| format!("{what}: there is no component '{}'", p.component))?;
+            let v = fmus[k]
+                .variables()
+                .iter()
+                .find(|v| v.name == p.variable)
+                .ok_or_else(|| {
+                    format!(
+                        "{what}: unknown parameter, the FMU of '{}' has no variable '{}'",
+                        p.component, p.variable
+                    )
+                })?
+                .clone();
+            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+                return Err(format!(
+                    "{what}: causality mismatch, the variable is an {} (only parameters and inputs can be given values)",
+                    causality_name(v.causality)
+                ));
+            }
+            let vr = [v.value_reference];
+            let f = &mut fmus[k];
+            let r = match (v.var_type, &p.value) {
+                (VarType::Real, Start::Real(x)) => f.set_real(&vr, &[*x]),
+                (VarType::Real, Start::Integer(i)) => f.set_real(&vr, &[*i as f64]),
+                (VarType::Integer, Start::Integer(i)) => f.set_integer(&vr, &[*i]),
+                (VarType::Boolean, Start::Boolean(b)) => f.set_boolean(&vr, &[*b]),
+                (VarType::String, Start::String(s)) => f.set_string(&vr, &[s.as_str()]),
+                (t, val) => {
+                    return Err(format!(
+                        "{what}: type mismatch, the variable is {t:?} but the value is {val:?}"
+                    ));
+                }
+            };
+            r.map_err(|e| format!("{what}: {e}"))?;
+        }
+        let component_names: Vec<String> = ssp.components.iter().map(|c| c.name.clone()).collect();
+        // Recorded variables.
+        let (probes, columns) = probes(&fmus, &component_names, &settings.outputs)?;
+        let components: Vec<Box<dyn Subsystem>> = fmus
+            .into_iter()
+            .map(|f| Box::new(f) as Box<dyn Subsystem>)
+            .collect();
+        let mut system = System::new(components, connections).map_err(|e| e.to_string())?;
+        let start = settings.start_time.or(ssp.start_time).unwrap_or(0.0);
+        let stop = settings.stop_time.or(ssp.stop_time).ok_or_else(|| {
+            "no stop time: give --stop or a DefaultExperiment stopTime in the SSD".to_string()
+        })?;
+        if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater) {
+            return Err(format!(
+                "stop time {stop} s is not after the start time {start} s"
+            ));
+        }
+        system
+            .initialize(start, Some(stop))
+            .map_err(|e| format!("initialisation: {e}"))?;
+        Ok(CoSimulation {
+            system,
+            component_names,
+            probes,
+            columns,
+            start,
+            stop,
+            setup_wall_s: t0.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// Start and stop time of the run (s).
+    pub fn time_span(&self) -> (f64, f64) {
+        (self.start, self.stop)
+    }
+
+    /// The recorded columns.
+    pub fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+
+    /// Component names in system order.
+    pub fn component_names(&self) -> &[String] {
+        &self.component_names
+    }
+
+    fn sample(&self, row: &mut Vec<f64>) -> Result<(), String> {
+        row.clear();
+        for &(c, vr) in &self.probes {
+            let mut v = [0.0];
+            self.system.components[c]
+                .get_real(&[vr], &mut v)
+                .map_err(|e| format!("recording '{}': {e}", self.component_names[c]))?;
+            row.push(v[0]);
+        }
+        Ok(())
+    }
+
+    /// Step from the start to the stop time. `progress(t)` is called after each step.
+    pub fn run(
+        &mut self,
+        settings: &Settings,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<(Recording, Summary), String> {
+        let h = settings.step;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(format!("step {h} s must be positive"));
+        }
+        let span = self.stop - self.start;
+        let n = (span / h).round() as usize;
+        if n == 0 || ((n as f64) * h - span).abs() > 1e-9 * span.max(1.0) {
+            return Err(format!(
+                "the run from {} s to {} s is not a whole number of {h} s steps",
+                self.start, self.stop
+            ));
+        }
+        let every = match settings.output_interval {
+            None => 1,
+            Some(dt) => {
+                let m = (dt / h).round() as usize;
+                if m == 0 || ((m as f64) * h - dt).abs() > 1e-9 * dt.max(1.0) {
+                    return Err(format!(
+                        "output interval {dt} s is not a whole multiple of the step {h} s"
+                    ));
+                }
+                m
+            }
+        };
+        let t0 = Instant::now();
+        let mut rec = Recording {
+            columns: self.columns.clone(),
+            ..Default::default()
+        };
+        let mut row = Vec::with_capacity(self.probes.len());
+        self.sample(&mut row)?;
+        rec.times.push(self.start);
+        rec.rows.push(row.clone());
+        let mut summary = Summary {
+            components: self.component_names.len(),
+            connections: self.system.connections.len(),
+            steps: n,
+            start_time_s: self.start,
+            stop_time_s: self.stop,
+            step_s: h,
+            setup_wall_s: self.setup_wall_s,
+            ..Default::default()
+        };
+        for k in 0..n {
+            let t = self.start + k as f64 * h;
+            let r = self
+                .system
+                .step(t, h, settings.algorithm)
+                .map_err(|e| e.to_string())?;
+            summary.iterations_total += r.iterations;
+            summary.iterations_max = summary.iterations_max.max(r.iterations);
+            summary.residual_max = summary.residual_max.max(r.residual);
+            if !r.converged {
+                summary.unconverged_steps += 1;
+            }
+            let done = k + 1;
+            if done % every == 0 || done == n {
+                self.sample(&mut row)?;
+                rec.times.push(self.start + done as f64 * h);
+                rec.rows.push(row.clone());
+            }
+            progress(self.start + done as f64 * h);
+        }
+        summary.run_wall_s = t0.elapsed().as_secs_f64();
+        Ok((rec, summary))
+    }
+}
+
+type Probes = (Vec<(usize, u32)>, Vec<Column>);
+
+/// Resolve `<component>.<variable>` names (longest component-name match), or take every
+/// Real output when `names` is empty.
+fn probes(
+    fmus: &[FmuSubsystem],
+    components: &[String],
+    names: &[String],
+) -> Result<Probes, String> {
+    let mut probes = Vec::new();
+    let mut columns = Vec::new();
+    let mut push = |c: usize, v: &Variable| {
+        probes.push((c, v.value_reference));
+        columns.push(Column {
+            name: format!("{}.{}", components[c], v.name),
+            unit: v.unit.clone(),
+        });
+    };
+    if names.is_empty() {
+        for (c, f) in fmus.iter().enumerate() {
+            for v in f.variables() {
+                if v.causality == Causality::Output && v.var_type == VarType::Real {
+                    push(c, v);
+                }
+            }
+        }
+        return Ok((probes, columns));
+    }
+    for name in names {
+        let c = components
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| name.starts_with(&format!("{c}.")))
+            .max_by_key(|(_, c)| c.len())
+            .map(|(i, _)| i)
+            .ok_or_else(|| {
+                format!(
+                    "output '{name}' must be <component>.<variable> with a component of the system ({})",
+                    components.join(", ")
+                )
+            })?;
+        let var = &name[components[c].len() + 1..];
+        let v = fmus[c]
+            .variables()
+            .iter()
+            .find(|v| v.name == var)
+            .ok_or_else(|| {
+                format!(
+                    "output '{name}': component '{}' has no variable '{var}'",
+                    components[c]
+                )
+            })?;
+        if v.var_type != VarType::Real {
+            return Err(format!(
+                "output '{name}' is {:?}; only Real variables are recorded",
+                v.var_type
+            ));
+        }
+        push(c, v);
+    }
+    Ok((probes, columns))
+}
