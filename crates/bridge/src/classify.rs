@@ -68,10 +68,45 @@ pub struct EnergySplit {
     pub kinetic_pier: [f64; 4],
 }
 
+/// Share of a mode's strain energy the piers must hold for the mode to count in a pier
+/// feature family (see [`EnergySplit::pier_family`]).
+pub const PIER_FAMILY_STRAIN_SHARE: f64 = 0.25;
+
+fn argmax(v: &[f64; 4]) -> usize {
+    (0..4).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0)
+}
+
 impl EnergySplit {
+    /// Share of the strain energy held by the piers and foundations (–).
+    pub fn pier_strain_share(&self) -> f64 {
+        let total = self.strain_girder + self.strain_pier + self.strain_bearing;
+        if total > 0.0 {
+            self.strain_pier / total
+        } else {
+            0.0
+        }
+    }
+
+    /// The pier feature family this mode counts in, if any: when the piers hold at
+    /// least [`PIER_FAMILY_STRAIN_SHARE`] of its strain energy, the pier direction with
+    /// the most kinetic energy (longitudinal, lateral, torsional; vertical counts in
+    /// none). On short stiff piers no mode is pier-dominated, yet the girder sway modes
+    /// that bend the piers are what the pier features describe; a mode may so count both
+    /// as its (majority) class and in a pier family.
+    pub fn pier_family(&self) -> Option<ModeClass> {
+        if self.pier_strain_share() < PIER_FAMILY_STRAIN_SHARE {
+            return None;
+        }
+        [
+            Some(ModeClass::PierLongitudinal),
+            Some(ModeClass::PierLateral),
+            Some(ModeClass::PierTorsional),
+            None,
+        ][argmax(&self.kinetic_pier)]
+    }
+
     /// The class by the rule of the module doc.
     pub fn class(&self) -> ModeClass {
-        let argmax = |v: &[f64; 4]| (0..4).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0);
         if self.strain_girder >= self.strain_pier {
             [
                 ModeClass::GirderVertical,

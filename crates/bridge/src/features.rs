@@ -31,7 +31,7 @@ pub const FEATURE_NAMES: [&str; 22] = [
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DesignFeatures(pub [f64; 22]);
 
-use crate::classify::ModeClass;
+use crate::classify::{EnergySplit, ModeClass};
 use crate::eigen::frequency_hz;
 use crate::geometry::Centreline;
 use crate::modal::Analysis;
@@ -71,8 +71,11 @@ impl DesignFeatures {
 
 /// The 22 features of a solved bridge at `speed_kmh`.
 ///
-/// Frequencies (5)–(22) are the three lowest modes of each family. The kept basis
-/// (cut-off) is searched first; a family with fewer than three there is filled from the
+/// Frequencies (5)–(22) are the three lowest modes of each family: girder families by
+/// the mode class ([`ModeClass`]), pier families by [`EnergySplit::pier_family`] (piers
+/// hold ≥ 25 % of the strain energy). On a multi-span bridge these are typically the
+/// first-order modes of the different spans or piers, which differ through the pier
+/// flexibility. The kept basis (cut-off) is searched first; a family with fewer than three there is filled from the
 /// modes above the cut-off (the EVD computes them all), classified by the same rule.
 /// Pier height (3) is the tallest pier (0 for one span); radius (4) is the curve radius
 /// at the midspan of the bridge, capped at [`crate::modal::RADIUS_CAP_M`] on a tangent.
@@ -89,15 +92,25 @@ pub fn features_of(
     }
     let has_piers = !a.model.piers.is_empty();
     let mut found: [Vec<f64>; 6] = Default::default();
-    let push = |found: &mut [Vec<f64>; 6], class: ModeClass, f: f64| {
-        if let Some(k) = FAMILIES.iter().position(|c| *c == class)
-            && found[k].len() < 3
+    let push = |found: &mut [Vec<f64>; 6], split: &EnergySplit, f: f64| {
+        let class = split.class();
+        let girder = matches!(
+            class,
+            ModeClass::GirderVertical | ModeClass::GirderLateral | ModeClass::GirderTorsional
+        );
+        for family in [girder.then_some(class), split.pier_family()]
+            .into_iter()
+            .flatten()
         {
-            found[k].push(f);
+            if let Some(k) = FAMILIES.iter().position(|c| *c == family)
+                && found[k].len() < 3
+            {
+                found[k].push(f);
+            }
         }
     };
-    for (j, class) in a.classes.iter().enumerate() {
-        push(&mut found, *class, frequency_hz(a.omega2[j]));
+    for (j, split) in a.splits.iter().enumerate() {
+        push(&mut found, split, frequency_hz(a.omega2[j]));
     }
     let full = |found: &[Vec<f64>; 6]| {
         found
@@ -107,7 +120,7 @@ pub fn features_of(
     };
     if !full(&found) {
         a.classify_from(a.n_selected, |j, split| {
-            push(&mut found, split.class(), frequency_hz(a.omega2[j]));
+            push(&mut found, &split, frequency_hz(a.omega2[j]));
             full(&found)
         });
     }

@@ -16,6 +16,7 @@ pub mod features;
 pub mod geometry;
 pub mod modal;
 pub mod model;
+pub mod report;
 pub mod shapes;
 
 pub use classify::ModeClass;

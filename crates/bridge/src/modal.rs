@@ -29,6 +29,8 @@ pub struct Analysis {
     pub n_selected: usize,
     /// Classes of the selected modes.
     pub classes: Vec<ModeClass>,
+    /// Energy splits of the selected modes.
+    pub splits: Vec<EnergySplit>,
     /// The basis for the coupled solver.
     pub basis: ModalBasis,
     /// Curve radius at the midspan of the bridge, capped (m).
@@ -60,9 +62,10 @@ impl Analysis {
         let n_selected = below.max(settings.min_modes).min(n_all);
         let dof = asm.dof;
         let classifier = Classifier::new(&model.frame, pier_axes(&model));
-        let classes = (0..n_selected)
-            .map(|j| classifier.split(&dof, &column(&sol.phi, j)).class())
-            .collect::<Vec<_>>();
+        let splits: Vec<EnergySplit> = (0..n_selected)
+            .map(|j| classifier.split(&dof, &column(&sol.phi, j)))
+            .collect();
+        let classes: Vec<ModeClass> = splits.iter().map(EnergySplit::class).collect();
         let modes = (0..n_selected)
             .map(|j| Mode {
                 frequency_hz: frequency_hz(sol.omega2[j]),
@@ -83,6 +86,7 @@ impl Analysis {
             phi: sol.phi,
             n_selected,
             classes,
+            splits,
             basis: ModalBasis {
                 modes,
                 monitors: Vec::new(),
