@@ -74,23 +74,10 @@ pub fn right_of(t: [f64; 3]) -> [f64; 3] {
 
 /// The moving track frame at a track point, rows `[x_t, y_t, z_t]` in global axes:
 /// x_t along the tangent, y_t normal to the canted track plane (up), z_t in the plane to
-/// the right. This is seed eq. (2) with the project's cant sign (γ > 0 lifts the right
-/// rail, so z_t rises to the right): z_t = cos γ·n + sin γ·up, y_t = cos γ·up − sin γ·n.
+/// the right — Λ of seed eq. (2) with the project's cant sign (γ > 0 lifts the right
+/// rail), as [`curvebridge_track::frames::lambda`] gives it.
 pub fn track_frame(p: &TrackPoint) -> [[f64; 3]; 3] {
-    let t = [p.heading.cos(), 0.0, p.heading.sin()];
-    let n = right_of(t);
-    let (c, s) = (p.cant.cos(), p.cant.sin());
-    let y = [
-        c * UP[0] - s * n[0],
-        c * UP[1] - s * n[1],
-        c * UP[2] - s * n[2],
-    ];
-    let z = [
-        c * n[0] + s * UP[0],
-        c * n[1] + s * UP[1],
-        c * n[2] + s * UP[2],
-    ];
-    [t, y, z]
+    curvebridge_track::frames::lambda(p.heading, p.cant)
 }
 
 /// One girder chord.
@@ -192,5 +179,15 @@ mod tests {
             assert!((c[i] - z[i]).abs() < 1e-12);
         }
         assert!(z[1] > 0.0, "z_t must rise to the right for γ > 0");
+        // x_t is the tangent (cos α, 0, sin α) and z_t at zero cant the right normal.
+        assert!((x[0] - 0.7_f64.cos()).abs() < 1e-12 && (x[2] - 0.7_f64.sin()).abs() < 1e-12);
+        let flat = track_frame(&TrackPoint {
+            heading: 0.7,
+            ..Default::default()
+        })[2];
+        let n = right_of(x);
+        for i in 0..3 {
+            assert!((flat[i] - n[i]).abs() < 1e-12);
+        }
     }
 }

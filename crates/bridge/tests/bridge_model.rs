@@ -62,6 +62,7 @@ fn catalogue_calibration_seed_table1_20m_6_16_and_12_06_hz_24m_5_12_and_8_45_hz_
         .unwrap();
         let v = first(&a, ModeClass::GirderVertical);
         let l = first(&a, ModeClass::GirderLateral);
+        println!("{span} m: vertical {v:.3} Hz (seed {fv}), lateral {l:.3} Hz (seed {fl})");
         assert!(
             (v - fv).abs() / fv < 0.03,
             "{span} m vertical {v} Hz vs {fv}"
@@ -101,6 +102,7 @@ fn pier_first_lateral_frequency_falls_with_height_and_spans_the_seed_3_6_hz_rang
             .unwrap()
         })
         .collect();
+    println!("pier lateral f1 at H = 8, 14, 20, 30 m: {f:.3?} Hz");
     assert!(f.windows(2).all(|w| w[0] > w[1]), "{f:?}");
     assert!(f[3] < 3.6 && f[2] > 3.0 && f[0] < 25.0, "{f:?}");
 }
@@ -154,6 +156,11 @@ fn modal_static_solution_matches_direct_fe_within_1_percent() {
     ];
     for (name, i) in checks {
         let err = (modal[i] - direct[(i, 0)]).abs() / direct[(i, 0)].abs();
+        println!(
+            "static {name}: modal {:.5e} direct {:.5e} error {err:.2e}",
+            modal[i],
+            direct[(i, 0)]
+        );
         assert!(
             err < 0.01,
             "{name}: modal {} vs direct {} ({err:e})",
@@ -336,4 +343,55 @@ fn bad_specs_are_clear_errors_naming_the_field() {
             .to_string();
         assert!(e.contains(want), "{e} should mention {want}");
     }
+}
+
+#[test]
+fn real_single_curve_route_gives_balanced_eccentricity_half_versine_l2_over_16r_tol_2_percent() {
+    // On the track crate's Route::single_curve (R = 400 m arc) each 32 m chord is offset
+    // so the track is f/2 = L²/(16R) = 0.16 m outside it at midspan, f/2 inside at ends.
+    use curvebridge_bridge::geometry::{Centreline, plan};
+    use curvebridge_bridge::model::BridgeModel;
+    let route = curvebridge_track::Route::single_curve(400.0, 64.0).unwrap();
+    let s = BridgeSpec {
+        start_chainage_m: curvebridge_track::Route::single_curve_bridge_start_m(),
+        ..spec(32.0, 2, 10.0)
+    };
+    let m = BridgeModel::build(&s, &route, &ModelOptions::default()).unwrap();
+    let half = 32.0 * 32.0 / (16.0 * 400.0);
+    for sp in &m.spans {
+        let c = sp.chord;
+        let mid = c.eccentricity(plan(&route.at(0.5 * (c.s_start + c.s_end))));
+        let end = c.eccentricity(plan(&route.at(c.s_start)));
+        assert!((mid.abs() - half).abs() < 0.02 * half, "{mid}");
+        assert!((end + mid).abs() < 0.02 * half, "{end} vs {mid}");
+        assert!((c.length - 32.0).abs() < 0.01, "{}", c.length);
+    }
+    assert!(modal_basis(&s, &route, &ModalSettings::default()).is_ok());
+}
+
+#[test]
+fn foundation_springs_lower_the_pier_frequency_and_stiff_springs_recover_the_fixed_base_within_1_percent()
+ {
+    let s = spec(24.0, 3, 15.0);
+    let pier_f1 = |foundation| {
+        let opts = ModelOptions {
+            foundation,
+            ..ModelOptions::default()
+        };
+        design_features_with(&s, &circle(400.0), &ModalSettings::default(), &opts, 60.0)
+            .unwrap()
+            .get("pier_lateral_f1_hz")
+            .unwrap()
+    };
+    let fixed = pier_f1(None);
+    let springs = |k: f64| FoundationSprings {
+        horizontal_n_per_m: k,
+        vertical_n_per_m: k,
+        rocking_n_m_per_rad: 100.0 * k,
+        torsion_n_m_per_rad: 100.0 * k,
+    };
+    let soft = pier_f1(Some(springs(5e8)));
+    let stiff = pier_f1(Some(springs(1e14)));
+    assert!(soft < 0.95 * fixed, "{soft} vs {fixed}");
+    assert!((stiff - fixed).abs() < 0.01 * fixed, "{stiff} vs {fixed}");
 }

@@ -94,6 +94,7 @@ fn simply_supported_beam_n2_law_20_elements_within_0_5_percent() {
         let n = (k + 1) as f64;
         let exact = n * n * c;
         let err = (fk - exact).abs() / exact;
+        println!("simply supported mode {n}: {fk:.4} Hz vs {exact:.4} Hz, error {err:.2e}");
         assert!(err < 0.005, "mode {n}: {fk} Hz vs {exact} Hz ({err:e})");
     }
 }
@@ -108,6 +109,11 @@ fn cantilever_beta_1_875_4_694_7_855_within_0_5_percent() {
     for (k, beta_l) in [1.875104, 4.694091, 7.854757].iter().enumerate() {
         let exact = beta_l * beta_l / (2.0 * std::f64::consts::PI * l * l) * (E * I_V / M).sqrt();
         let err = (got[k] - exact).abs() / exact;
+        println!(
+            "cantilever mode {}: {:.4} Hz vs {exact:.4} Hz, error {err:.2e}",
+            k + 1,
+            got[k]
+        );
         assert!(
             err < 0.005,
             "mode {}: {} vs {exact} ({err:e})",
@@ -125,6 +131,8 @@ fn mesh_convergence_third_vertical_mode_error_decreases_monotonically_as_h4() {
         .iter()
         .map(|&n| (vertical_frequencies(&simply_supported(l, n), 3)[2] - exact).abs() / exact)
         .collect();
+    let shown: Vec<String> = errs.iter().map(|e| format!("{e:.2e}")).collect();
+    println!("third-mode error at 4, 8, 16 elements: {shown:?}");
     assert!(errs[0] > errs[1] && errs[1] > errs[2], "{errs:?}");
     // Hermite cubics converge in frequency as h⁴: halving h gains ≥ 8× (16× asymptotically).
     assert!(errs[1] / errs[2] > 8.0, "{errs:?}");
