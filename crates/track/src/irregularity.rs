@@ -316,7 +316,7 @@ impl Irregularity {
         let u = s / ds;
         let cell = u.floor();
         let t = u - cell;
-        let j0 = (cell as u64 % n as u64) as usize;
+        let j0 = (cell as u64 & (n as u64 - 1)) as usize; // n is a power of two
         let j1 = if j0 + 1 == n { 0 } else { j0 + 1 };
         let (a, b) = (&g.nodes[j0], &g.nodes[j1]);
         // Cubic Hermite basis and derivatives (per unit t).
