@@ -68,6 +68,8 @@ struct ElementRow {
     curvature_end_1_per_m: f64,
     cant_start_mm: f64,
     cant_end_mm: f64,
+    /// |Δh| / length (‰).
+    cant_ramp_permille: f64,
     heading_change_deg: f64,
 }
 
@@ -102,6 +104,7 @@ fn element_row(i: usize, e: &Element) -> ElementRow {
         curvature_end_1_per_m: e.curvature_end_1_per_m,
         cant_start_mm: e.cant_start_m * 1e3,
         cant_end_mm: e.cant_end_m * 1e3,
+        cant_ramp_permille: (e.cant_end_m - e.cant_start_m).abs() / e.length_m() * 1e3,
         heading_change_deg: e.deflection_rad().to_degrees() + 0.0, // no "-0"
     }
 }
@@ -199,11 +202,11 @@ fn render_elements(route: &Route, args: &Args) -> anyhow::Result<String> {
     if args.json {
         out = serde_json::to_string_pretty(&rows)? + "\n";
     } else if args.csv {
-        out.push_str("element_no,element,start_m,end_m,length_m,radius_m,hand,curvature_start_1_per_m,curvature_end_1_per_m,cant_start_mm,cant_end_mm,heading_change_deg\n");
+        out.push_str("element_no,element,start_m,end_m,length_m,radius_m,hand,curvature_start_1_per_m,curvature_end_1_per_m,cant_start_mm,cant_end_mm,cant_ramp_permille,heading_change_deg\n");
         for r in &rows {
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.element_no,
                 r.element,
                 r.start_m,
@@ -215,6 +218,7 @@ fn render_elements(route: &Route, args: &Args) -> anyhow::Result<String> {
                 r.curvature_end_1_per_m,
                 r.cant_start_mm,
                 r.cant_end_mm,
+                r.cant_ramp_permille,
                 r.heading_change_deg
             )?;
         }
@@ -228,7 +232,7 @@ fn render_elements(route: &Route, args: &Args) -> anyhow::Result<String> {
         )?;
         writeln!(
             out,
-            "{:>3}  {:<10} {:>9} {:>9} {:>8} {:>7} {:<5} {:>8} {:>8} {:>8}",
+            "{:>3}  {:<10} {:>9} {:>9} {:>8} {:>7} {:<5} {:>8} {:>8} {:>8} {:>8}",
             "no",
             "kind",
             "start (m)",
@@ -238,12 +242,13 @@ fn render_elements(route: &Route, args: &Args) -> anyhow::Result<String> {
             "hand",
             "h0 (mm)",
             "h1 (mm)",
+            "ramp (‰)",
             "Δα (°)"
         )?;
         for r in &rows {
             writeln!(
                 out,
-                "{:>3}  {:<10} {:>9.1} {:>9.1} {:>8.1} {:>7} {:<5} {:>8.1} {:>8.1} {:>8.2}",
+                "{:>3}  {:<10} {:>9.1} {:>9.1} {:>8.1} {:>7} {:<5} {:>8.1} {:>8.1} {:>8.2} {:>8.2}",
                 r.element_no,
                 r.element,
                 r.start_m,
@@ -253,6 +258,7 @@ fn render_elements(route: &Route, args: &Args) -> anyhow::Result<String> {
                 r.hand.unwrap_or("-"),
                 r.cant_start_mm,
                 r.cant_end_mm,
+                r.cant_ramp_permille,
                 r.heading_change_deg
             )?;
         }

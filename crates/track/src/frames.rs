@@ -127,6 +127,20 @@ impl MovingFrame {
     }
 }
 
+/// Seed eq. (9) per unit mass, in this crate's convention: the curving terms on a body at
+/// curvature `curvature` (1/m, left positive) and cant angle `cant` (rad, right rail up)
+/// moving at `speed` (m/s), with gravity `g` (m/s²). Returns (lateral along +z, vertical
+/// along +y) in m/s²: lateral = ρv² − g sin γ (centrifugal outwards minus the cant's
+/// gravity component towards the low rail; the seed's −ρv² and +g sin γ with its opposite
+/// hand), vertical = g(1 − cos γ). Multiply by the mass for the forces of eq. (9); eq. (10)
+/// uses the means of ρ and γ over a body's wheelsets.
+pub fn curving_accelerations(curvature: f64, cant: f64, speed: f64, g: f64) -> (f64, f64) {
+    (
+        curvature * speed * speed - g * cant.sin(),
+        g * (1.0 - cant.cos()),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -238,5 +252,26 @@ mod tests {
         for k in 0..3 {
             assert!((back[k] - v[k]).abs() < 1e-14);
         }
+    }
+
+    /// Seed eq. (9): at the equilibrium cant sin γ = v²/(gR) the lateral term vanishes
+    /// (1e-12); physics.md §4 example h = 100 mm, R = 400 m, 80 km/h gives a_u = 0.58 m/s²
+    /// (tolerance 0.005, the table's rounding); the terms mirror for a right-hand curve.
+    #[test]
+    fn eq9_curving_terms_balance_and_physics_example() {
+        let g = 9.81;
+        let v: f64 = 60.0 / 3.6;
+        let gamma = (v * v / (g * 400.0)).asin();
+        let (lat, _) = curving_accelerations(1.0 / 400.0, gamma, v, g);
+        assert!(lat.abs() < 1e-12);
+        let v = 80.0 / 3.6;
+        let gamma = (0.1f64 / 1.5).asin();
+        let (lat, vert) = curving_accelerations(1.0 / 400.0, gamma, v, g);
+        assert!((lat - 0.58).abs() < 0.005, "{lat}");
+        assert!((vert - g * (1.0 - gamma.cos())).abs() < 1e-15);
+        let (lat_r, vert_r) = curving_accelerations(-1.0 / 400.0, -gamma, v, g);
+        assert_eq!((lat_r, vert_r), (-lat, vert));
+        // No cant on a left curve: the centrifugal term points outwards, to +z (right).
+        assert!(curving_accelerations(1.0 / 400.0, 0.0, v, g).0 > 0.0);
     }
 }
