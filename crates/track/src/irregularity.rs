@@ -340,8 +340,8 @@ impl Irregularity {
         let fade = g.sampling.fade_m;
         if s < fade {
             let x = PI * s / fade;
-            let w = 0.5 * (1.0 - x.cos());
-            let dw = 0.5 * PI / fade * x.sin();
+            let w = 0.5 * (1.0 - libm::cos(x));
+            let dw = 0.5 * PI / fade * libm::sin(x);
             for c in 0..3 {
                 der[c] = w * der[c] + dw * val[c];
                 val[c] *= w;

@@ -71,7 +71,11 @@ impl FraClass {
 
     /// One-sided PSD (m²/(rad/m)) at Ω > 0 (rad/m).
     pub fn psd(&self, ch: Channel, omega: f64) -> f64 {
-        let (w2, c2, s2) = (omega * omega, self.omega_c.powi(2), self.omega_s.powi(2));
+        let (w2, c2, s2) = (
+            omega * omega,
+            self.omega_c * self.omega_c,
+            self.omega_s * self.omega_s,
+        );
         CM2 * match ch {
             Channel::Profile => K * self.a_v * c2 / (w2 * (w2 + c2)),
             Channel::Alignment => K * self.a_a * c2 / (w2 * (w2 + c2)),
