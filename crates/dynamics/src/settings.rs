@@ -1,0 +1,87 @@
+//! Numerical knobs of a run, in one documented struct (passed down, never global).
+
+use serde::{Deserialize, Serialize};
+
+/// Solver settings. Every field has a documented unit and default.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SolverSettings {
+    /// Time step (s). Default 0.001. Newmark average acceleration is unconditionally
+    /// stable; the contact corrections are lagged one step, so keep v·dt ≲ 25 mm.
+    pub dt: f64,
+    /// Coupling tolerance: a step has converged when no wheel–rail force of a wheelset on
+    /// the bridge changed between two passes by more than `coupling_tolerance` × its
+    /// static axle load (–). Default 1e-4.
+    pub coupling_tolerance: f64,
+    /// Maximum coupling passes per step (–). Default 20.
+    pub max_iterations: usize,
+    /// Keep bridge modes below this frequency (Hz). Default 30.
+    pub mode_cutoff_hz: f64,
+    /// Keep at least this many modes (–). Default 20.
+    pub min_modes: usize,
+    /// Modal damping ratio of the bridge (–). Default 0.02 (physics.md §5.2).
+    pub damping_ratio: f64,
+    /// Low-pass corner for deck accelerations before taking peaks (Hz). Default 20.
+    pub acceleration_filter_hz: f64,
+    /// Distance the leading wheelset runs before it reaches the bridge (m). Default 40.
+    pub approach_m: f64,
+    /// Free vibration after the last axle has left the bridge (s). Default 2.
+    pub free_vibration_s: f64,
+    /// Length over which the irregularity fades in at the start of the run (m). Default 20.
+    pub irregularity_fade_m: f64,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        SolverSettings {
+            dt: 1e-3,
+            coupling_tolerance: 1e-4,
+            max_iterations: 20,
+            mode_cutoff_hz: 30.0,
+            min_modes: 20,
+            damping_ratio: 0.02,
+            acceleration_filter_hz: 20.0,
+            approach_m: 40.0,
+            free_vibration_s: 2.0,
+            irregularity_fade_m: 20.0,
+        }
+    }
+}
+
+impl SolverSettings {
+    /// Check ranges; errors name the field and value.
+    pub fn validate(&self) -> Result<(), crate::DynamicsError> {
+        let bad = |f: &str, v: f64| {
+            Err(crate::DynamicsError::Invalid(format!(
+                "solver setting `{f}` = {v} is out of range"
+            )))
+        };
+        if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.01) {
+            return bad("dt", self.dt);
+        }
+        if !(self.coupling_tolerance.is_finite() && self.coupling_tolerance > 0.0) {
+            return bad("coupling_tolerance", self.coupling_tolerance);
+        }
+        if self.max_iterations == 0 {
+            return bad("max_iterations", 0.0);
+        }
+        if !(self.damping_ratio.is_finite() && (0.0..1.0).contains(&self.damping_ratio)) {
+            return bad("damping_ratio", self.damping_ratio);
+        }
+        if !(self.mode_cutoff_hz.is_finite() && self.mode_cutoff_hz > 0.0) {
+            return bad("mode_cutoff_hz", self.mode_cutoff_hz);
+        }
+        if !(self.acceleration_filter_hz.is_finite() && self.acceleration_filter_hz > 0.0) {
+            return bad("acceleration_filter_hz", self.acceleration_filter_hz);
+        }
+        if !(self.approach_m.is_finite() && self.approach_m >= 0.0) {
+            return bad("approach_m", self.approach_m);
+        }
+        if !(self.free_vibration_s.is_finite() && self.free_vibration_s >= 0.0) {
+            return bad("free_vibration_s", self.free_vibration_s);
+        }
+        if !(self.irregularity_fade_m.is_finite() && self.irregularity_fade_m >= 0.0) {
+            return bad("irregularity_fade_m", self.irregularity_fade_m);
+        }
+        Ok(())
+    }
+}
