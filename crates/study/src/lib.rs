@@ -7,7 +7,16 @@
 //! commands are thin layers over it.
 
 pub mod assess;
+pub mod case;
+pub mod config;
+pub mod figures;
 pub mod inventory;
+pub mod merge;
+pub mod report;
+pub mod results;
+pub mod runner;
+pub mod store;
+pub mod sweep;
 
 pub use inventory::{Inventory, InventoryRow};
 
