@@ -5,12 +5,15 @@
 //! 1. a smooth terrain profile (ground depth below formation level, 5–30 m, see
 //!    [`super::terrain`]);
 //! 2. per bridge, at its provisional place (route cut into `count` equal lots): the number
-//!    of spans (1–5, weights 15/30/30/15/10 %) and the span length from {16, 20, 24, 32} m,
+//!    of spans (1–5, weights 30/35/20/10/5 %) and the span length from {16, 20, 24, 32} m,
 //!    longer spans being likelier over deeper ground (weights in [`span_weights`]) — the
 //!    usual economics of pier height against span;
-//! 3. the bridges are laid along the route between end margins (room for the train's
-//!    run-in and run-out) with random gaps of at least `min_gap_m` (embankment between
-//!    bridges), the gaps sharing the free length in random proportions (0.25–1.75);
+//! 3. the bridges are laid in a zone centred on the route's curved part (first to last
+//!    curved chainage) — the seed's bridges are "a cluster along an S-shaped curve" — and
+//!    widened symmetrically onto the tangents as far as the bridges need (mean gap
+//!    `mean_gap_m`, at least 100 m of tangent each side), within end margins kept free for
+//!    the train's run-in and run-out; random gaps of at least `min_gap_m` (embankment
+//!    between bridges) share the zone's free length in random proportions (0.25–1.75);
 //! 4. every pier takes the terrain depth at its chainage (rounded to 0.1 m); Δh, the
 //!    corrected height of seed eq. (12), is drawn uniformly in `delta_h_range_m` per bridge
 //!    (soil correction of pile foundations; an engineering estimate [E], no site data);
@@ -56,6 +59,8 @@ pub struct GeneratorSettings {
     pub margin_m: f64,
     /// Minimum gap between neighbouring bridges (m).
     pub min_gap_m: f64,
+    /// Mean gap the zone is sized for (m).
+    pub mean_gap_m: f64,
     /// Band of the terrain depth, hence of the pier heights (m).
     pub pier_height_range_m: (f64, f64),
     /// Girder B2 (m).
@@ -75,7 +80,8 @@ impl Default for GeneratorSettings {
             seed: DEFAULT_SEED,
             count: 80,
             margin_m: 150.0,
-            min_gap_m: 15.0,
+            min_gap_m: 10.0,
+            mean_gap_m: 20.0,
             pier_height_range_m: (5.0, 30.0),
             girder_b2_m: 1.8,
             pier_b2_m: 1.8,
@@ -85,16 +91,16 @@ impl Default for GeneratorSettings {
 }
 
 /// Probabilities of `n_spans` = 1, 2, 3, 4, 5.
-const N_SPAN_WEIGHTS: [f64; 5] = [0.15, 0.30, 0.30, 0.15, 0.10];
+const N_SPAN_WEIGHTS: [f64; 5] = [0.30, 0.35, 0.20, 0.10, 0.05];
 
 /// Probabilities of the catalogue spans (16, 20, 24, 32 m) over ground `depth_m` deep.
 pub fn span_weights(depth_m: f64) -> [f64; 4] {
     if depth_m < 10.0 {
         [0.40, 0.30, 0.20, 0.10]
     } else if depth_m < 20.0 {
-        [0.15, 0.30, 0.35, 0.20]
+        [0.20, 0.30, 0.30, 0.20]
     } else {
-        [0.05, 0.15, 0.35, 0.45]
+        [0.10, 0.25, 0.35, 0.30]
     }
 }
 
@@ -126,9 +132,16 @@ pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Res
     let (h_min, h_max) = s.pier_height_range_m;
     let terrain = Terrain::random(&mut rng, h_min, h_max);
 
-    let start = s.margin_m;
-    let available = route.length() - 2.0 * s.margin_m;
-    let lot = available / s.count as f64;
+    // Draw the bridges' sizes first (terrain read at a provisional place in a first zone
+    // sized for a typical bridge), then size the zone to them.
+    let typical_m = 2.25 * 23.0;
+    let n_gaps = s.count + 1;
+    let (start, end) = zone(
+        route,
+        s,
+        s.count as f64 * typical_m + n_gaps as f64 * s.mean_gap_m,
+    );
+    let lot = (end - start) / s.count as f64;
     let mut layout: Vec<(usize, f64)> = Vec::with_capacity(s.count);
     for i in 0..s.count {
         let provisional = start + (i as f64 + 0.5) * lot;
@@ -137,8 +150,8 @@ pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Res
         layout.push((n_spans, span));
     }
     let built: f64 = layout.iter().map(|&(n, l)| n as f64 * l).sum();
-    let n_gaps = s.count + 1;
-    let free = available - built - n_gaps as f64 * s.min_gap_m;
+    let (start, end) = zone(route, s, built + n_gaps as f64 * s.mean_gap_m);
+    let free = (end - start) - built - n_gaps as f64 * s.min_gap_m;
     if free < 0.0 {
         return Err(StudyError::Input(format!(
             "inventory: the route ({:.0} m) is too short for {} bridges of {:.0} m in all: \
@@ -190,6 +203,28 @@ pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Res
         });
     }
     Inventory::from_rows(rows, "generated inventory")
+}
+
+/// The stretch `[start, end]` of `route` the bridges are laid in: `needed_m` long, centred
+/// on the curved part (but covering it and 100 m either side), inside the end margins.
+fn zone(route: &impl RouteGeometry, s: &GeneratorSettings, needed_m: f64) -> (f64, f64) {
+    let (lo, hi) = (s.margin_m, route.length() - s.margin_m);
+    let Some((c0, c1)) = curved_extent(route) else {
+        return (lo, hi);
+    };
+    let length = needed_m.max(c1 - c0 + 200.0).min(hi - lo);
+    let centre = 0.5 * (c0 + c1);
+    let start = (centre - 0.5 * length).clamp(lo, hi - length);
+    (start, start + length)
+}
+
+/// First and last chainage (to 1 m) where the route is curved, if anywhere.
+pub fn curved_extent(route: &impl RouteGeometry) -> Option<(f64, f64)> {
+    let n = route.length().floor() as usize;
+    let curved = |k: &usize| route.point(*k as f64).curvature.abs() >= STRAIGHT_CURVATURE;
+    let first = (0..=n).find(curved)?;
+    let last = (0..=n).rev().find(curved)?;
+    Some((first as f64, last as f64))
 }
 
 /// Where a bridge sits on the route.

@@ -237,15 +237,24 @@ fn get_lists_valid_ids_when_missing() {
     assert!(e.contains("Z9") && e.contains("B01"), "{e}");
 }
 
-/// Writes the interim embedded inventory from the analytic S-curve (run with --ignored);
-/// replaced by `curvebridge inventory` on the real route once it lands.
 #[test]
-#[ignore]
-fn write_interim_inventory() {
-    let inv = generate(&AnalyticS, &GeneratorSettings::default()).unwrap();
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/s-curve/inventory.csv"
-    );
-    std::fs::write(path, inv.to_csv_string()).unwrap();
+fn embedded_inventory_is_the_generator_output_on_the_embedded_route() {
+    // Reproducibility: `curvebridge inventory` (seed 2024) on the embedded S-curve gives
+    // exactly the embedded file; most bridges sit on the curves (the seed's cluster).
+    let route = curvebridge_track::Route::embedded_default();
+    let generated = generate(&route, &GeneratorSettings::default()).unwrap();
+    assert_eq!(generated, Inventory::embedded_default());
+    assert_eq!(generated.to_csv_string(), EMBEDDED_INVENTORY_CSV);
+    let curved = generated
+        .rows()
+        .iter()
+        .filter(|r| r.alignment != AlignmentKind::Tangent)
+        .count();
+    assert!(curved >= 48, "{curved} of 80 on curves");
+    for r in generated.rows() {
+        let (kind, _) = route.element_at(r.start_chainage_m + 0.5 * r.length_m());
+        if r.alignment == AlignmentKind::Arc {
+            assert_eq!(kind, curvebridge_track::route::ElementKind::Arc, "{}", r.id);
+        }
+    }
 }
