@@ -78,3 +78,62 @@ pub fn synthetic(case: &Case) -> Result<CaseOutput> {
     };
     Ok(CaseOutput { features, sim })
 }
+
+/// The solver runner: design features from the bridge's modal analysis (computed once per
+/// bridge and reused across speeds — only `speed_kmh` differs) and the coupled simulation.
+pub struct SolverRunner {
+    route: curvebridge_track::Route,
+    features: std::sync::Mutex<std::collections::HashMap<String, [f64; 22]>>,
+}
+
+impl SolverRunner {
+    /// A runner on `route`.
+    pub fn new(route: curvebridge_track::Route) -> SolverRunner {
+        SolverRunner {
+            route,
+            features: Default::default(),
+        }
+    }
+
+    /// The simulation case of a study case.
+    pub fn simulation_case(&self, case: &Case) -> curvebridge_dynamics::SimulationCase {
+        let irregularity = (case.irregularity_class > 0).then(|| {
+            curvebridge_track::IrregularityParams::fra(
+                case.irregularity_class,
+                self.route.length(),
+                case.irregularity_seed,
+            )
+        });
+        curvebridge_dynamics::SimulationCase {
+            bridge: case.row.to_spec(),
+            speed_kmh: case.speed_kmh,
+            irregularity,
+            dt: case.dt_s,
+        }
+    }
+
+    fn bridge_features(&self, case: &Case) -> Result<[f64; 22]> {
+        if let Some(f) = self
+            .features
+            .lock()
+            .expect("no panics hold this lock")
+            .get(&case.row.id)
+        {
+            return Ok(*f);
+        }
+        let _ = &self.route;
+        Err(crate::StudyError::Run(format!(
+            "bridge {}: design features are not available yet (curvebridge_bridge::design_features)",
+            case.row.id
+        )))
+    }
+
+    /// Run one case.
+    pub fn run(&self, case: &Case) -> Result<CaseOutput> {
+        let mut features = self.bridge_features(case)?;
+        features[0] = case.speed_kmh;
+        let sim = curvebridge_dynamics::simulate(&self.simulation_case(case))
+            .map_err(|e| crate::StudyError::Run(format!("case {}: {e}", case.key())))?;
+        Ok(CaseOutput { features, sim })
+    }
+}
