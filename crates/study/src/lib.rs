@@ -15,6 +15,7 @@ pub mod merge;
 pub mod report;
 pub mod results;
 pub mod runner;
+pub mod spectrum;
 pub mod store;
 pub mod sweep;
 

@@ -37,9 +37,7 @@ fn run_all(study: &Study, dir: &Path, jobs: usize, resume: bool, runner: &Runner
 
 fn dataset_of(dir: &Path) -> String {
     let out = OutDir::open(dir).unwrap();
-    let res = StudyResults::load(&out).unwrap();
-    res.write_outputs(dir, "").unwrap();
-    std::fs::read_to_string(dir.join("dataset.csv")).unwrap()
+    StudyResults::load(&out).unwrap().dataset_csv()
 }
 
 #[test]
@@ -69,7 +67,6 @@ fn dataset_schema_is_exact_and_sorted_by_bridge_then_speed() {
         let max_ratio: f64 = r[header.len() - 2].parse().unwrap();
         assert_eq!(level, crate::assess::level_of(max_ratio));
     }
-    assert!(t.path().join("report.md").is_file());
     assert!(t.path().join("cases/B01@40kmh.json").is_file());
 }
 
@@ -238,4 +235,25 @@ fn cases_share_the_bridge_seed_across_speeds() {
     assert_eq!(cases[0].irregularity_seed, cases[2].irregularity_seed);
     assert_ne!(cases[0].irregularity_seed, cases[3].irregularity_seed);
     assert!(cases.iter().enumerate().all(|(i, c)| c.index == i));
+}
+
+#[test]
+fn figures_are_written_as_svg_and_png() {
+    let t = tempfile::tempdir().unwrap();
+    let study = small_study(6);
+    run_all(&study, t.path(), 2, false, &synthetic);
+    let res = StudyResults::load(&OutDir::open(t.path()).unwrap()).unwrap();
+    res.write_outputs(t.path(), "").unwrap();
+    for f in ["fig13_max_ratio_by_bridge", "fig14_levels"] {
+        for ext in ["svg", "png"] {
+            let p = t.path().join(format!("figures/{f}.{ext}"));
+            assert!(
+                std::fs::metadata(&p).unwrap().len() > 1000,
+                "{}",
+                p.display()
+            );
+        }
+    }
+    let report = std::fs::read_to_string(t.path().join("report.md")).unwrap();
+    assert!(report.contains("figures/fig13_max_ratio_by_bridge.svg"));
 }
