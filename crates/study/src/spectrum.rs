@@ -8,7 +8,7 @@
 /// (frequency (Hz), amplitude (unit of `y`)) for bins 0 < f_k ≤ `f_max_hz`.
 pub fn amplitude_spectrum(y: &[f64], dt: f64, f_max_hz: f64) -> Vec<(f64, f64)> {
     let n = y.len();
-    if n < 2 || !(dt > 0.0) {
+    if n < 2 || dt.is_nan() || dt <= 0.0 {
         return Vec::new();
     }
     let mean = y.iter().sum::<f64>() / n as f64;
