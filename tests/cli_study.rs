@@ -138,3 +138,41 @@ fn bad_input_gives_one_line_errors() {
     let e = one_line_error(&["merge", t.path().to_str().unwrap(), "--out", "x"]);
     assert!(e.contains("no study.json"), "{e}");
 }
+
+#[test]
+fn plot_a_history_csv_as_svg_and_png() {
+    let t = tempfile::tempdir().unwrap();
+    let csv = t.path().join("h.csv");
+    let mut text = String::from("t_s,span[0].midspan_lateral_disp_m,pier[0].top_lateral_disp_m\n");
+    for i in 0..2000 {
+        let t = i as f64 * 0.005;
+        let y = 3e-4 * (std::f64::consts::TAU * 3.6 * t).sin();
+        text.push_str(&format!("{t},{y},{}\n", 0.5 * y));
+    }
+    std::fs::write(&csv, text).unwrap();
+    for ext in ["svg", "png"] {
+        let out = t.path().join(format!("h.{ext}"));
+        ok(&[
+            "plot",
+            "--history",
+            csv.to_str().unwrap(),
+            "--response",
+            "pier",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(std::fs::metadata(&out).unwrap().len() > 1000);
+    }
+    let e = one_line_error(&[
+        "plot",
+        "--history",
+        csv.to_str().unwrap(),
+        "--response",
+        "acc",
+        "--out",
+        "x.svg",
+    ]);
+    assert!(e.contains("no response \"acc\""), "{e}");
+    let e = one_line_error(&["plot", "--bridge", "Z1", "--speed", "60", "--out", "x.svg"]);
+    assert!(e.contains("Z1"), "{e}");
+}

@@ -10,6 +10,7 @@ pub mod assess;
 pub mod case;
 pub mod config;
 pub mod figures;
+pub mod history;
 pub mod inventory;
 pub mod merge;
 pub mod report;
