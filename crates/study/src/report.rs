@@ -254,3 +254,84 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
     s.push_str(extra);
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::case::{Case, CaseOutput};
+    use crate::config::StudyConfig;
+    use crate::inventory::Inventory;
+    use crate::results::StudyResults;
+    use crate::runner::synthetic;
+    use crate::store::OutDir;
+    use crate::sweep::{RunOptions, Study, run};
+
+    /// A runner whose evaluation value is set per case through the lateral acceleration
+    /// (every other response made negligible).
+    fn controlled(case: &Case) -> crate::Result<CaseOutput> {
+        let mut out = synthetic(case)?;
+        let ratio = match (case.row.id.as_str(), case.speed_kmh as u32) {
+            ("B01", 40) => 0.65,
+            ("B01", _) => 0.85,
+            ("B02", 40) => 0.85,
+            _ => 1.2,
+        };
+        let sim = &mut out.sim;
+        for p in sim
+            .midspan_lateral_disp
+            .iter_mut()
+            .chain(sim.pier_top_lateral_disp.iter_mut())
+            .chain(sim.midspan_vertical_acc.iter_mut())
+        {
+            p.max = 1e-9;
+            p.min = -1e-9;
+        }
+        for p in sim.midspan_lateral_acc.iter_mut() {
+            p.max = ratio * 1.4;
+            p.min = -0.1;
+        }
+        Ok(out)
+    }
+
+    #[test]
+    fn headline_figures_on_hand_set_ratios() {
+        // Hand values: evaluation values 0.65, 0.85 | 0.85, 1.2 → levels 6, 8, 8, 10;
+        // 3 levels occur, 8 most frequent, 6 rarest (tie with 10 broken to the lower);
+        // one exceedance, at 80 km/h, governed by the lateral acceleration.
+        let inv =
+            Inventory::from_rows(Inventory::embedded_default().rows()[..2].to_vec(), "t").unwrap();
+        let config = StudyConfig {
+            speeds_kmh: vec![40.0, 80.0],
+            ..StudyConfig::default()
+        };
+        let study = Study::from_parts(
+            config,
+            inv,
+            curvebridge_track::Route::embedded_default(),
+            &[],
+        );
+        let t = tempfile::tempdir().unwrap();
+        let out = OutDir::create(t.path()).unwrap();
+        run(
+            &study,
+            &study.cases(),
+            &out,
+            &RunOptions::default(),
+            &controlled,
+            &|_| {},
+        )
+        .unwrap();
+        let res = StudyResults::load(&out).unwrap();
+        let text = super::render(&res, &[], t.path(), "");
+        assert!(
+            text.contains("3 levels occur (6, 8, 10); the most frequent is 8, the rarest 6."),
+            "{text}"
+        );
+        assert!(text.contains("| 40 | 2 | 0 (0.0 %) |"), "{text}");
+        assert!(text.contains("| 80 | 2 | 1 (50.0 %) |"), "{text}");
+        assert!(
+            text.contains("| deck lateral acceleration | 4 (100.0 %) | 1 |"),
+            "{text}"
+        );
+        assert_eq!(super::level_counts(&res.records)[8], 2);
+    }
+}
