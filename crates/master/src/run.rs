@@ -151,8 +151,9 @@ pub struct Summary {
 pub struct CoSimulation {
     system: System,
     component_names: Vec<String>,
-    /// (component index, value reference) of each recorded column.
-    probes: Vec<(usize, u32)>,
+    /// Recorded columns read per component in one call: (component, value refs, columns).
+    batches: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    scratch: Vec<f64>,
     columns: Vec<Column>,
     start: f64,
     stop: f64,
@@ -331,7 +332,8 @@ impl CoSimulation {
         Ok(CoSimulation {
             system,
             component_names,
-            probes,
+            batches: batches(&probes),
+            scratch: Vec::new(),
             columns,
             start,
             stop,
@@ -354,14 +356,17 @@ impl CoSimulation {
         &self.component_names
     }
 
-    fn sample(&self, row: &mut Vec<f64>) -> Result<(), String> {
+    fn sample(&mut self, row: &mut Vec<f64>) -> Result<(), String> {
         row.clear();
-        for &(c, vr) in &self.probes {
-            let mut v = [0.0];
-            self.system.components[c]
-                .get_real(&[vr], &mut v)
-                .map_err(|e| format!("recording '{}': {e}", self.component_names[c]))?;
-            row.push(v[0]);
+        row.resize(self.columns.len(), 0.0);
+        for (c, vrs, cols) in &self.batches {
+            self.scratch.resize(vrs.len(), 0.0);
+            self.system.components[*c]
+                .get_real(vrs, &mut self.scratch)
+                .map_err(|e| format!("recording '{}': {e}", self.component_names[*c]))?;
+            for (&j, &v) in cols.iter().zip(&self.scratch) {
+                row[j] = v;
+            }
         }
         Ok(())
     }
@@ -401,7 +406,7 @@ impl CoSimulation {
             columns: self.columns.clone(),
             ..Default::default()
         };
-        let mut row = Vec::with_capacity(self.probes.len());
+        let mut row = Vec::with_capacity(self.columns.len());
         self.sample(&mut row)?;
         rec.times.push(self.start);
         rec.rows.push(row.clone());
@@ -438,6 +443,21 @@ impl CoSimulation {
         summary.run_wall_s = t0.elapsed().as_secs_f64();
         Ok((rec, summary))
     }
+}
+
+/// Group (component, value reference) probes by component, keeping column positions.
+fn batches(probes: &[(usize, u32)]) -> Vec<(usize, Vec<u32>, Vec<usize>)> {
+    let mut out: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
+    for (j, &(c, vr)) in probes.iter().enumerate() {
+        match out.iter_mut().find(|b| b.0 == c) {
+            Some(b) => {
+                b.1.push(vr);
+                b.2.push(j);
+            }
+            None => out.push((c, vec![vr], vec![j])),
+        }
+    }
+    out
 }
 
 type Probes = (Vec<(usize, u32)>, Vec<Column>);
