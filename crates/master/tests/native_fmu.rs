@@ -74,6 +74,9 @@ fn written_ssp_runs_the_oscillator_to_each_algorithms_closed_form() {
     let tmp = tempfile::tempdir().unwrap();
     let (_, fmu) = common::build_integrators(tmp.path(), 1, true);
     let ssp = oscillator_ssp(tmp.path(), &fmu, &[]);
+    if let Ok(keep) = std::env::var("CURVEBRIDGE_KEEP_SSP") {
+        std::fs::copy(&ssp, keep).unwrap();
+    }
     let (h, n) = (1e-3f64, 1000u32);
     let (r, th) = ((1.0 + h * h).powf(n as f64 / 2.0), n as f64 * h.atan());
     let gs = mat_pow([[1.0, -h], [h, 1.0 - h * h]], n);

@@ -173,10 +173,9 @@ pub fn ssd_text(
             k.push_attribute(("name", v.name.as_str()));
             k.push_attribute(("kind", kind));
             w.write_event(Event::Start(k))?;
-            let mut t = BytesStart::new(format!("ssc:{}", type_tag(v.var_type)));
-            if let (VarType::Real, Some(u)) = (v.var_type, &v.unit) {
-                t.push_attribute(("unit", u.as_str()));
-            }
+            // No `unit` attribute: in SSP it must name a unit defined with its SI base
+            // exponents in ssd:Units, which a modelDescription unit string does not give.
+            let t = BytesStart::new(format!("ssc:{}", type_tag(v.var_type)));
             w.write_event(Event::Empty(t))?;
             w.write_event(Event::End(BytesEnd::new("ssd:Connector")))?;
         }
