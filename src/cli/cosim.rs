@@ -108,6 +108,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut sim = CoSimulation::open(&args.system, &settings)
         .map_err(anyhow::Error::msg)
         .with_context(|| format!("cosim {shown}"))?;
+    interrupt::install();
     let bar = progress_bar(&sim);
     let start = sim.time_span().0;
     let mut last = 0u64;
@@ -120,6 +121,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                     b.set_position(ms);
                 }
             }
+            !interrupt::requested()
         })
         .map_err(anyhow::Error::msg)
         .with_context(|| format!("cosim {shown}"))?;
@@ -194,4 +196,32 @@ fn progress_bar(sim: &CoSimulation) -> Option<indicatif::ProgressBar> {
         bar.set_style(style.progress_chars("=> "));
     }
     Some(bar)
+}
+
+/// Ctrl-C (SIGINT) during a run: the handler only sets a flag; the run loop sees it after
+/// the current step, stops, and every FMU instance is terminated and freed on the way out.
+mod interrupt {
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    static REQUESTED: AtomicBool = AtomicBool::new(false);
+    const SIGINT: i32 = 2;
+
+    unsafe extern "C" {
+        fn signal(signum: i32, handler: extern "C" fn(i32)) -> usize;
+    }
+
+    extern "C" fn on_sigint(_: i32) {
+        REQUESTED.store(true, Ordering::SeqCst);
+    }
+
+    pub fn install() {
+        // SAFETY: the handler only stores to an atomic (async-signal-safe).
+        unsafe {
+            signal(SIGINT, on_sigint);
+        }
+    }
+
+    pub fn requested() -> bool {
+        REQUESTED.load(Ordering::Relaxed)
+    }
 }

@@ -259,3 +259,18 @@ def test_malformed_systems_give_one_line_errors(tmp_path, fmus, case, needle):
     assert r.returncode != 0
     lines = r.stderr.strip().splitlines()
     assert lines and lines[-1].startswith("error:") and needle in lines[-1], r.stderr
+
+
+def test_ctrl_c_stops_with_an_error_line(tmp_path, fmus):
+    """SIGINT mid-run: the loop stops after the current step, frees the FMUs, exits 1."""
+    import signal
+    import time
+    system = oscillator(tmp_path / "sys", fmus)
+    env = dict(os.environ, CURVEBRIDGE_PYTHON=sys.executable)
+    p = subprocess.Popen([BIN, "cosim", str(system), "--stop", "1000", "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    time.sleep(1.5)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 1
+    assert err.strip().splitlines()[-1].startswith("error:") and "interrupted at t =" in err, err

@@ -56,7 +56,7 @@ fn time_per_step(ssp: &Path, algorithm: Algorithm, steps: usize) -> (f64, f64) {
     let (mut best, mut passes) = (f64::INFINITY, 0.0);
     for _ in 0..5 {
         let mut sim = CoSimulation::open(ssp, &settings).unwrap();
-        let (_, summary) = sim.run(&settings, &mut |_| {}).unwrap();
+        let (_, summary) = sim.run(&settings, &mut |_| true).unwrap();
         best = best.min(summary.run_wall_s / steps as f64);
         passes = summary.iterations_total as f64 / steps as f64;
     }

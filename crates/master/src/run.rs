@@ -371,11 +371,12 @@ impl CoSimulation {
         Ok(())
     }
 
-    /// Step from the start to the stop time. `progress(t)` is called after each step.
+    /// Step from the start to the stop time. `progress(t)` is called after each step; when
+    /// it returns false the run stops with an error (the instances are freed on drop).
     pub fn run(
         &mut self,
         settings: &Settings,
-        progress: &mut dyn FnMut(f64),
+        progress: &mut dyn FnMut(f64) -> bool,
     ) -> Result<(Recording, Summary), String> {
         let h = settings.step;
         if !(h > 0.0 && h.is_finite()) {
@@ -438,7 +439,10 @@ impl CoSimulation {
                 rec.times.push(self.start + done as f64 * h);
                 rec.rows.push(row.clone());
             }
-            progress(self.start + done as f64 * h);
+            let t = self.start + done as f64 * h;
+            if !progress(t) {
+                return Err(format!("interrupted at t = {t} s"));
+            }
         }
         summary.run_wall_s = t0.elapsed().as_secs_f64();
         Ok((rec, summary))

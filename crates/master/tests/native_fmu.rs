@@ -99,7 +99,7 @@ fn written_ssp_runs_the_oscillator_to_each_algorithms_closed_form() {
             ..Settings::default()
         };
         let mut sim = CoSimulation::open(&ssp, &settings).unwrap();
-        let (rec, summary) = sim.run(&settings, &mut |_| {}).unwrap();
+        let (rec, summary) = sim.run(&settings, &mut |_| true).unwrap();
         let names: Vec<&str> = rec.columns.iter().map(|c| c.name.as_str()).collect();
         assert_eq!(names, ["a.x[0]", "b.x[0]"]);
         let last = rec.rows.last().unwrap();
@@ -132,7 +132,7 @@ fn failing_step_is_reported_and_every_instance_freed() {
     };
     let mut sim = CoSimulation::from_ssp(&system, &settings).unwrap();
     assert_eq!(live.count(), 2);
-    let err = sim.run(&settings, &mut |_| {}).unwrap_err();
+    let err = sim.run(&settings, &mut |_| true).unwrap_err();
     for needle in [
         "t = 0.5 s",
         "FMU 'b'",
