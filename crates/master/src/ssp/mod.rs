@@ -15,7 +15,7 @@
 mod schema;
 pub mod write;
 
-pub use write::{connect_by_name, default_parameters, write_system_ssp};
+pub use write::{connect_by_name, default_parameters, write_coupled_ssp, write_system_ssp};
 
 use curvebridge_cosim::{Start, VarType};
 use std::path::{Path, PathBuf};

@@ -5,6 +5,10 @@ use super::*;
 use crate::model_description::ModelDescription;
 
 fn md(name: &str, inputs: &[&str], outputs: &[&str], params: &[(&str, f64)]) -> ModelDescription {
+    ModelDescription::parse(&md_xml(name, inputs, outputs, params), name).unwrap()
+}
+
+fn md_xml(name: &str, inputs: &[&str], outputs: &[&str], params: &[(&str, f64)]) -> String {
     let mut vars = String::new();
     let mut vr = 0;
     for i in inputs {
@@ -25,10 +29,9 @@ fn md(name: &str, inputs: &[&str], outputs: &[&str], params: &[(&str, f64)]) -> 
             r#"<ScalarVariable name="{p}" valueReference="{vr}" causality="parameter" variability="fixed"><Real start="{v}"/></ScalarVariable>"#
         );
     }
-    let xml = format!(
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="g"><CoSimulation modelIdentifier="{name}"/><ModelVariables>{vars}</ModelVariables></fmiModelDescription>"#
-    );
-    ModelDescription::parse(&xml, name).unwrap()
+    format!(
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="g"><CoSimulation modelIdentifier="{name}"/><DefaultExperiment startTime="0" stopTime="3"/><ModelVariables>{vars}</ModelVariables></fmiModelDescription>"#
+    )
 }
 
 fn pair() -> Vec<(&'static str, ModelDescription)> {
@@ -208,4 +211,48 @@ fn malformed_systems_give_named_errors() {
 
     let e = err(&SSD.replace(r#"startElement="b" "#, ""));
     assert!(e.contains("system-level connectors"), "{e}");
+}
+
+/// An .fmu holding only a modelDescription.xml (enough for the writer).
+fn fake_fmu(path: &Path, xml: &str) {
+    use std::io::Write;
+    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    z.start_file(
+        "modelDescription.xml",
+        zip::write::SimpleFileOptions::default(),
+    )
+    .unwrap();
+    z.write_all(xml.as_bytes()).unwrap();
+    z.finish().unwrap();
+}
+
+#[test]
+fn coupled_ssp_archive_carries_fmus_connections_and_defaults() {
+    let tmp = tempfile::tempdir().unwrap();
+    let train = tmp.path().join("train.fmu");
+    let bridge = tmp.path().join("bridge.fmu");
+    fake_fmu(
+        &train,
+        &md_xml("Train", &["w_rail"], &["F_wheel"], &[("speed", 16.7)]),
+    );
+    fake_fmu(
+        &bridge,
+        &md_xml("Bridge", &["F_wheel"], &["w_rail"], &[("damping", 0.02)]),
+    );
+    let out = tmp.path().join("system.ssp");
+    let conns =
+        write_coupled_ssp(&out, "coupled", &[("train", &train), ("bridge", &bridge)]).unwrap();
+    assert_eq!(conns.len(), 2);
+    let sys = SspSystem::open(&out).unwrap();
+    assert_eq!(sys.connections, conns);
+    assert_eq!(sys.stop_time, Some(3.0));
+    assert_eq!(sys.parameters.len(), 2);
+    assert_eq!(sys.parameters[0].value, Start::Real(16.7));
+    for c in &sys.components {
+        let md = ModelDescription::from_fmu(&c.source).unwrap();
+        assert_eq!(md.model_name.to_lowercase(), c.name);
+    }
+    // Nothing to connect is an error, not an empty system.
+    let e = write_coupled_ssp(&out, "x", &[("train", &train), ("t2", &train)]).unwrap_err();
+    assert!(e.contains("no output"), "{e}");
 }

@@ -62,6 +62,47 @@ pub fn default_parameters(component: &str, md: &ModelDescription) -> Vec<SspPara
         .collect()
 }
 
+/// Write `out` coupling `fmus` ((component name, FMU file) pairs) as shipped: every
+/// output connected to the same-named input of the other FMUs ([`connect_by_name`]),
+/// every parameter at its start value ([`default_parameters`]), and the default
+/// experiment of the first FMU that declares a stop time. Returns the connections made.
+pub fn write_coupled_ssp(
+    out: &Path,
+    system_name: &str,
+    fmus: &[(&str, &Path)],
+) -> Result<Vec<SspConnection>, String> {
+    let mut mds = Vec::new();
+    for (name, path) in fmus {
+        mds.push((*name, ModelDescription::from_fmu(path)?));
+    }
+    let refs: Vec<(&str, &ModelDescription)> = mds.iter().map(|(n, m)| (*n, m)).collect();
+    let connections = connect_by_name(&refs);
+    if connections.is_empty() {
+        return Err(format!(
+            "no output of one FMU has the name of an input of another ({})",
+            fmus.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    let parameters: Vec<SspParameter> = mds
+        .iter()
+        .flat_map(|(n, m)| default_parameters(n, m))
+        .collect();
+    let experiment = mds.iter().find_map(|(_, m)| {
+        let de = m.default_experiment;
+        de.stop_time
+            .map(|stop| (de.start_time.unwrap_or(0.0), stop))
+    });
+    write_system_ssp(
+        out,
+        system_name,
+        fmus,
+        &connections,
+        &parameters,
+        experiment,
+    )?;
+    Ok(connections)
+}
+
 /// Write `out` (an `.ssp` zip). `fmus` are (component name, FMU file) pairs; each FMU is
 /// copied to `resources/<name>.fmu`. `experiment` is (start, stop) in s.
 pub fn write_system_ssp(
