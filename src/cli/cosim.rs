@@ -25,7 +25,8 @@ pub enum AlgorithmArg {
 #[command(after_help = "Examples:\n  \
     curvebridge cosim build/fmu/system.ssp --stop 2 --out results.csv\n  \
     curvebridge cosim system.ssp --algorithm iterative --tolerance 1e-8 --json\n  \
-    curvebridge cosim sys/ --step 0.01 --stop 10 --output-interval 0.1 --outputs a.x,b.y\n\n\
+    curvebridge cosim sys/ --step 0.01 --stop 10 --output-interval 0.1 --outputs a.x,b.y\n  \
+    curvebridge cosim system.ssp --set bridge.speed_kmh=60 --set train.speed_kmh=60\n\n\
     FMUs made with PythonFMU need libpython: it is found through `python3` (or env \
     CURVEBRIDGE_PYTHON), or give its path in env CURVEBRIDGE_LIBPYTHON.")]
 pub struct Args {
@@ -59,6 +60,10 @@ pub struct Args {
     /// Recorded variables as <component>.<variable>, comma-separated [default: every Real output].
     #[arg(long, value_delimiter = ',')]
     pub outputs: Vec<String>,
+    /// Set a parameter (or input start value) after the SSD's values, e.g.
+    /// `--set bridge.speed_kmh=60`; repeatable.
+    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+    pub set: Vec<String>,
     /// Print a JSON summary (steps, iterations, wall time, extremes of every column).
     #[arg(long)]
     pub json: bool,
@@ -100,6 +105,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         algorithm,
         output_interval: args.output_interval,
         outputs: args.outputs.clone(),
+        set: args.set.clone(),
         load: LoadOptions {
             debug_logging: args.fmu_logging,
         },

@@ -274,3 +274,16 @@ def test_ctrl_c_stops_with_an_error_line(tmp_path, fmus):
     out, err = p.communicate(timeout=60)
     assert p.returncode == 1
     assert err.strip().splitlines()[-1].startswith("error:") and "interrupted at t =" in err, err
+
+
+def test_set_overrides_ssd_parameters(tmp_path, fmus):
+    """--set a.x0=2 scales the linear oscillator's answer by 2 (1e-12); bad --set is named."""
+    system = oscillator(tmp_path / "sys", fmus)
+    r = cosim(system, "--set", "a.x0=2", "--json")
+    last = {e["name"]: e["last"] for e in json.loads(r.stdout)["extremes"]}
+    z = 2 * (1 + 1e-3j) ** 1000
+    assert abs(last["a.x"] - z.real) < 1e-12 and abs(last["b.x"] - z.imag) < 1e-12
+    for bad, needle in [("a.x0=abc", "not a valid Real"), ("c.x0=1", "does not start with a component"),
+                        ("a.nope=1", "no variable 'nope'"), ("a.x=1", "causality mismatch")]:
+        r = cosim(system, "--set", bad, check=False)
+        assert r.returncode == 1 and needle in r.stderr, (bad, r.stderr)

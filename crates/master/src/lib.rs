@@ -12,6 +12,7 @@ pub mod api;
 pub mod fmu;
 pub mod logger;
 pub mod model_description;
+pub mod params;
 pub mod python;
 pub mod run;
 pub mod ssp;

@@ -10,9 +10,7 @@
 
 use crate::fmu::{FmuSubsystem, LoadOptions};
 use crate::ssp::SspSystem;
-use curvebridge_cosim::{
-    Algorithm, Causality, Connection, Start, Subsystem, System, VarType, Variable,
-};
+use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
 use std::path::Path;
 use std::time::Instant;
 
@@ -30,6 +28,9 @@ pub struct Settings {
     pub output_interval: Option<f64>,
     /// Recorded variables as `<component>.<variable>`; empty = every Real output.
     pub outputs: Vec<String>,
+    /// Parameter or input start values `<component>.<variable>=<value>`, applied after the
+    /// SSD's parameter values.
+    pub set: Vec<String>,
     pub load: LoadOptions,
 }
 
@@ -42,6 +43,7 @@ impl Default for Settings {
             algorithm: Algorithm::Jacobi,
             output_interval: None,
             outputs: Vec::new(),
+            set: Vec::new(),
             load: LoadOptions::default(),
         }
     }
@@ -171,7 +173,7 @@ fn find_var<'a>(
     })
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub(crate) fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -271,45 +273,14 @@ impl CoSimulation {
                 to: (b, vb.value_reference),
             });
         }
-        // Parameter values (set while instantiated, before fmi2SetupExperiment).
-        for p in &ssp.parameters {
-            let what = format!("parameter '{}.{}'", p.component, p.variable);
-            let k = index(&p.component)
-                .ok_or_else(|| format!("{what}: there is no component '{}'", p.component))?;
-            let v = fmus[k]
-                .variables()
-                .iter()
-                .find(|v| v.name == p.variable)
-                .ok_or_else(|| {
-                    format!(
-                        "{what}: unknown parameter, the FMU of '{}' has no variable '{}'",
-                        p.component, p.variable
-                    )
-                })?
-                .clone();
-            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-                return Err(format!(
-                    "{what}: causality mismatch, the variable is an {} (only parameters and inputs can be given values)",
-                    causality_name(v.causality)
-                ));
-            }
-            let vr = [v.value_reference];
-            let f = &mut fmus[k];
-            let r = match (v.var_type, &p.value) {
-                (VarType::Real, Start::Real(x)) => f.set_real(&vr, &[*x]),
-                (VarType::Real, Start::Integer(i)) => f.set_real(&vr, &[*i as f64]),
-                (VarType::Integer, Start::Integer(i)) => f.set_integer(&vr, &[*i]),
-                (VarType::Boolean, Start::Boolean(b)) => f.set_boolean(&vr, &[*b]),
-                (VarType::String, Start::String(s)) => f.set_string(&vr, &[s.as_str()]),
-                (t, val) => {
-                    return Err(format!(
-                        "{what}: type mismatch, the variable is {t:?} but the value is {val:?}"
-                    ));
-                }
-            };
-            r.map_err(|e| format!("{what}: {e}"))?;
-        }
+        // Parameter values (set while instantiated, before fmi2SetupExperiment): the
+        // SSD's, then the command line's.
         let component_names: Vec<String> = ssp.components.iter().map(|c| c.name.clone()).collect();
+        let mut values = ssp.parameters.clone();
+        for text in &settings.set {
+            values.push(crate::params::parse_set(text, &fmus, &component_names)?);
+        }
+        crate::params::apply(&mut fmus, &component_names, &values)?;
         // Recorded variables.
         let (probes, columns) = probes(&fmus, &component_names, &settings.outputs)?;
         let components: Vec<Box<dyn Subsystem>> = fmus
@@ -493,18 +464,12 @@ fn probes(
         return Ok((probes, columns));
     }
     for name in names {
-        let c = components
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| name.starts_with(&format!("{c}.")))
-            .max_by_key(|(_, c)| c.len())
-            .map(|(i, _)| i)
-            .ok_or_else(|| {
-                format!(
-                    "output '{name}' must be <component>.<variable> with a component of the system ({})",
-                    components.join(", ")
-                )
-            })?;
+        let c = crate::params::component_of(name, components).ok_or_else(|| {
+            format!(
+                "output '{name}' must be <component>.<variable> with a component of the system ({})",
+                components.join(", ")
+            )
+        })?;
         let var = &name[components[c].len() + 1..];
         let v = fmus[c]
             .variables()
