@@ -13,7 +13,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from fmu_helpers import (ALLOWED_LIBS, FMI2_CS_FUNCTIONS, exported_symbols, linked_libraries,
+from test_fmu_common import (ALLOWED_LIBS, FMI2_CS_FUNCTIONS, exported_symbols, linked_libraries,
                          pack_test_fmus)
 
 

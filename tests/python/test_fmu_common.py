@@ -1,4 +1,4 @@
-"""Shared helpers of the FMU tests: locate the release build, build what is missing."""
+"""Shared helpers of the FMU tests (no tests here): locate the release build, build what is missing."""
 
 import os
 import subprocess
