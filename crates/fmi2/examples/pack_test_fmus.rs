@@ -4,8 +4,6 @@
 #[path = "models/mod.rs"]
 mod models;
 
-use curvebridge_fmi2::{model_description, package};
-
 fn main() {
     if let Err(e) = run() {
         eprintln!("error: {e}");
@@ -22,44 +20,28 @@ fn run() -> Result<(), String> {
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let dir = exe.parent().ok_or("no exe dir")?;
-    type Build = fn(&str) -> Result<curvebridge_fmi2::Model, String>;
-    let cases: [(&str, &str, &str, Build); 2] = [
+    let cases: [(&str, &str, curvebridge_fmi2::Constructor); 2] = [
         (
-            "beam",
             "libbeam_fmu.so",
             models::BEAM_PROPERTIES,
-            models::beam_from_text,
+            models::build_beam,
         ),
         (
-            "oscillator",
             "liboscillator_fmu.so",
             models::OSCILLATOR_PROPERTIES,
-            models::oscillator_from_text,
+            models::build_oscillator,
         ),
     ];
-    for (name, lib, props, build) in cases {
-        let text = "# start values (name = value)\n";
-        let model = build(text)?;
-        let md = model_description::generate(&model.info, model.subsystem.as_ref())?;
-        let so = dir.join(lib);
-        let binary = std::fs::read(&so)
-            .map_err(|e| format!("{}: {e} (build with cargo build --examples)", so.display()))?;
-        let doc = format!(
-            "<html><body><h1>{name}</h1><p>{}</p></body></html>\n",
-            model.info.description
-        );
-        let path = out.join(format!("{name}.fmu"));
-        package::write_fmu(
-            &path,
-            &package::FmuContents {
-                model_identifier: &model.info.model_identifier,
-                model_description: &md.xml,
-                binary: &binary,
-                resources: vec![(props.to_string(), text.as_bytes().to_vec())],
-                documentation: vec![("index.html".into(), doc.into_bytes())],
-            },
+    for (lib, props, build) in cases {
+        let text = b"# start values (name = value)\n".to_vec();
+        let packed = curvebridge_fmi2::package::build_fmu(
+            &out,
+            build,
+            vec![(props.to_string(), text)],
+            &dir.join(lib),
+            "<p>A test model of the generic FMI 2.0 layer.</p>",
         )?;
-        println!("{}", path.display());
+        println!("{}", packed.path.display());
     }
     Ok(())
 }

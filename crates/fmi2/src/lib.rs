@@ -16,6 +16,7 @@
 //! keeps every piece of mutable data in the instance (any number of instances per
 //! process), saves and restores FMU states ([`fmu_state`]) and catches every panic.
 
+pub mod documentation;
 pub mod export;
 pub mod fmu_state;
 pub mod header;

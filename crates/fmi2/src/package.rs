@@ -65,3 +65,160 @@ pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<(), String> {
         .map_err(|e| format!("writing '{}': {e}", path.display()))?;
     Ok(())
 }
+
+/// A packaged FMU.
+#[derive(Debug, Clone)]
+pub struct Packed {
+    pub path: std::path::PathBuf,
+    pub model_description: crate::ModelDescription,
+}
+
+/// Build one FMU: write `resources` into a scratch directory, build the model from it
+/// with the FMU's own [`crate::Constructor`] (so the XML and GUID are those the binary
+/// computes at `fmi2Instantiate`), generate modelDescription.xml and
+/// documentation/index.html, zip everything with `binary`, and check that the binary
+/// instantiates with that GUID and those resources.
+pub fn build_fmu(
+    out_dir: &Path,
+    construct: crate::Constructor,
+    resources: Vec<(String, Vec<u8>)>,
+    binary_path: &Path,
+    about_html: &str,
+) -> Result<Packed, String> {
+    let scratch = std::env::temp_dir().join(format!(
+        "curvebridge-fmu-{}-{}",
+        std::process::id(),
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_nanos())
+            .unwrap_or(0)
+    ));
+    let result = (|| {
+        for (name, bytes) in &resources {
+            let p = scratch.join(name);
+            if let Some(parent) = p.parent() {
+                std::fs::create_dir_all(parent)
+                    .map_err(|e| format!("{}: {e}", parent.display()))?;
+            }
+            std::fs::write(&p, bytes).map_err(|e| format!("{}: {e}", p.display()))?;
+        }
+        std::fs::create_dir_all(&scratch).map_err(|e| format!("{}: {e}", scratch.display()))?;
+        let model = construct(&scratch)?;
+        let md = crate::model_description::generate(&model.info, model.subsystem.as_ref())?;
+        let doc = crate::documentation::index_html(
+            &model.info,
+            model.subsystem.as_ref(),
+            &md.guid,
+            about_html,
+        );
+        check_binary(binary_path, &md.guid, &scratch)?;
+        let binary = std::fs::read(binary_path)
+            .map_err(|e| format!("cannot read '{}': {e}", binary_path.display()))?;
+        let path = out_dir.join(format!("{}.fmu", model.info.model_identifier));
+        write_fmu(
+            &path,
+            &FmuContents {
+                model_identifier: &model.info.model_identifier,
+                model_description: &md.xml,
+                binary: &binary,
+                resources: resources.clone(),
+                documentation: vec![("index.html".into(), doc.into_bytes())],
+            },
+        )?;
+        Ok(Packed {
+            path,
+            model_description: md,
+        })
+    })();
+    let _ = std::fs::remove_dir_all(&scratch);
+    result
+}
+
+/// Load a built FMU binary and instantiate it once with `guid` and `resources`: catches a
+/// stale binary (its GUID differs) before it is shipped. The logged reason is returned.
+pub fn check_binary(binary: &Path, guid: &str, resources: &Path) -> Result<(), String> {
+    use crate::types::*;
+    use std::ffi::{CStr, CString, c_char, c_void};
+    use std::sync::Mutex;
+    // A fixed-argument stand-in for the variadic logger: the FMU always calls it with the
+    // format "%s" and one string argument, which this signature receives unchanged on the
+    // C ABIs of x86-64 and aarch64 Linux.
+    unsafe extern "C" fn record(
+        env: *mut c_void,
+        _name: fmi2String,
+        _status: fmi2Status,
+        _category: fmi2String,
+        _format: fmi2String,
+        arg: *const c_char,
+    ) {
+        if env.is_null() || arg.is_null() {
+            return;
+        }
+        // SAFETY: env is the Mutex below; arg is a NUL-terminated string.
+        let (log, text) = unsafe { (&*(env as *const Mutex<Vec<String>>), CStr::from_ptr(arg)) };
+        if let Ok(mut l) = log.lock() {
+            l.push(text.to_string_lossy().into_owned());
+        }
+    }
+    type Fixed = unsafe extern "C" fn(
+        *mut c_void,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        *const c_char,
+    );
+    let messages: Mutex<Vec<String>> = Mutex::new(Vec::new());
+    let cb = fmi2CallbackFunctions {
+        // SAFETY: see `record`.
+        logger: Some(unsafe {
+            std::mem::transmute::<
+                Fixed,
+                unsafe extern "C" fn(
+                    fmi2ComponentEnvironment,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    ...
+                ),
+            >(record)
+        }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: &messages as *const _ as *mut c_void,
+    };
+    let fail = |what: String| format!("'{}': {what}", binary.display());
+    // SAFETY: loading an FMU binary runs no initialisers beyond Rust's std.
+    let lib = unsafe { libloading::Library::new(binary) }.map_err(|e| fail(e.to_string()))?;
+    // SAFETY: the symbols have the FMI 2.0 types (checked by the header test).
+    unsafe {
+        let inst: libloading::Symbol<fmi2InstantiateTYPE> = lib
+            .get(b"fmi2Instantiate\0")
+            .map_err(|e| fail(e.to_string()))?;
+        let free: libloading::Symbol<fmi2FreeInstanceTYPE> = lib
+            .get(b"fmi2FreeInstance\0")
+            .map_err(|e| fail(e.to_string()))?;
+        let g = CString::new(guid).map_err(|e| e.to_string())?;
+        let uri = CString::new(crate::uri::file_uri(resources)).map_err(|e| e.to_string())?;
+        let c = inst(
+            c"check".as_ptr(),
+            fmi2Type::fmi2CoSimulation,
+            g.as_ptr(),
+            uri.as_ptr(),
+            &cb,
+            0,
+            0,
+        );
+        if c.is_null() {
+            let why = messages.lock().map(|m| m.join("; ")).unwrap_or_default();
+            return Err(fail(format!(
+                "the built binary refuses this model description ({why}); rebuild it with \
+                 `cargo build --release --workspace`"
+            )));
+        }
+        free(c);
+    }
+    Ok(())
+}

@@ -22,12 +22,25 @@ fn python() -> String {
 fn official_headers() -> PathBuf {
     let py = python();
     let out = Command::new(&py)
-        .args(["-c", "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))"])
+        .args([
+            "-c",
+            "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))",
+        ])
         .output()
-        .unwrap_or_else(|e| panic!("cannot run {py}: {e} (set CURVEBRIDGE_PYTHON to a python with fmpy)"));
-    assert!(out.status.success(), "{py} has no fmpy (set CURVEBRIDGE_PYTHON): {}", String::from_utf8_lossy(&out.stderr));
+        .unwrap_or_else(|e| {
+            panic!("cannot run {py}: {e} (set CURVEBRIDGE_PYTHON to a python with fmpy)")
+        });
+    assert!(
+        out.status.success(),
+        "{py} has no fmpy (set CURVEBRIDGE_PYTHON): {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let dir = PathBuf::from(String::from_utf8(out.stdout).unwrap().trim());
-    assert!(dir.join("fmi2Functions.h").exists(), "no fmi2Functions.h in {}", dir.display());
+    assert!(
+        dir.join("fmi2Functions.h").exists(),
+        "no fmi2Functions.h in {}",
+        dir.display()
+    );
     dir
 }
 
@@ -40,7 +53,12 @@ fn header_matches_types_and_official_headers() {
         std::fs::write(&file, &text).unwrap();
     }
     let kept = std::fs::read_to_string(&file).unwrap_or_default();
-    assert_eq!(kept, text, "{} is stale: rerun with CURVEBRIDGE_BLESS=1", file.display());
+    assert_eq!(
+        kept,
+        text,
+        "{} is stale: rerun with CURVEBRIDGE_BLESS=1",
+        file.display()
+    );
     let out = Command::new("cc")
         .args(["-std=c11", "-Wall", "-Werror", "-fsyntax-only", "-I"])
         .arg(official_headers())
@@ -49,7 +67,11 @@ fn header_matches_types_and_official_headers() {
         .arg(here.join("tests/c/check_header.c"))
         .output()
         .expect("cannot run cc");
-    assert!(out.status.success(), "cc rejected the header:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "cc rejected the header:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
@@ -57,9 +79,10 @@ fn a_drifted_signature_is_rejected_by_the_c_compiler() {
     // The check has teeth: a prototype with float instead of double must fail.
     let here = Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
-    let bad = curvebridge_fmi2::header::c_header()
-        .unwrap()
-        .replace("fmi2Status fmi2DoStep(void*, double, double, int);", "fmi2Status fmi2DoStep(void*, float, double, int);");
+    let bad = curvebridge_fmi2::header::c_header().unwrap().replace(
+        "fmi2Status fmi2DoStep(void*, double, double, int);",
+        "fmi2Status fmi2DoStep(void*, float, double, int);",
+    );
     std::fs::write(dir.path().join("curvebridge_fmi2.h"), bad).unwrap();
     let out = Command::new("cc")
         .args(["-std=c11", "-fsyntax-only", "-I"])
