@@ -1,14 +1,15 @@
 //! 1,000 instantiate/use/free cycles leak nothing: a counting global allocator sees the
-//! same number of live bytes before and after (this test binary holds only this test, so
-//! no other thread allocates meanwhile).
+//! same number of live bytes before and after. It counts per thread (bytes allocated
+//! minus bytes freed by the test's own thread), so the test harness's other threads
+//! cannot disturb the count.
 
 mod common;
 #[path = "../examples/models/mod.rs"]
 mod models;
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::ptr::null_mut;
-use std::sync::atomic::{AtomicIsize, Ordering};
 
 use common::*;
 use curvebridge_fmi2::types::{fmi2Status::*, *};
@@ -16,19 +17,27 @@ use curvebridge_fmi2::types::{fmi2Status::*, *};
 curvebridge_fmi2::export_fmu!(models::build_oscillator);
 
 struct Counting;
-static LIVE: AtomicIsize = AtomicIsize::new(0);
+
+thread_local! {
+    static LIVE: Cell<isize> = const { Cell::new(0) };
+}
+
+fn add(n: isize) {
+    // `try_with`: allocations during thread teardown are simply not counted.
+    let _ = LIVE.try_with(|c| c.set(c.get() + n));
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        LIVE.fetch_add(l.size() as isize, Ordering::SeqCst);
+        add(l.size() as isize);
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        LIVE.fetch_sub(l.size() as isize, Ordering::SeqCst);
+        add(-(l.size() as isize));
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        LIVE.fetch_add(n as isize - l.size() as isize, Ordering::SeqCst);
+        add(n as isize - l.size() as isize);
         unsafe { System.realloc(p, l, n) }
     }
 }
@@ -98,13 +107,13 @@ fn thousand_instantiate_free_cycles_leak_no_byte() {
     }
     log.take();
     log.0.lock().unwrap().shrink_to_fit();
-    let before = LIVE.load(Ordering::SeqCst);
+    let before = LIVE.with(|c| c.get());
     for _ in 0..1000 {
         cycle(&cb, &guid, &uri);
         log.0.lock().unwrap().clear();
     }
     log.0.lock().unwrap().shrink_to_fit();
-    let after = LIVE.load(Ordering::SeqCst);
+    let after = LIVE.with(|c| c.get());
     assert_eq!(
         after - before,
         0,
