@@ -1,0 +1,178 @@
+#!/usr/bin/env python3
+"""Couple curvebridge's bridge.fmu and train.fmu (or any FMUs with matching names) with
+fmpy's FMU2Slave at a fixed communication step, and print the peak of every bridge output.
+
+Connections are made by name: every output of one FMU feeds the input of the other FMU
+that has the same name (`wheelset[3].Fz` out of the train into `wheelset[3].Fz` of the
+bridge; `wheelset[3].rail_z` back). So a third-party vehicle or bridge FMU that uses the
+same names can replace either side.
+
+    python examples/fmpy_cosim.py build/fmu/bridge.fmu build/fmu/train.fmu \
+        --stop-time 6 --step 0.002 --set bridge.speed_kmh=60 --set train.speed_kmh=60 \
+        --algorithm gauss-seidel --json peaks.json
+
+Algorithms: `jacobi` (both step with the inputs of the last communication point),
+`gauss-seidel` (the first FMU steps, then the second with the first one's new outputs),
+`iterative` (Gauss–Seidel repeated from saved FMU states until the exchanged values change
+by less than --tolerance, relative to their running scale).
+"""
+
+import argparse
+import json
+import sys
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+
+class Unit:
+    """One FMU instance with its variables by name."""
+
+    def __init__(self, path, name):
+        self.md = read_model_description(path)
+        self.name = name
+        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(path),
+                               modelIdentifier=self.md.coSimulation.modelIdentifier,
+                               instanceName=name)
+        self.vars = {v.name: v for v in self.md.modelVariables}
+
+    def names(self, causality):
+        return [v.name for v in self.md.modelVariables
+                if v.causality == causality and v.type == "Real"]
+
+    def set(self, names, values):
+        if names:
+            self.slave.setReal([self.vars[n].valueReference for n in names], list(values))
+
+    def get(self, names):
+        if not names:
+            return np.zeros(0)
+        return np.array(self.slave.getReal([self.vars[n].valueReference for n in names]))
+
+    def set_start(self, name, text):
+        v = self.vars.get(name)
+        if v is None:
+            raise SystemExit(f"error: {self.name} has no variable '{name}'")
+        if v.type == "Real":
+            self.slave.setReal([v.valueReference], [float(text)])
+        elif v.type == "Integer":
+            self.slave.setInteger([v.valueReference], [int(text)])
+        elif v.type == "Boolean":
+            self.slave.setBoolean([v.valueReference], [text.lower() in ("1", "true")])
+        else:
+            self.slave.setString([v.valueReference], [text])
+
+
+def connections(src, dst):
+    """Names that are outputs of src and inputs of dst."""
+    ins = set(dst.names("input"))
+    return [n for n in src.names("output") if n in ins]
+
+
+def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-seidel",
+        tolerance=1e-6, max_iterations=20, record=None):
+    """Run the coupled case; returns {output name: (max, min)} for the bridge FMU, the
+    number of steps, and the recorded time histories ({name: array}) if asked."""
+    bridge, train = Unit(bridge_path, "bridge"), Unit(train_path, "train")
+    units = {"bridge": bridge, "train": train}
+    t2b, b2t = connections(train, bridge), connections(bridge, train)
+    if not t2b or not b2t:
+        raise SystemExit("error: the FMUs share no coupling variable names")
+    for u in (bridge, train):
+        u.slave.instantiate()
+        u.slave.setupExperiment(startTime=0.0, stopTime=stop_time)
+    for key, value in settings:
+        unit, _, name = key.partition(".")
+        if unit not in units:
+            raise SystemExit(f"error: --set {key}: say bridge.NAME or train.NAME")
+        units[unit].set_start(name, value)
+    for u in (bridge, train):
+        u.slave.enterInitializationMode()
+    # Initial exchange (no output depends directly on an input: ModelStructure says so).
+    train.set(b2t, bridge.get(b2t))
+    bridge.set(t2b, train.get(t2b))
+    for u in (bridge, train):
+        u.slave.exitInitializationMode()
+    outs = bridge.names("output")
+    peaks_max = np.full(len(outs), -np.inf)
+    peaks_min = np.full(len(outs), np.inf)
+    history = {n: [] for n in (record or [])}
+    n_steps = int(round(stop_time / step))
+    for k in range(n_steps):
+        t = k * step
+        h = (k + 1) * step - t
+        if algorithm == "jacobi":
+            forces, rails = train.get(t2b), bridge.get(b2t)
+            bridge.slave.doStep(t, h)
+            train.slave.doStep(t, h)
+            bridge.set(t2b, forces)
+            train.set(b2t, rails)
+        elif algorithm == "gauss-seidel":
+            bridge.slave.doStep(t, h)
+            train.set(b2t, bridge.get(b2t))
+            train.slave.doStep(t, h)
+            bridge.set(t2b, train.get(t2b))
+        else:
+            sb, st = bridge.slave.getFMUstate(), train.slave.getFMUstate()
+            scale = None
+            prev = train.get(t2b)
+            for _ in range(max_iterations):
+                bridge.slave.doStep(t, h)
+                train.set(b2t, bridge.get(b2t))
+                train.slave.doStep(t, h)
+                new = train.get(t2b)
+                scale = np.maximum(np.abs(new), 1e-30) if scale is None else np.maximum(scale, np.abs(new))
+                if np.max(np.abs(new - prev) / scale) <= tolerance:
+                    break
+                bridge.slave.setFMUstate(sb)
+                train.slave.setFMUstate(st)
+                bridge.set(t2b, new)
+                prev = new
+            bridge.set(t2b, train.get(t2b))
+            bridge.slave.freeFMUstate(sb)
+            train.slave.freeFMUstate(st)
+        y = bridge.get(outs)
+        peaks_max = np.maximum(peaks_max, y)
+        peaks_min = np.minimum(peaks_min, y)
+        for n in history:
+            history[n].append((bridge if n in bridge.vars else train).get([n])[0])
+    for u in (bridge, train):
+        u.slave.terminate()
+        u.slave.freeInstance()
+    peaks = {n: (float(a), float(b)) for n, a, b in zip(outs, peaks_max, peaks_min)}
+    return peaks, n_steps, {n: np.array(v) for n, v in history.items()}
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("bridge_fmu")
+    p.add_argument("train_fmu")
+    p.add_argument("--stop-time", type=float, required=True, help="s")
+    p.add_argument("--step", type=float, default=0.002, help="communication step (s)")
+    p.add_argument("--set", action="append", default=[], metavar="FMU.NAME=VALUE",
+                   help="parameter start value, e.g. bridge.speed_kmh=60")
+    p.add_argument("--algorithm", choices=["jacobi", "gauss-seidel", "iterative"],
+                   default="gauss-seidel")
+    p.add_argument("--tolerance", type=float, default=1e-6)
+    p.add_argument("--json", help="write the peaks to this file")
+    a = p.parse_args(argv)
+    settings = []
+    for s in a.set:
+        key, eq, value = s.partition("=")
+        if not eq:
+            raise SystemExit(f"error: --set {s}: expected FMU.NAME=VALUE")
+        settings.append((key, value))
+    peaks, n, _ = run(a.bridge_fmu, a.train_fmu, a.stop_time, a.step, settings, a.algorithm,
+                      a.tolerance)
+    rows = {k: {"max": v[0], "min": v[1]} for k, v in peaks.items()}
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"steps": n, "peaks": rows}, f, indent=2)
+    for k, v in rows.items():
+        print(f"{k:50s} max {v['max']: .6e}  min {v['min']: .6e}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
