@@ -103,13 +103,15 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
         t = k * step
         h = (k + 1) * step - t
         if algorithm == "jacobi":
-            forces, rails = train.get(t2b), bridge.get(b2t)
             bridge.slave.doStep(t, h)
             train.slave.doStep(t, h)
+            y = bridge.get(outs)
+            forces, rails = train.get(t2b), bridge.get(b2t)
             bridge.set(t2b, forces)
             train.set(b2t, rails)
         elif algorithm == "gauss-seidel":
             bridge.slave.doStep(t, h)
+            y = bridge.get(outs)
             train.set(b2t, bridge.get(b2t))
             train.slave.doStep(t, h)
             bridge.set(t2b, train.get(t2b))
@@ -119,6 +121,7 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
             prev = train.get(t2b)
             for _ in range(max_iterations):
                 bridge.slave.doStep(t, h)
+                y = bridge.get(outs)
                 train.set(b2t, bridge.get(b2t))
                 train.slave.doStep(t, h)
                 new = train.get(t2b)
@@ -132,7 +135,7 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
             bridge.set(t2b, train.get(t2b))
             bridge.slave.freeFMUstate(sb)
             train.slave.freeFMUstate(st)
-        y = bridge.get(outs)
+        # (outputs read right after the bridge's step, before any new input is set)
         peaks_max = np.maximum(peaks_max, y)
         peaks_min = np.minimum(peaks_min, y)
         for n in history:

@@ -451,7 +451,7 @@ pub unsafe fn do_step(
                     &format!("t + h = {} s passes stopTime = {stop} s", tc + h),
                 );
             }
-            match inst.model.do_step(inst.time, tc + h - inst.time) {
+            match inst.model.do_step(tc, h) {
                 Ok(()) => {
                     inst.time = tc + h;
                     inst.last_step_status = fmi2Status::fmi2OK;

@@ -135,7 +135,7 @@ pub struct Instance {
     pub state: MachineState,
     pub model: Box<dyn Subsystem>,
     /// (type, value reference) → index into `model.variables()`.
-    pub index: HashMap<(VarType, u32), usize>,
+    pub index: VarIndex,
     pub setup_done: bool,
     /// `Subsystem::initialize` has run (lazily in initialization mode, at the latest at exit).
     pub initialized: bool,
@@ -158,11 +158,8 @@ unsafe impl Send for Instance {}
 
 impl Instance {
     /// Build the (type, vr) index of a variable table.
-    pub fn build_index(vars: &[Variable]) -> HashMap<(VarType, u32), usize> {
-        vars.iter()
-            .enumerate()
-            .map(|(i, v)| ((v.var_type, v.value_reference), i))
-            .collect()
+    pub fn build_index(vars: &[Variable]) -> VarIndex {
+        VarIndex::new(vars)
     }
 
     pub fn is_enabled(&self, cat: Category) -> bool {
@@ -220,9 +217,7 @@ impl Instance {
 
     /// The variable with this type and value reference, if any.
     pub fn variable(&self, t: VarType, vr: u32) -> Option<&Variable> {
-        self.index
-            .get(&(t, vr))
-            .map(|&i| &self.model.variables()[i])
+        self.index.get(t, vr).map(|i| &self.model.variables()[i])
     }
 
     /// Why a variable cannot be set in the current state, if it cannot (FMI 2.0.5 §4.2.4:
@@ -269,6 +264,62 @@ impl Instance {
     /// Register a new FMU state handed to the importer.
     pub fn register_state(&mut self, s: fmi2FMUstate) {
         self.states.insert(s as usize);
+    }
+}
+
+/// (type, value reference) → variable index: a direct table per type when the value
+/// references are dense (the usual case: a lookup is one bounds check), else a hash map.
+#[derive(Debug, Clone)]
+pub enum VarIndex {
+    Dense([Vec<u32>; 4]),
+    Sparse(HashMap<(VarType, u32), usize>),
+}
+
+fn type_slot(t: VarType) -> usize {
+    match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    }
+}
+
+impl VarIndex {
+    pub fn new(vars: &[Variable]) -> Self {
+        let max = vars
+            .iter()
+            .map(|v| v.value_reference as usize)
+            .max()
+            .unwrap_or(0);
+        if max <= 4 * vars.len() + 1024 {
+            let mut t: [Vec<u32>; 4] = Default::default();
+            for (i, v) in vars.iter().enumerate() {
+                let slot = &mut t[type_slot(v.var_type)];
+                let r = v.value_reference as usize;
+                if slot.len() <= r {
+                    slot.resize(r + 1, u32::MAX);
+                }
+                slot[r] = i as u32;
+            }
+            VarIndex::Dense(t)
+        } else {
+            VarIndex::Sparse(
+                vars.iter()
+                    .enumerate()
+                    .map(|(i, v)| ((v.var_type, v.value_reference), i))
+                    .collect(),
+            )
+        }
+    }
+
+    pub fn get(&self, t: VarType, vr: u32) -> Option<usize> {
+        match self {
+            VarIndex::Dense(tables) => tables[type_slot(t)]
+                .get(vr as usize)
+                .filter(|&&i| i != u32::MAX)
+                .map(|&i| i as usize),
+            VarIndex::Sparse(m) => m.get(&(t, vr)).copied(),
+        }
     }
 }
 
