@@ -222,3 +222,38 @@ pub fn check_binary(binary: &Path, guid: &str, resources: &Path) -> Result<(), S
     }
     Ok(())
 }
+
+/// Read one entry of an `.fmu` archive (e.g. `modelDescription.xml`).
+pub fn read_entry(fmu: &Path, name: &str) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let file =
+        std::fs::File::open(fmu).map_err(|e| format!("cannot open '{}': {e}", fmu.display()))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("'{}': {e}", fmu.display()))?;
+    let mut entry = zip
+        .by_name(name)
+        .map_err(|e| format!("'{}' has no entry '{name}': {e}", fmu.display()))?;
+    let mut out = Vec::new();
+    entry
+        .read_to_end(&mut out)
+        .map_err(|e| format!("'{}': reading '{name}': {e}", fmu.display()))?;
+    Ok(out)
+}
+
+/// Names and compression methods (0 store, 8 deflate) of the entries of an `.fmu`.
+pub fn list_entries(fmu: &Path) -> Result<Vec<(String, u16)>, String> {
+    let file =
+        std::fs::File::open(fmu).map_err(|e| format!("cannot open '{}': {e}", fmu.display()))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("'{}': {e}", fmu.display()))?;
+    let mut out = Vec::new();
+    for i in 0..zip.len() {
+        let e = zip.by_index(i).map_err(|e| e.to_string())?;
+        let method = match e.compression() {
+            zip::CompressionMethod::Stored => 0,
+            zip::CompressionMethod::Deflated => 8,
+            _ => u16::MAX,
+        };
+        let name = e.name().map_err(|e| e.to_string())?.to_string();
+        out.push((name, method));
+    }
+    Ok(out)
+}
