@@ -6,7 +6,6 @@
 #[path = "models/mod.rs"]
 mod models;
 
-use curvebridge_cosim::Subsystem;
 use curvebridge_fmi2::types::*;
 use models::oscillator as osc;
 
