@@ -394,3 +394,26 @@ fn a_panic_in_the_model_becomes_fatal_and_the_process_lives_on() {
     assert_eq!(step(&g, 0.01, 0.01), fmi2Error);
     assert!(log.contains("fault injected"));
 }
+
+#[test]
+fn instances_on_parallel_threads_give_the_results_they_give_alone() {
+    // Different instances may be called concurrently (fmi.md §8.6): nothing is shared.
+    fn run(force: f64) -> Vec<f64> {
+        let log = Log::default();
+        let f = instantiate(&log, "", false);
+        start(&f, None);
+        set(&f, osc::F, force);
+        (0..500)
+            .map(|n| {
+                assert_eq!(step(&f, n as f64 * 0.01, 0.01), fmi2OK);
+                get(&f, osc::X).1
+            })
+            .collect()
+    }
+    let alone: Vec<Vec<f64>> = (0..4).map(|k| run(k as f64)).collect();
+    let threads: Vec<_> = (0..4)
+        .map(|k| std::thread::spawn(move || run(k as f64)))
+        .collect();
+    let parallel: Vec<Vec<f64>> = threads.into_iter().map(|t| t.join().unwrap()).collect();
+    assert_eq!(parallel, alone);
+}
