@@ -191,44 +191,90 @@ fn effective_initial(v: &Variable) -> Option<Initial> {
     })
 }
 
-/// SI base-unit exponents of a unit string such as `N.m`, `m/s2`, `rad/s`, `1/m`, `kg/m`.
-/// Order: kg, m, s, A, K, mol, cd, rad.
-pub fn base_units(unit: &str) -> Result<[i32; 8], String> {
+/// A unit as FMI's `BaseUnit`: SI base exponents (kg, m, s, A, K, mol, cd, rad) and the
+/// factor to SI (value_SI = factor · value).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseUnit {
+    pub exponents: [i32; 8],
+    pub factor: f64,
+}
+
+/// Parse a unit string such as `N.m`, `m/s2`, `rad/s`, `1/m`, `kg/m`, `km/h`: factors
+/// joined by `.`, one optional `/`, integer exponents after the symbol.
+pub fn base_units(unit: &str) -> Result<BaseUnit, String> {
     let mut exp = [0i32; 8];
+    let mut factor = 1.0f64;
     let (num, den) = match unit.split_once('/') {
         Some((n, d)) => (n, Some(d)),
         None => (unit, None),
     };
+    if num.is_empty() || den.is_some_and(|d| d.is_empty() || d.contains('/')) {
+        return Err(format!("unit '{unit}' is malformed"));
+    }
     for (part, sign) in [(num, 1), (den.unwrap_or("1"), -1)] {
-        for factor in part.split('.') {
-            let split = factor
+        for f in part.split('.') {
+            let split = f
                 .find(|c: char| c.is_ascii_digit() || c == '-')
-                .unwrap_or(factor.len());
-            let (sym, pow) = factor.split_at(split);
+                .unwrap_or(f.len());
+            let (sym, pow) = f.split_at(split);
             let pow: i32 = if pow.is_empty() {
                 1
             } else {
                 pow.parse()
                     .map_err(|_| format!("bad exponent in unit '{unit}'"))?
             };
-            let base: [i32; 8] = match sym {
-                "" if pow == 1 => [0; 8], // the "1" of "1/m"
-                "kg" => [1, 0, 0, 0, 0, 0, 0, 0],
-                "m" => [0, 1, 0, 0, 0, 0, 0, 0],
-                "s" => [0, 0, 1, 0, 0, 0, 0, 0],
-                "rad" => [0, 0, 0, 0, 0, 0, 0, 1],
-                "N" => [1, 1, -2, 0, 0, 0, 0, 0],
-                "Pa" => [1, -1, -2, 0, 0, 0, 0, 0],
-                "J" => [1, 2, -2, 0, 0, 0, 0, 0],
-                "Hz" => [0, 0, -1, 0, 0, 0, 0, 0],
-                _ => return Err(format!("unit '{unit}': unknown symbol '{factor}'")),
+            let (base, k): ([i32; 8], f64) = match sym {
+                "" if pow == 1 => ([0; 8], 1.0), // the "1" of "1/m"
+                "kg" => ([1, 0, 0, 0, 0, 0, 0, 0], 1.0),
+                "t" => ([1, 0, 0, 0, 0, 0, 0, 0], 1e3),
+                "m" => ([0, 1, 0, 0, 0, 0, 0, 0], 1.0),
+                "km" => ([0, 1, 0, 0, 0, 0, 0, 0], 1e3),
+                "mm" => ([0, 1, 0, 0, 0, 0, 0, 0], 1e-3),
+                "s" => ([0, 0, 1, 0, 0, 0, 0, 0], 1.0),
+                "min" => ([0, 0, 1, 0, 0, 0, 0, 0], 60.0),
+                "h" => ([0, 0, 1, 0, 0, 0, 0, 0], 3600.0),
+                "rad" => ([0, 0, 0, 0, 0, 0, 0, 1], 1.0),
+                "deg" => ([0, 0, 0, 0, 0, 0, 0, 1], std::f64::consts::PI / 180.0),
+                "N" => ([1, 1, -2, 0, 0, 0, 0, 0], 1.0),
+                "kN" => ([1, 1, -2, 0, 0, 0, 0, 0], 1e3),
+                "Pa" => ([1, -1, -2, 0, 0, 0, 0, 0], 1.0),
+                "J" => ([1, 2, -2, 0, 0, 0, 0, 0], 1.0),
+                "W" => ([1, 2, -3, 0, 0, 0, 0, 0], 1.0),
+                "Hz" => ([0, 0, -1, 0, 0, 0, 0, 0], 1.0),
+                _ => return Err(format!("unit '{unit}': unknown symbol '{f}'")),
             };
-            for k in 0..8 {
-                exp[k] += sign * pow * base[k];
+            for i in 0..8 {
+                exp[i] += sign * pow * base[i];
             }
+            factor *= k.powi(sign * pow);
         }
     }
-    Ok(exp)
+    Ok(BaseUnit {
+        exponents: exp,
+        factor,
+    })
+}
+
+#[cfg(test)]
+mod unit_tests {
+    use super::*;
+
+    #[test]
+    fn units_reduce_to_si_base_exponents_and_factors() {
+        let u = |s| base_units(s).unwrap();
+        assert_eq!(u("N.m").exponents, [1, 2, -2, 0, 0, 0, 0, 0]);
+        assert_eq!(u("m/s2").exponents, [0, 1, -2, 0, 0, 0, 0, 0]);
+        assert_eq!(u("1/m").exponents, [0, -1, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(u("1").exponents, [0; 8]);
+        assert_eq!(u("rad/s").exponents, [0, 0, -1, 0, 0, 0, 0, 1]);
+        let kmh = u("km/h");
+        assert_eq!(kmh.exponents, [0, 1, -1, 0, 0, 0, 0, 0]);
+        assert!((kmh.factor - 1.0 / 3.6).abs() < 1e-15);
+        assert!((u("mm").factor - 1e-3).abs() < 1e-18);
+        assert!(base_units("furlong").is_err());
+        assert!(base_units("m/").is_err());
+        assert!(base_units("m/s/s").is_err());
+    }
 }
 
 fn causality_str(c: Causality) -> &'static str {
@@ -271,7 +317,7 @@ fn write_xml(info: &ModelInfo, model_name: &str, vars: &[Variable]) -> std::io::
     ))?;
     let tool = format!("curvebridge-fmi2 {}", env!("CARGO_PKG_VERSION"));
     // Units, in name order.
-    let mut units: BTreeMap<&str, [i32; 8]> = BTreeMap::new();
+    let mut units: BTreeMap<&str, BaseUnit> = BTreeMap::new();
     for v in vars {
         if let Some(u) = &v.unit
             && let Ok(e) = base_units(u)
@@ -324,14 +370,17 @@ fn write_xml(info: &ModelInfo, model_name: &str, vars: &[Variable]) -> std::io::
             if !units.is_empty() {
                 w.create_element("UnitDefinitions")
                     .write_inner_content(|w| {
-                        for (name, e) in &units {
+                        for (name, b) in &units {
                             let labels = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-                            let vals: Vec<(String, String)> = labels
+                            let mut vals: Vec<(String, String)> = labels
                                 .iter()
-                                .zip(e)
+                                .zip(&b.exponents)
                                 .filter(|(_, x)| **x != 0)
                                 .map(|(l, x)| (l.to_string(), x.to_string()))
                                 .collect();
+                            if b.factor != 1.0 {
+                                vals.push(("factor".into(), num(b.factor)));
+                            }
                             w.create_element("Unit")
                                 .with_attribute(("name", *name))
                                 .write_inner_content(|w| {

@@ -29,7 +29,6 @@ pub fn variables() -> Vec<Variable> {
             .with_description(d)
     };
     let mut zeta = p("zeta", ZETA, 0.0, "1", "modal damping ratio");
-    zeta.unit = None;
     zeta.variability = Variability::Tunable;
     let mut a = Variable::real("a_mid", A_MID, Causality::Output)
         .with_unit("m/s2")
