@@ -255,28 +255,6 @@ pub fn base_units(unit: &str) -> Result<BaseUnit, String> {
     })
 }
 
-#[cfg(test)]
-mod unit_tests {
-    use super::*;
-
-    #[test]
-    fn units_reduce_to_si_base_exponents_and_factors() {
-        let u = |s| base_units(s).unwrap();
-        assert_eq!(u("N.m").exponents, [1, 2, -2, 0, 0, 0, 0, 0]);
-        assert_eq!(u("m/s2").exponents, [0, 1, -2, 0, 0, 0, 0, 0]);
-        assert_eq!(u("1/m").exponents, [0, -1, 0, 0, 0, 0, 0, 0]);
-        assert_eq!(u("1").exponents, [0; 8]);
-        assert_eq!(u("rad/s").exponents, [0, 0, -1, 0, 0, 0, 0, 1]);
-        let kmh = u("km/h");
-        assert_eq!(kmh.exponents, [0, 1, -1, 0, 0, 0, 0, 0]);
-        assert!((kmh.factor - 1.0 / 3.6).abs() < 1e-15);
-        assert!((u("mm").factor - 1e-3).abs() < 1e-18);
-        assert!(base_units("furlong").is_err());
-        assert!(base_units("m/").is_err());
-        assert!(base_units("m/s/s").is_err());
-    }
-}
-
 fn causality_str(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
@@ -556,4 +534,26 @@ fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> std::io
             Ok(())
         })?;
     Ok(())
+}
+
+#[cfg(test)]
+mod unit_tests {
+    use super::*;
+
+    #[test]
+    fn units_reduce_to_si_base_exponents_and_factors() {
+        let u = |s| base_units(s).unwrap();
+        assert_eq!(u("N.m").exponents, [1, 2, -2, 0, 0, 0, 0, 0]);
+        assert_eq!(u("m/s2").exponents, [0, 1, -2, 0, 0, 0, 0, 0]);
+        assert_eq!(u("1/m").exponents, [0, -1, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(u("1").exponents, [0; 8]);
+        assert_eq!(u("rad/s").exponents, [0, 0, -1, 0, 0, 0, 0, 1]);
+        let kmh = u("km/h");
+        assert_eq!(kmh.exponents, [0, 1, -1, 0, 0, 0, 0, 0]);
+        assert!((kmh.factor - 1.0 / 3.6).abs() < 1e-15);
+        assert!((u("mm").factor - 1e-3).abs() < 1e-18);
+        assert!(base_units("furlong").is_err());
+        assert!(base_units("m/").is_err());
+        assert!(base_units("m/s/s").is_err());
+    }
 }
