@@ -141,6 +141,67 @@ impl Default for Sampling {
     }
 }
 
+/// One term a·cos(Ω x + φ) of the trigonometric series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Term {
+    /// Harmonic number k: Ω = 2πk/P.
+    pub harmonic: usize,
+    /// Spatial angular frequency Ω (rad/m).
+    pub omega: f64,
+    /// Amplitude a = √(2σ²) (m).
+    pub amplitude_m: f64,
+    /// Phase φ (rad).
+    pub phase_rad: f64,
+}
+
+/// The series behind a sample: period and terms of profile, alignment and cross-level.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Period P = n·Δs (m).
+    pub period_m: f64,
+    /// Terms per channel, in [`Channel::ALL`] order.
+    pub channels: [Vec<Term>; 3],
+}
+
+impl Series {
+    /// Terms of the harmonics of P = n·step inside the band, with phases drawn in order
+    /// (channel by channel, k ascending) from ChaCha8 seeded with `p.seed`.
+    fn new(p: &IrregularityParams, fra: &FraClass, n: usize, step_m: f64) -> Series {
+        let (lo, hi) = (2.0 * PI / p.band_max_m, 2.0 * PI / p.band_min_m);
+        let period_m = n as f64 * step_m;
+        let d_omega = 2.0 * PI / period_m;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(p.seed);
+        let channels = Channel::ALL.map(|ch| {
+            let mut terms = Vec::new();
+            for k in 1..n / 2 {
+                let omega = k as f64 * d_omega;
+                let b_lo = (omega - 0.5 * d_omega).max(lo);
+                let b_hi = (omega + 0.5 * d_omega).min(hi);
+                if b_hi <= b_lo {
+                    continue;
+                }
+                let u = (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+                terms.push(Term {
+                    harmonic: k,
+                    omega,
+                    amplitude_m: (2.0 * fra.band_variance(ch, b_lo, b_hi)).sqrt(),
+                    phase_rad: u * 2.0 * PI,
+                });
+            }
+            terms
+        });
+        Series { period_m, channels }
+    }
+
+    /// Direct sum of one channel at x (m), no fade-in: the definition, for checks.
+    pub fn sum(&self, channel: usize, x: f64) -> f64 {
+        self.channels[channel]
+            .iter()
+            .map(|t| t.amplitude_m * (t.omega * x + t.phase_rad).cos())
+            .sum()
+    }
+}
+
 /// Largest grid (points): 2²² × 48 bytes ≈ 200 MB.
 const MAX_POINTS: usize = 1 << 22;
 
@@ -181,6 +242,7 @@ impl RailIrregularity {
 struct Grid {
     params: IrregularityParams,
     sampling: Sampling,
+    series: Series,
     /// Per node: profile, d/ds, alignment, d/ds, cross-level, d/ds (m, m/m).
     nodes: Vec<[f64; 6]>,
 }
@@ -233,33 +295,23 @@ impl Irregularity {
             ));
         }
         let n = (wanted as usize).next_power_of_two().max(16);
-        let period = n as f64 * s.step_m;
-        let d_omega = 2.0 * PI / period;
+        let series = Series::new(p, &fra, n, s.step_m);
         let fft = Fft::new(n);
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(p.seed);
         let mut nodes = vec![[0.0; 6]; n];
         let mut spec = vec![[0.0; 2]; n];
-        for (c, ch) in Channel::ALL.into_iter().enumerate() {
+        for (c, terms) in series.channels.iter().enumerate() {
             spec.iter_mut().for_each(|z| *z = [0.0, 0.0]);
-            // Hermitian spectra G (value) and i·Ω·G (slope), packed as G + i·(iΩG) so one
-            // inverse FFT returns value + i·slope.
-            for k in 1..n / 2 {
-                let omega = k as f64 * d_omega;
-                let b_lo = (omega - 0.5 * d_omega).max(lo);
-                let b_hi = (omega + 0.5 * d_omega).min(hi);
-                if b_hi <= b_lo {
-                    continue;
-                }
-                let amp = (2.0 * fra.band_variance(ch, b_lo, b_hi)).sqrt();
-                let phase = (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64) * 2.0 * PI;
-                let g = [0.5 * amp * libm::cos(phase), 0.5 * amp * libm::sin(phase)];
-                // Value part G_k = g, G_{n-k} = conj(g); slope part H_k = iΩ g,
-                // H_{n-k} = conj(H_k) = −iΩ conj(g). Packed P = G + iH.
-                let h = [-omega * g[1], omega * g[0]];
-                let hc = [h[0], -h[1]];
-                let gc = [g[0], -g[1]];
-                spec[k] = add_i(g, h);
-                spec[n - k] = add_i(gc, hc);
+            // Hermitian spectra G (value) and H = iΩG (slope), packed as G + iH so that one
+            // inverse FFT returns value + i·slope: G_k = g, G_{n−k} = conj(g), H_{n−k} =
+            // conj(H_k), with g = (a/2)e^{iφ}.
+            for t in terms {
+                let g = [
+                    0.5 * t.amplitude_m * libm::cos(t.phase_rad),
+                    0.5 * t.amplitude_m * libm::sin(t.phase_rad),
+                ];
+                let h = [-t.omega * g[1], t.omega * g[0]];
+                spec[t.harmonic] = add_i(g, h);
+                spec[n - t.harmonic] = add_i([g[0], -g[1]], [h[0], -h[1]]);
             }
             fft.inverse(&mut spec);
             for (node, z) in nodes.iter_mut().zip(&spec) {
@@ -271,6 +323,7 @@ impl Irregularity {
             grid: Some(Arc::new(Grid {
                 params: p.clone(),
                 sampling: s.clone(),
+                series,
                 nodes,
             })),
         })
@@ -284,6 +337,11 @@ impl Irregularity {
     /// The parameters it was generated from (`None` for [`Irregularity::zero`]).
     pub fn params(&self) -> Option<&IrregularityParams> {
         self.grid.as_ref().map(|g| &g.params)
+    }
+
+    /// The trigonometric series behind the sample (`None` for [`Irregularity::zero`]).
+    pub fn series(&self) -> Option<&Series> {
+        self.grid.as_ref().map(|g| &g.series)
     }
 
     /// Period P of the sample (m); infinite for [`Irregularity::zero`].

@@ -25,7 +25,9 @@ pub mod irregularity;
 pub mod route;
 
 pub use frames::MovingFrame;
-pub use irregularity::{Irregularity, IrregularityParams, RailIrregularity, Sampling};
+pub use irregularity::{
+    Irregularity, IrregularityParams, RailIrregularity, Sampling, Series, Term,
+};
 pub use route::{Element, ElementKind, Hand, Route, TrackPoint};
 
 /// Standard gauge (m).

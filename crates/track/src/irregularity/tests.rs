@@ -267,3 +267,35 @@ fn bad_parameters_name_the_field() {
         "{err}"
     );
 }
+
+/// The FFT synthesis equals the direct sum of the series r(x) = Σ a_k cos(Ω_k x + φ_k)
+/// (physics.md §2.4) at off-grid points beyond the fade-in, to 1e-4 of the RMS (the cubic
+/// Hermite error bound at Δs = 0.05 m); slopes against the differentiated sum likewise.
+#[test]
+fn fft_synthesis_equals_direct_series_sum() {
+    let p = IrregularityParams::fra(5, 800.0, 5);
+    let irr = Irregularity::generate(&p).unwrap();
+    let series = irr.series().unwrap();
+    assert_eq!(series.period_m, irr.period_m());
+    assert!(series.channels.iter().all(|c| c.len() >= 1024));
+    let rms = p.target_rms().unwrap();
+    for k in 0..60 {
+        let x = 21.0 + k as f64 * 12.345;
+        let (v, d) = irr.at_and_slope(x);
+        for (c, r) in rms.iter().enumerate() {
+            let direct = series.sum(c, x);
+            assert!(
+                (channel(&v, c) - direct).abs() < 1e-4 * r,
+                "x = {x} c = {c}"
+            );
+            let slope: f64 = series.channels[c]
+                .iter()
+                .map(|t| -t.amplitude_m * t.omega * (t.omega * x + t.phase_rad).sin())
+                .sum();
+            assert!(
+                (channel(&d, c) - slope).abs() < 1e-4 * r * 2.0 * PI,
+                "slope x = {x}"
+            );
+        }
+    }
+}
