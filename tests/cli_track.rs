@@ -84,6 +84,16 @@ fn route_csv_table_and_elements() {
     assert_eq!(els[4]["hand"], "right");
     assert_eq!(els[4]["start_m"], 3690.0);
     assert!((els[4]["cant_start_mm"].as_f64().unwrap() + 85.0).abs() < 1e-9);
+    // --toml prints a file that reads back to the same route.
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&["route", "--toml"]);
+    let path = write(dir.path(), "copy.toml", &stdout(&o));
+    let o = run(&["route", "--route", &path, "--toml"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let again = write(dir.path(), "again.toml", &stdout(&o));
+    let a = run(&["route", "--route", &again, "--step", "7", "--csv"]);
+    let b = run(&["route", "--step", "7", "--csv"]);
+    assert_eq!(stdout(&a), stdout(&b));
     let o = run(&["route", "--help"]);
     assert!(stdout(&o).contains("Examples:"));
 }

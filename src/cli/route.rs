@@ -13,6 +13,7 @@ Examples:
   curvebridge route --step 10 --csv > s.csv  CSV with units in the column names
   curvebridge route --route line.toml --json
   curvebridge route --elements              start/end chainage, radius, hand, cant
+  curvebridge route --toml > my-line.toml   the default route file, to edit
 
 Conventions: heading from global X towards Z (Z is right of X, Y up); curvature
 positive for a left-hand curve; cant positive when the right rail is higher
@@ -38,6 +39,10 @@ pub struct Args {
     /// Print the element list instead of points.
     #[arg(long)]
     pub elements: bool,
+    /// Print the route file itself (the annotated source for the embedded default): a
+    /// starting point for your own line.
+    #[arg(long, conflicts_with_all = ["json", "csv", "elements"])]
+    pub toml: bool,
 }
 
 /// One printed point.
@@ -115,7 +120,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(path) => Route::from_file(path)?,
         None => Route::embedded_default(),
     };
-    let text = if args.elements {
+    let text = if args.toml {
+        match &args.route {
+            Some(_) => route.to_toml_string(),
+            None => curvebridge_track::route::DEFAULT_ROUTE_TOML.to_string(),
+        }
+    } else if args.elements {
         render_elements(&route, &args)?
     } else {
         render_points(&route, &args)?

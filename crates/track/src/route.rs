@@ -138,6 +138,7 @@ impl Element {
 
 #[derive(Debug)]
 struct RouteData {
+    spec: RouteSpec,
     name: String,
     origin: String,
     elements: Vec<Element>,
@@ -190,6 +191,7 @@ impl Route {
         let length = elements.last().map_or(0.0, |e| e.end_m);
         Ok(Route {
             data: Arc::new(RouteData {
+                spec: spec.clone(),
                 name: spec.name.clone(),
                 origin: origin.to_string(),
                 elements,
@@ -245,6 +247,15 @@ impl Route {
     /// Chainage where a bridge of a [`Route::single_curve`] route starts (m).
     pub fn single_curve_bridge_start_m() -> f64 {
         SINGLE_CURVE_RUN_IN_M + SINGLE_CURVE_TRANSITION_M + SINGLE_CURVE_MARGIN_M
+    }
+    /// The description the route was built from.
+    pub fn spec(&self) -> &RouteSpec {
+        &self.data.spec
+    }
+    /// The route as a route-file TOML text ([`Route::from_toml_str`] reads it back to the
+    /// same route), e.g. to hand a route to an FMU as a string parameter.
+    pub fn to_toml_string(&self) -> String {
+        file::to_toml(&self.data.spec)
     }
     /// Name given in the file.
     pub fn name(&self) -> &str {

@@ -154,6 +154,25 @@ struct ArcFields {
     cant_mm: Option<f64>,
 }
 
+#[derive(Serialize)]
+struct FileOut<'a> {
+    name: &'a str,
+    cant: &'a CantRule,
+    start: &'a Start,
+    element: &'a [ElementSpec],
+}
+
+/// Route-file TOML of a description.
+pub(super) fn to_toml(spec: &RouteSpec) -> String {
+    toml::to_string(&FileOut {
+        name: &spec.name,
+        cant: &spec.cant,
+        start: &spec.start,
+        element: &spec.elements,
+    })
+    .expect("a route description always serialises to TOML")
+}
+
 fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
 }

@@ -343,3 +343,18 @@ fn errors_are_one_line() {
         assert!(!err(text).contains('\n'), "{}", err(text));
     }
 }
+
+/// to_toml_string → from_toml_str rebuilds the same route (elements equal, points equal).
+#[test]
+fn toml_round_trip() {
+    for route in [
+        Route::embedded_default(),
+        Route::single_curve(450.0, 72.0).unwrap(),
+    ] {
+        let text = route.to_toml_string();
+        let back = Route::from_toml_str(&text, "round-trip").unwrap();
+        assert_eq!(back.spec(), route.spec());
+        assert_eq!(back.elements(), route.elements());
+        assert_eq!(back.point(1234.5), route.point(1234.5));
+    }
+}
