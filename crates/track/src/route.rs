@@ -51,6 +51,22 @@ impl TrackPoint {
     pub fn radius_m(&self) -> f64 {
         1.0 / self.curvature.abs()
     }
+    /// Unit tangent in global (X, Y, Z).
+    pub fn tangent(&self) -> [f64; 3] {
+        let (s, c) = self.heading.sin_cos();
+        [c, 0.0, s]
+    }
+    /// Horizontal unit vector to the right of the tangent, global (X, Y, Z).
+    pub fn right(&self) -> [f64; 3] {
+        let (s, c) = self.heading.sin_cos();
+        [-s, 0.0, c]
+    }
+    /// Global position (m) of the point `right_m` to the right (horizontally) and `up_m`
+    /// above the centreline point, e.g. a girder axis or a bearing for the bridge model.
+    pub fn offset(&self, right_m: f64, up_m: f64) -> [f64; 3] {
+        let r = self.right();
+        [self.x + right_m * r[0], up_m, self.z + right_m * r[2]]
+    }
 }
 
 /// What an alignment element is.

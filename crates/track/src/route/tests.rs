@@ -358,3 +358,16 @@ fn toml_round_trip() {
         assert_eq!(back.point(1234.5), route.point(1234.5));
     }
 }
+
+/// Offsets: at heading 0 right is +Z; on the left-hand R = 400 m arc a point 400 m to the
+/// left (right_m = −400) is the arc centre (1e-9 m).
+#[test]
+fn track_point_offsets() {
+    let p = TrackPoint::default();
+    assert_eq!(p.offset(2.0, 1.0), [0.0, 1.0, 2.0]);
+    assert_eq!(p.tangent(), [1.0, 0.0, 0.0]);
+    let route = Route::embedded_default();
+    let c1 = route.point(2600.0).offset(-400.0, 0.0);
+    let c2 = route.point(3500.0).offset(-400.0, 0.0);
+    assert!((c1[0] - c2[0]).abs() < 1e-9 && (c1[2] - c2[2]).abs() < 1e-9);
+}
