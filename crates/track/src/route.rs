@@ -18,6 +18,7 @@
 
 mod file;
 mod geometry;
+mod resolve;
 
 pub use file::{CantRule, ElementSpec, RouteSpec, Start};
 
@@ -191,7 +192,7 @@ impl Route {
     }
     /// Build a route from an in-memory description (validated like a file).
     pub fn from_spec(spec: &RouteSpec, origin: &str) -> Result<Route, TrackError> {
-        let mut elements = file::resolve(spec, origin)?;
+        let mut elements = resolve::resolve(spec, origin)?;
         let mut tables = Vec::with_capacity(elements.len());
         let mut pos = [spec.start.x_m, spec.start.z_m];
         let mut heading = spec.start.heading_deg.to_radians();

@@ -1,4 +1,5 @@
-//! The route file schema (TOML) and its validation into resolved elements.
+//! The route file schema (TOML): parsing with errors that name the element and field,
+//! and writing back. Value rules are checked in `resolve`.
 //!
 //! ```toml
 //! name = "My line"
@@ -30,7 +31,7 @@
 //! them; a transition's neighbours must be tangents or arcs (a missing neighbour at the
 //! route ends counts as a tangent).
 
-use super::{Element, ElementKind, Hand};
+use super::{ElementKind, Hand};
 use crate::TrackError;
 use serde::{Deserialize, Serialize};
 
@@ -257,7 +258,7 @@ pub(super) fn parse(text: &str, origin: &str) -> Result<RouteSpec, TrackError> {
     })
 }
 
-fn element_err(
+pub(super) fn element_err(
     origin: &str,
     number: usize,
     kind: &str,
@@ -273,213 +274,4 @@ fn element_err(
         value: value.to_string(),
         reason: reason.to_string(),
     }))
-}
-
-/// Validate a description and resolve each element's curvature and cant at both ends and
-/// its chainage. Plan positions are filled in by the caller.
-pub(super) fn resolve(spec: &RouteSpec, origin: &str) -> Result<Vec<Element>, TrackError> {
-    let rule = &spec.cant;
-    let v = rule.design_speed_kmh;
-    if !(v.is_finite() && v > 0.0 && v <= 400.0) {
-        return Err(TrackError::field(
-            origin,
-            "cant.design_speed_kmh",
-            v,
-            "must be in (0, 400] km/h",
-        ));
-    }
-    if !(rule.max_mm.is_finite() && rule.max_mm > 0.0 && rule.max_mm <= 200.0) {
-        return Err(TrackError::field(
-            origin,
-            "cant.max_mm",
-            rule.max_mm,
-            "must be in (0, 200] mm",
-        ));
-    }
-    if !(rule.round_mm.is_finite() && rule.round_mm >= 0.0) {
-        return Err(TrackError::field(
-            origin,
-            "cant.round_mm",
-            rule.round_mm,
-            "must be ≥ 0",
-        ));
-    }
-    for (field, value) in [
-        ("start.x_m", spec.start.x_m),
-        ("start.z_m", spec.start.z_m),
-        ("start.heading_deg", spec.start.heading_deg),
-    ] {
-        if !value.is_finite() {
-            return Err(TrackError::field(origin, field, value, "must be finite"));
-        }
-    }
-    if spec.elements.is_empty() {
-        return Err(TrackError::field(
-            origin,
-            "element",
-            "[]",
-            "a route needs at least one [[element]]",
-        ));
-    }
-
-    // Curvature and cant height of each non-transition element (constant along it).
-    let mut fixed: Vec<Option<(f64, f64)>> = Vec::with_capacity(spec.elements.len());
-    for (i, el) in spec.elements.iter().enumerate() {
-        let (n, kind) = (i + 1, el.kind().name());
-        let l = el.length_m();
-        if !(l.is_finite() && l > 0.0) {
-            return Err(element_err(origin, n, kind, "length_m", l, "must be > 0"));
-        }
-        fixed.push(match el {
-            ElementSpec::Tangent { .. } => Some((0.0, 0.0)),
-            ElementSpec::Transition { .. } => None,
-            ElementSpec::Arc {
-                radius_m,
-                hand,
-                cant_mm,
-                ..
-            } => {
-                let r = *radius_m;
-                if !(r.is_finite() && r > 0.0) {
-                    return Err(element_err(origin, n, kind, "radius_m", r, "must be > 0"));
-                }
-                let h_mm = match cant_mm {
-                    Some(c) if !(c.is_finite() && *c >= 0.0) => {
-                        return Err(element_err(
-                            origin,
-                            n,
-                            kind,
-                            "cant_mm",
-                            c,
-                            "must be ≥ 0 (the outer rail is raised; `hand` picks the side)",
-                        ));
-                    }
-                    Some(c) if *c > rule.max_mm => {
-                        return Err(element_err(
-                            origin,
-                            n,
-                            kind,
-                            "cant_mm",
-                            c,
-                            &format!(
-                                "exceeds the maximum cant of {} mm ([cant] max_mm)",
-                                rule.max_mm
-                            ),
-                        ));
-                    }
-                    Some(c) => *c,
-                    None => rule.cant_mm(r),
-                };
-                Some((hand.sign() / r, hand.sign() * h_mm * 1e-3))
-            }
-        });
-    }
-
-    let mut out = Vec::with_capacity(spec.elements.len());
-    let mut s = 0.0;
-    for (i, el) in spec.elements.iter().enumerate() {
-        let (n, kind) = (i + 1, el.kind());
-        let (start, end) = match fixed[i] {
-            Some(v) => {
-                if let Some(Some(prev)) = i.checked_sub(1).map(|j| fixed[j]) {
-                    check_join(origin, &spec.elements, i, prev, v, s)?;
-                }
-                (v, v)
-            }
-            None => {
-                let neighbour = |j: Option<usize>| -> Result<(f64, f64), TrackError> {
-                    match j.and_then(|j| fixed.get(j).map(|f| (j, *f))) {
-                        None => Ok((0.0, 0.0)),
-                        Some((_, Some(v))) => Ok(v),
-                        Some((j, None)) => Err(element_err(
-                            origin,
-                            n,
-                            kind.name(),
-                            "kind",
-                            "\"transition\"",
-                            &format!(
-                                "a transition must lie between tangents or arcs, not next to element {} (transition)",
-                                j + 1
-                            ),
-                        )),
-                    }
-                };
-                (neighbour(i.checked_sub(1))?, neighbour(Some(i + 1))?)
-            }
-        };
-        let (radius_m, hand) = match el {
-            ElementSpec::Arc { radius_m, hand, .. } => (Some(*radius_m), Some(*hand)),
-            _ => (None, None),
-        };
-        let l = el.length_m();
-        out.push(Element {
-            kind,
-            start_m: s,
-            end_m: s + l,
-            radius_m,
-            hand,
-            curvature_start_1_per_m: start.0,
-            curvature_end_1_per_m: end.0,
-            cant_start_m: start.1,
-            cant_end_m: end.1,
-            x_start_m: 0.0,
-            z_start_m: 0.0,
-            heading_start_rad: 0.0,
-        });
-        s += l;
-    }
-    Ok(out)
-}
-
-/// Curvature and cant must not jump where two non-transition elements meet.
-fn check_join(
-    origin: &str,
-    elements: &[ElementSpec],
-    i: usize,
-    prev: (f64, f64),
-    this: (f64, f64),
-    s: f64,
-) -> Result<(), TrackError> {
-    let (el, before) = (&elements[i], &elements[i - 1]);
-    let (kind, field, value) = match el {
-        ElementSpec::Arc { radius_m, .. } => ("arc", "radius_m", radius_m.to_string()),
-        _ => (
-            el.kind().name(),
-            "kind",
-            format!("\"{}\"", el.kind().name()),
-        ),
-    };
-    let join = format!(
-        "at the join with element {} ({}) at s = {s} m",
-        i,
-        before.kind().name()
-    );
-    if (prev.0 - this.0).abs() > 1e-12 {
-        return Err(element_err(
-            origin,
-            i + 1,
-            kind,
-            field,
-            value,
-            &format!(
-                "curvature jumps from {:.6} to {:.6} 1/m {join}: insert a transition",
-                prev.0, this.0
-            ),
-        ));
-    }
-    if (prev.1 - this.1).abs() > 1e-9 {
-        return Err(element_err(
-            origin,
-            i + 1,
-            kind,
-            "cant_mm",
-            format!("{:.1}", this.1.abs() * 1e3),
-            &format!(
-                "cant jumps from {:.1} to {:.1} mm {join}: insert a transition",
-                prev.1 * 1e3,
-                this.1 * 1e3
-            ),
-        ));
-    }
-    Ok(())
 }
