@@ -10,7 +10,7 @@
 //! (n a power of two), so the series is evaluated at all n grid points by one inverse FFT
 //! per channel, together with its exact derivative (the iΩ_k-weighted series). Between
 //! grid points `at`/`slope_at` interpolate by cubic Hermite from the exact values and
-//! slopes (C¹, relative error ≈ (Ω Δs)⁴/384 ≈ 4·10⁻⁵ at λ = 1 m, Δs = 0.05 m): O(1) per
+//! slopes (C¹, relative error ≈ (Ω Δs)⁴/384 ≈ 3·10⁻⁵ at λ = 1 m, Δs = 0.05 m): O(1) per
 //! call, never a sum over the series.
 //!
 //! Default band 1–50 m: the usual Chinese VBI truncation (physics.md §2.3); at the seed's

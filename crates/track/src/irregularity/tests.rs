@@ -299,3 +299,11 @@ fn fft_synthesis_equals_direct_series_sum() {
         }
     }
 }
+
+/// Route and Irregularity can be shared across the study's worker threads.
+#[test]
+fn shared_types_are_send_sync() {
+    fn check<T: Send + Sync + Clone>() {}
+    check::<Irregularity>();
+    check::<crate::Route>();
+}
