@@ -214,9 +214,13 @@ pub struct RailIrregularity {
     pub alignment: f64,
     /// Cross-level: right rail height − left rail height.
     pub crosslevel: f64,
+    /// Left rail vertical = profile − cross-level/2, positive up.
     pub left_vertical: f64,
+    /// Right rail vertical = profile + cross-level/2, positive up.
     pub right_vertical: f64,
+    /// Left rail lateral = alignment, positive to the right.
     pub left_lateral: f64,
+    /// Right rail lateral = alignment, positive to the right.
     pub right_lateral: f64,
 }
 
@@ -238,13 +242,24 @@ impl RailIrregularity {
     }
 }
 
-#[derive(Debug)]
 struct Grid {
     params: IrregularityParams,
     sampling: Sampling,
     series: Series,
     /// Per node: profile, d/ds, alignment, d/ds, cross-level, d/ds (m, m/m).
     nodes: Vec<[f64; 6]>,
+}
+
+impl std::fmt::Debug for Grid {
+    /// A summary: the grid itself is megabytes.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Grid")
+            .field("params", &self.params)
+            .field("sampling", &self.sampling)
+            .field("points", &self.nodes.len())
+            .field("period_m", &self.series.period_m)
+            .finish()
+    }
 }
 
 /// A sampled irregularity along the track. Cheap to clone (shared grid).
