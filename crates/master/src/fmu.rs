@@ -12,7 +12,7 @@
 //! `set_*` → `fmi2Set*` (parameters while instantiated, inputs later); `setup` →
 //! `fmi2SetupExperiment` + `fmi2EnterInitializationMode`; `initialize` →
 //! `fmi2ExitInitializationMode`; `do_step` → `fmi2DoStep`; `save_state` → `fmi2GetFMUstate`
-//! into one FMU-owned state kept by the importer (the bytes handed to the master are a
+//! (after freeing the previous one) into the one FMU-owned state kept by the importer (the bytes handed to the master are a
 //! ticket naming that state, since most FMUs cannot serialise: PythonFMU cannot);
 //! `restore_state` → `fmi2SetFMUstate` of that state; `reset` → `fmi2Reset`. Drop frees the
 //! saved state, terminates and frees the instance — except after fmi2Fatal, when the
@@ -452,8 +452,19 @@ impl Subsystem for FmuSubsystem {
                 self.instance_name, self.md.model_name
             )));
         }
-        let mut state = self.saved.get();
-        // SAFETY: `state` is null or a state this instance returned; the FMU overwrites it.
+        // Free the previous state and take a new one, rather than let the FMU overwrite
+        // it in place (which the standard allows): PythonFMU 0.7 leaks the old state when
+        // handed a non-null one (measured: ~500 B per step), and the extra call costs
+        // nothing next to a step.
+        let mut state = self.saved.replace(std::ptr::null_mut());
+        if !state.is_null() {
+            // SAFETY: `state` is a state this instance returned and nobody else holds.
+            let s = unsafe { (self.api.free_fmu_state)(self.component, &mut state) };
+            self.check_ref("fmi2FreeFMUstate", s)
+                .map_err(SubsystemError::State)?;
+        }
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: a null `state` asks the FMU to allocate a new one.
         let s = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
         self.saved.set(state);
         self.check_ref("fmi2GetFMUstate", s)

@@ -150,6 +150,33 @@ fn failing_step_is_reported_and_every_instance_freed() {
 }
 
 #[test]
+fn iterative_run_frees_its_fmu_states() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (unpacked, fmu) = common::build_integrators(tmp.path(), 1, true);
+    let live = common::Live::open(&unpacked);
+    let ssp = oscillator_ssp(tmp.path(), &fmu, &[]);
+    let mut system = curvebridge_master::ssp::SspSystem::open(&ssp).unwrap();
+    for c in &mut system.components {
+        c.source = unpacked.clone();
+    }
+    let settings = Settings {
+        step: 0.01,
+        algorithm: Algorithm::Iterative {
+            tolerance: 1e-10,
+            max_iterations: 20,
+        },
+        ..Settings::default()
+    };
+    let mut sim = CoSimulation::from_ssp(&system, &settings).unwrap();
+    let (_, summary) = sim.run(&settings, &mut |_| true).unwrap();
+    assert!(summary.iterations_max >= 2);
+    // One saved state per instance at any time, all freed with the instances.
+    assert_eq!((live.count(), live.states()), (2, 2));
+    drop(sim);
+    assert_eq!((live.count(), live.states()), (0, 0));
+}
+
+#[test]
 fn wrong_guid_quotes_the_fmu() {
     let tmp = tempfile::tempdir().unwrap();
     let (unpacked, _) = common::build_integrators(tmp.path(), 1, true);

@@ -81,9 +81,15 @@ impl Live {
     }
     /// Instances created and not yet freed.
     pub fn count(&self) -> i32 {
+        self.call("integrators_live_instances")
+    }
+    /// FMU states created and not yet freed.
+    pub fn states(&self) -> i32 {
+        self.call("integrators_live_states")
+    }
+    fn call(&self, name: &str) -> i32 {
         unsafe {
-            let f: libloading::Symbol<unsafe extern "C" fn() -> i32> =
-                self.0.get("integrators_live_instances").unwrap();
+            let f: libloading::Symbol<unsafe extern "C" fn() -> i32> = self.0.get(name).unwrap();
             f()
         }
     }
