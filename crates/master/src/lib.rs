@@ -14,9 +14,11 @@ pub mod logger;
 pub mod model_description;
 pub mod params;
 pub mod python;
+pub mod record;
 pub mod run;
 pub mod ssp;
 
 pub use fmu::{FmuSubsystem, LoadOptions};
 pub use model_description::ModelDescription;
-pub use run::{CoSimulation, Recording, Settings, Summary};
+pub use record::{Column, Extremes, Recording};
+pub use run::{CoSimulation, Settings, Summary};

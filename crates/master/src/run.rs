@@ -9,6 +9,7 @@
 //! for steps, the time and status; dropping the [`CoSimulation`] frees every instance.
 
 use crate::fmu::{FmuSubsystem, LoadOptions};
+use crate::record::{self, Column, Recording};
 use crate::ssp::SspSystem;
 use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
 use std::path::Path;
@@ -46,83 +47,6 @@ impl Default for Settings {
             set: Vec::new(),
             load: LoadOptions::default(),
         }
-    }
-}
-
-/// A recorded column.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Column {
-    /// `<component>.<variable>`.
-    pub name: String,
-    pub unit: Option<String>,
-}
-
-/// The recorded time series: `rows[i][j]` is column `j` at `times[i]` (s).
-#[derive(Debug, Clone, Default)]
-pub struct Recording {
-    pub columns: Vec<Column>,
-    pub times: Vec<f64>,
-    pub rows: Vec<Vec<f64>>,
-}
-
-/// Extremes of one recorded column over the run.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Extremes {
-    pub name: String,
-    pub unit: Option<String>,
-    pub min: f64,
-    pub max: f64,
-    /// max |value|.
-    pub peak_abs: f64,
-    pub last: f64,
-}
-
-impl Recording {
-    /// Min, max, peak |value| and last value of every column.
-    pub fn extremes(&self) -> Vec<Extremes> {
-        self.columns
-            .iter()
-            .enumerate()
-            .map(|(j, c)| {
-                let vals = self.rows.iter().map(|r| r[j]);
-                let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
-                for v in vals {
-                    min = min.min(v);
-                    max = max.max(v);
-                }
-                Extremes {
-                    name: c.name.clone(),
-                    unit: c.unit.clone(),
-                    min,
-                    max,
-                    peak_abs: min.abs().max(max.abs()),
-                    last: self.rows.last().map_or(f64::NAN, |r| r[j]),
-                }
-            })
-            .collect()
-    }
-
-    /// Column headers: `time_s`, then `<component>.<variable>` with ` [unit]` when known.
-    pub fn headers(&self) -> Vec<String> {
-        let mut h = vec!["time_s".to_string()];
-        h.extend(self.columns.iter().map(|c| match &c.unit {
-            Some(u) => format!("{} [{u}]", c.name),
-            None => c.name.clone(),
-        }));
-        h
-    }
-
-    /// Write as CSV with a header row.
-    pub fn write_csv<W: std::io::Write>(&self, out: W) -> Result<(), String> {
-        let mut w = csv::Writer::from_writer(out);
-        let e = |e: csv::Error| format!("writing CSV: {e}");
-        w.write_record(self.headers()).map_err(e)?;
-        for (t, row) in self.times.iter().zip(&self.rows) {
-            let mut rec = vec![t.to_string()];
-            rec.extend(row.iter().map(|v| v.to_string()));
-            w.write_record(rec).map_err(e)?;
-        }
-        w.flush().map_err(|e| format!("writing CSV: {e}"))
     }
 }
 
@@ -282,7 +206,7 @@ impl CoSimulation {
         }
         crate::params::apply(&mut fmus, &component_names, &values)?;
         // Recorded variables.
-        let (probes, columns) = probes(&fmus, &component_names, &settings.outputs)?;
+        let (probes, columns) = record::probes(&fmus, &component_names, &settings.outputs)?;
         let components: Vec<Box<dyn Subsystem>> = fmus
             .into_iter()
             .map(|f| Box::new(f) as Box<dyn Subsystem>)
@@ -303,7 +227,7 @@ impl CoSimulation {
         Ok(CoSimulation {
             system,
             component_names,
-            batches: batches(&probes),
+            batches: record::batches(&probes),
             scratch: Vec::new(),
             columns,
             start,
@@ -418,76 +342,4 @@ impl CoSimulation {
         summary.run_wall_s = t0.elapsed().as_secs_f64();
         Ok((rec, summary))
     }
-}
-
-/// Group (component, value reference) probes by component, keeping column positions.
-fn batches(probes: &[(usize, u32)]) -> Vec<(usize, Vec<u32>, Vec<usize>)> {
-    let mut out: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
-    for (j, &(c, vr)) in probes.iter().enumerate() {
-        match out.iter_mut().find(|b| b.0 == c) {
-            Some(b) => {
-                b.1.push(vr);
-                b.2.push(j);
-            }
-            None => out.push((c, vec![vr], vec![j])),
-        }
-    }
-    out
-}
-
-type Probes = (Vec<(usize, u32)>, Vec<Column>);
-
-/// Resolve `<component>.<variable>` names (longest component-name match), or take every
-/// Real output when `names` is empty.
-fn probes(
-    fmus: &[FmuSubsystem],
-    components: &[String],
-    names: &[String],
-) -> Result<Probes, String> {
-    let mut probes = Vec::new();
-    let mut columns = Vec::new();
-    let mut push = |c: usize, v: &Variable| {
-        probes.push((c, v.value_reference));
-        columns.push(Column {
-            name: format!("{}.{}", components[c], v.name),
-            unit: v.unit.clone(),
-        });
-    };
-    if names.is_empty() {
-        for (c, f) in fmus.iter().enumerate() {
-            for v in f.variables() {
-                if v.causality == Causality::Output && v.var_type == VarType::Real {
-                    push(c, v);
-                }
-            }
-        }
-        return Ok((probes, columns));
-    }
-    for name in names {
-        let c = crate::params::component_of(name, components).ok_or_else(|| {
-            format!(
-                "output '{name}' must be <component>.<variable> with a component of the system ({})",
-                components.join(", ")
-            )
-        })?;
-        let var = &name[components[c].len() + 1..];
-        let v = fmus[c]
-            .variables()
-            .iter()
-            .find(|v| v.name == var)
-            .ok_or_else(|| {
-                format!(
-                    "output '{name}': component '{}' has no variable '{var}'",
-                    components[c]
-                )
-            })?;
-        if v.var_type != VarType::Real {
-            return Err(format!(
-                "output '{name}' is {:?}; only Real variables are recorded",
-                v.var_type
-            ));
-        }
-        push(c, v);
-    }
-    Ok((probes, columns))
 }
