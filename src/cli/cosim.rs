@@ -57,7 +57,8 @@ pub struct Args {
     /// Time between recorded rows (s), a multiple of --step [default: every step].
     #[arg(long)]
     pub output_interval: Option<f64>,
-    /// Recorded variables as <component>.<variable>, comma-separated [default: every Real output].
+    /// Recorded variables as <component>.<variable>, comma-separated; `*` matches any
+    /// characters (`bridge.span[*].*`) [default: every Real output].
     #[arg(long, value_delimiter = ',')]
     pub outputs: Vec<String>,
     /// Set a parameter (or input start value) after the SSD's values, e.g.
