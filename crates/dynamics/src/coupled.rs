@@ -1,1 +1,464 @@
-//! (in progress)
+//! The coupled in-process simulation: the track–bridge and train subsystems stepped
+//! together with Newmark-β (average acceleration) inside each, and inter-system
+//! iteration within every step (block Gauss–Seidel: bridge with the latest wheel loads,
+//! then train with the new rail motion) until the wheel–rail forces of every wheelset on
+//! the bridge change by less than `coupling_tolerance` × its static axle load. Wheelsets
+//! off the bridge sit on rigid track, so only the vehicles touching the bridge are
+//! re-stepped in later passes (same per-vehicle code as `TrainSubsystem::do_step`).
+//!
+//! The run: the leading wheelset starts `approach_m` before the bridge with every vehicle
+//! in static / steady-curving equilibrium, the irregularity fades in over
+//! `irregularity_fade_m` from there, and the run lasts until the last axle has left the
+//! bridge plus `free_vibration_s`. Deck accelerations are low-pass filtered (4th-order
+//! Butterworth, zero phase, `acceleration_filter_hz`) before their peaks are taken.
+
+use crate::DynamicsError;
+use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry};
+use crate::filter::filtfilt;
+use crate::modes::BridgeModes;
+use crate::settings::SolverSettings;
+use crate::train_subsystem::TrainSubsystem;
+use crate::vehicle::{Consist, RailInput, SafetyPeaks};
+use curvebridge_bridge::{BridgeSpec, ModalSettings, MonitorKind};
+use curvebridge_cosim::Subsystem;
+use curvebridge_track::{IrregularityParams, Route};
+
+/// One case to simulate (the study's contract). Everything else has defaults in
+/// [`RunOptions`]: the embedded seed route, the default train, default solver settings.
+#[derive(Debug, Clone)]
+pub struct SimulationCase {
+    pub bridge: BridgeSpec,
+    pub speed_kmh: f64,
+    /// `None`: no irregularity.
+    pub irregularity: Option<IrregularityParams>,
+    /// Time step (s); overrides `RunOptions::settings.dt`.
+    pub dt: f64,
+}
+
+impl SimulationCase {
+    /// A case without irregularity at the default time step.
+    pub fn new(bridge: BridgeSpec, speed_kmh: f64) -> Self {
+        SimulationCase {
+            bridge,
+            speed_kmh,
+            irregularity: None,
+            dt: SolverSettings::default().dt,
+        }
+    }
+}
+
+/// What else defines a run (defaults: the seed's route and train, default settings).
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// The route the bridge sits on (default: the embedded seed S-curve).
+    pub route: Route,
+    /// Track geometry for the run; `None` = the route's.
+    pub geometry: Option<TrackGeometry>,
+    /// Bridge modes; `None` = FE modes of the case's bridge on `route`.
+    pub modes: Option<BridgeModes>,
+    /// The train (default: DF4 + 10 loaded + 10 empty C62).
+    pub consist: Consist,
+    pub settings: SolverSettings,
+    /// Keep the time histories in the output.
+    pub record_history: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            route: Route::embedded_default(),
+            geometry: None,
+            modes: None,
+            consist: Consist::default_train(),
+            settings: SolverSettings::default(),
+            record_history: false,
+        }
+    }
+}
+
+/// Peak statistics of one monitored response.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct MonitorPeak {
+    /// e.g. `span[0].midspan_lateral_disp`, `pier[1].top_lateral_disp`.
+    pub name: String,
+    pub kind: MonitorKind,
+    pub index: usize,
+    /// Displacement (m) or, for accelerations, acceleration (m/s²) after the 20 Hz low-pass.
+    pub max: f64,
+    pub min: f64,
+}
+
+impl MonitorPeak {
+    /// max |value|.
+    pub fn abs_max(&self) -> f64 {
+        self.max.abs().max(self.min.abs())
+    }
+}
+
+/// A recorded time history.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct HistoryChannel {
+    /// Column name with its unit (e.g. `span[0].midspan_lateral_disp_m`).
+    pub name: String,
+    pub values: Vec<f64>,
+}
+
+/// What a run produced (the study's contract).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SimulationResult {
+    /// Per span: midspan lateral displacement (m).
+    pub midspan_lateral_disp: Vec<MonitorPeak>,
+    /// Per span: midspan lateral acceleration (m/s², 20 Hz low-pass).
+    pub midspan_lateral_acc: Vec<MonitorPeak>,
+    /// Per span: midspan vertical acceleration (m/s², 20 Hz low-pass).
+    pub midspan_vertical_acc: Vec<MonitorPeak>,
+    /// Per pier: pier-top lateral displacement (m).
+    pub pier_top_lateral_disp: Vec<MonitorPeak>,
+    pub steps: usize,
+    pub wall_time_s: f64,
+}
+
+/// Everything a run produced: the study's result plus vertical displacements, the
+/// running-safety indices, coupling statistics and (optionally) the time histories.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SimulationOutput {
+    pub result: SimulationResult,
+    /// Per span: midspan vertical displacement (m).
+    pub midspan_vertical_disp: Vec<MonitorPeak>,
+    /// Running-safety indices, maxima over the train and the run.
+    pub safety: SafetyPeaks,
+    /// Coupling passes: mean and maximum per step.
+    pub mean_coupling_iterations: f64,
+    pub max_coupling_iterations: usize,
+    /// Steps that reached `max_iterations` above the tolerance.
+    pub unconverged_steps: usize,
+    /// Time column (s) and channels, when `record_history` was set.
+    pub time_s: Vec<f64>,
+    pub history: Vec<HistoryChannel>,
+}
+
+fn sub_err(e: curvebridge_cosim::SubsystemError) -> DynamicsError {
+    DynamicsError::Invalid(e.to_string())
+}
+
+/// Run one case in process with the default [`RunOptions`].
+pub fn simulate(case: &SimulationCase) -> Result<SimulationResult, DynamicsError> {
+    simulate_with(case, &RunOptions::default(), &mut |_, _| {}).map(|o| o.result)
+}
+
+/// Run one case with explicit options, calling `progress(step, total_steps)` every 1000
+/// steps.
+pub fn simulate_with(
+    case: &SimulationCase,
+    opts: &RunOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<SimulationOutput, DynamicsError> {
+    let clock = std::time::Instant::now();
+    let mut settings = opts.settings.clone();
+    settings.dt = case.dt;
+    settings.validate()?;
+    if !(case.speed_kmh.is_finite() && case.speed_kmh > 0.0 && case.speed_kmh <= 400.0) {
+        return Err(DynamicsError::Invalid(format!(
+            "speed {} km/h is not in (0, 400]",
+            case.speed_kmh
+        )));
+    }
+    let h = settings.dt;
+    let v = case.speed_kmh / 3.6;
+    let modes = match &opts.modes {
+        Some(m) => m.clone(),
+        None => {
+            let ms = ModalSettings {
+                cutoff_hz: settings.mode_cutoff_hz,
+                min_modes: settings.min_modes,
+                damping_ratio: settings.damping_ratio,
+            };
+            BridgeModes::Fe(
+                curvebridge_bridge::modal_basis(&case.bridge, &opts.route, &ms).map_err(|e| {
+                    DynamicsError::Invalid(format!("bridge '{}': {e}", case.bridge.id))
+                })?,
+            )
+        }
+    };
+    let (lo, hi) = modes.range();
+    let n_spans = match &modes {
+        BridgeModes::Analytic { beam, .. } => beam.n_spans,
+        BridgeModes::Fe(_) => case.bridge.n_spans,
+    };
+    let geometry = opts
+        .geometry
+        .clone()
+        .unwrap_or_else(|| TrackGeometry::Route(opts.route.clone()));
+    let mut train = TrainSubsystem::new(opts.consist.clone());
+    let n_ws = train.n_wheelsets();
+    let mut bridge = BridgeSubsystem::with_modes(geometry, modes, n_ws);
+    let offsets = train.wheelset_offsets().to_vec();
+    let last = offsets[n_ws - 1];
+    let s0 = lo - settings.approach_m;
+    let t_end = (hi - (s0 - last)) / v + settings.free_vibration_s;
+    let steps = (t_end / h).ceil() as usize;
+    // Parameters.
+    let set = |s: &mut dyn Subsystem, name: &str, x: f64| -> Result<(), DynamicsError> {
+        let vr = s
+            .variables()
+            .iter()
+            .find(|var| var.name == name)
+            .map(|var| var.value_reference)
+            .ok_or_else(|| DynamicsError::Invalid(format!("no variable {name}")))?;
+        s.set_real(&[vr], &[x]).map_err(sub_err)
+    };
+    set(&mut train, "speed_kmh", case.speed_kmh)?;
+    set(&mut train, "start_chainage_m", s0)?;
+    set(&mut bridge, "speed_kmh", case.speed_kmh)?;
+    set(&mut bridge, "irregularity_fade_start_m", s0)?;
+    set(
+        &mut bridge,
+        "irregularity_fade_m",
+        settings.irregularity_fade_m,
+    )?;
+    if let Some(irr) = &case.irregularity {
+        bridge.set_irregularity_template(Some(irr.clone()));
+        bridge
+            .set_integer(&[0, 1], &[irr.class as i32, irr.seed as i32])
+            .map_err(sub_err)?;
+    }
+    // Initialise: bridge outputs at t = 0 feed the train's equilibrium.
+    train.setup(0.0, Some(t_end)).map_err(sub_err)?;
+    for j in 0..n_ws {
+        bridge.set_wheelset(j, train.chainage(j, 0.0), 0.0, 0.0, 0.0);
+    }
+    bridge.setup(0.0, Some(t_end)).map_err(sub_err)?;
+    bridge.initialize().map_err(sub_err)?;
+    let pass_rails = |bridge: &BridgeSubsystem, train: &mut TrainSubsystem, j: usize| {
+        let o = bridge.wheelset_outputs(j);
+        train.set_rail(
+            j,
+            RailInput {
+                y: o[0],
+                z: o[1],
+                roll: o[2],
+                vy: o[3],
+                vz: o[4],
+                vroll: o[5],
+                curvature: o[6],
+                cant: o[7],
+            },
+        );
+    };
+    for j in 0..n_ws {
+        pass_rails(&bridge, &mut train, j);
+    }
+    train.initialize().map_err(sub_err)?;
+    let axle = train.axle_loads();
+    let n_veh = train.n_vehicles();
+    let names = bridge.monitor_names();
+    let n_mon = names.len();
+    let mut hist: Vec<Vec<f64>> = vec![Vec::with_capacity(steps + 1); n_mon];
+    for (k, hcol) in hist.iter_mut().enumerate() {
+        hcol.push(bridge.monitor_values()[k]);
+    }
+    let mut time = Vec::with_capacity(if opts.record_history { steps + 1 } else { 0 });
+    let mut front = Vec::new();
+    if opts.record_history {
+        time.push(0.0);
+        front.push(s0);
+    }
+    let mut snap = Vec::new();
+    let mut prev_f = vec![[0.0f64; 3]; n_ws];
+    let mut on_vehicle = vec![false; n_veh];
+    let (mut total_iter, mut max_iter, mut unconverged) = (0usize, 0usize, 0usize);
+    for n in 0..steps {
+        let t = n as f64 * h;
+        let t1 = t + h;
+        bridge.snapshot(&mut snap);
+        on_vehicle.fill(false);
+        let mut any_on = false;
+        for j in 0..n_ws {
+            let s = train.chainage(j, t1);
+            let l = *train.load(j);
+            bridge.set_wheelset(j, s, l.fy, l.fz, l.mx);
+            if bridge.on_bridge(s) || bridge.on_bridge(train.chainage(j, t)) {
+                on_vehicle[train.vehicle_of(j)] = true;
+                any_on = true;
+            }
+        }
+        let mut iters = 0;
+        loop {
+            iters += 1;
+            bridge.do_step(t, h).map_err(sub_err)?;
+            if iters == 1 {
+                for j in 0..n_ws {
+                    pass_rails(&bridge, &mut train, j);
+                }
+                train.do_step(t, h).map_err(sub_err)?;
+            } else {
+                for i in 0..n_veh {
+                    if on_vehicle[i] {
+                        for j in train.vehicle_wheelsets(i) {
+                            pass_rails(&bridge, &mut train, j);
+                        }
+                        train.restep_vehicle(i);
+                    }
+                }
+            }
+            if !any_on {
+                break;
+            }
+            let mut res: f64 = 0.0;
+            for i in 0..n_veh {
+                if !on_vehicle[i] {
+                    continue;
+                }
+                for j in train.vehicle_wheelsets(i) {
+                    let l = train.load(j);
+                    let f = [l.fy, l.fz, l.mx / 0.75];
+                    let p = if iters == 1 {
+                        [
+                            bridge_input(&bridge, j, 1),
+                            bridge_input(&bridge, j, 2),
+                            bridge_input(&bridge, j, 3) / 0.75,
+                        ]
+                    } else {
+                        prev_f[j]
+                    };
+                    for c in 0..3 {
+                        res = res.max((f[c] - p[c]).abs() / axle[j]);
+                    }
+                    prev_f[j] = f;
+                }
+            }
+            if res <= settings.coupling_tolerance {
+                break;
+            }
+            if iters >= settings.max_iterations {
+                unconverged += 1;
+                break;
+            }
+            bridge.restore_snapshot(&snap);
+            for i in 0..n_veh {
+                if on_vehicle[i] {
+                    for j in train.vehicle_wheelsets(i) {
+                        let l = *train.load(j);
+                        bridge.set_wheelset(j, train.chainage(j, t1), l.fy, l.fz, l.mx);
+                    }
+                }
+            }
+        }
+        total_iter += iters;
+        max_iter = max_iter.max(iters);
+        for (k, hcol) in hist.iter_mut().enumerate() {
+            hcol.push(bridge.monitor_values()[k]);
+        }
+        if opts.record_history {
+            time.push(t1);
+            front.push(train.chainage(0, t1));
+        }
+        if n % 1000 == 999 {
+            progress(n + 1, steps);
+        }
+    }
+    progress(steps, steps);
+    // Peaks.
+    let fs = 1.0 / h;
+    let mut result = SimulationOutput {
+        result: SimulationResult {
+            midspan_lateral_disp: Vec::new(),
+            midspan_lateral_acc: Vec::new(),
+            midspan_vertical_acc: Vec::new(),
+            pier_top_lateral_disp: Vec::new(),
+            steps,
+            wall_time_s: 0.0,
+        },
+        midspan_vertical_disp: Vec::new(),
+        safety: train.safety_peaks(),
+        mean_coupling_iterations: total_iter as f64 / steps.max(1) as f64,
+        max_coupling_iterations: max_iter,
+        unconverged_steps: unconverged,
+        time_s: time,
+        history: Vec::new(),
+    };
+    if opts.record_history {
+        result.history.push(HistoryChannel {
+            name: "front_wheelset_s_m".into(),
+            values: front,
+        });
+    }
+    let peak = |name: &str, kind, index, x: &[f64]| MonitorPeak {
+        name: name.to_string(),
+        kind,
+        index,
+        max: x.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+        min: x.iter().cloned().fold(f64::INFINITY, f64::min),
+    };
+    for (k, name) in names.iter().enumerate() {
+        let is_acc = name.ends_with("_acc");
+        let (kind, index, target) = parse_monitor(name);
+        let in_range = if name.starts_with("span") {
+            index < n_spans
+        } else {
+            index + 1 < n_spans
+        };
+        if !in_range {
+            continue;
+        }
+        let x = if is_acc {
+            filtfilt(&hist[k], settings.acceleration_filter_hz, fs)
+        } else {
+            std::mem::take(&mut hist[k])
+        };
+        let p = peak(name, kind, index, &x);
+        match target {
+            0 => result.result.midspan_lateral_disp.push(p),
+            1 => result.result.midspan_lateral_acc.push(p),
+            2 => result.midspan_vertical_disp.push(p),
+            3 => result.result.midspan_vertical_acc.push(p),
+            4 => result.result.pier_top_lateral_disp.push(p),
+            _ => {}
+        }
+        if opts.record_history {
+            let unit = if is_acc { "m_per_s2" } else { "m" };
+            result.history.push(HistoryChannel {
+                name: format!("{name}_{unit}"),
+                values: x,
+            });
+        }
+    }
+    result.result.wall_time_s = clock.elapsed().as_secs_f64();
+    Ok(result)
+}
+
+fn bridge_input(b: &BridgeSubsystem, j: usize, k: usize) -> f64 {
+    let mut o = [0.0];
+    // value reference of input (j, k): 5 + 4 j + k
+    let _ = b.get_real(&[(5 + 4 * j + k) as u32], &mut o);
+    o[0]
+}
+
+/// (kind, index, result slot) of a monitor slot name.
+fn parse_monitor(name: &str) -> (MonitorKind, usize, usize) {
+    let index = name
+        .split(['[', ']'])
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    if name.starts_with("pier") {
+        return (
+            MonitorKind::PierTopLateral,
+            index,
+            if name.ends_with("_disp") { 4 } else { 5 },
+        );
+    }
+    if name.contains("lateral") {
+        (
+            MonitorKind::MidspanLateral,
+            index,
+            if name.ends_with("_disp") { 0 } else { 1 },
+        )
+    } else {
+        (
+            MonitorKind::MidspanVertical,
+            index,
+            if name.ends_with("_disp") { 2 } else { 3 },
+        )
+    }
+}

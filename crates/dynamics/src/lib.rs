@@ -15,6 +15,9 @@
 //! Frame: moving track frame of `curvebridge_track` — x forward, y up, z right; left-hand
 //! curves have positive curvature, cant γ > 0 lifts the right rail.
 
+// Index loops over several parallel arrays read more clearly than zipped iterators here.
+#![allow(clippy::needless_range_loop)]
+
 pub mod bridge_subsystem;
 pub mod contact;
 pub mod coupled;
@@ -26,7 +29,15 @@ pub mod train_subsystem;
 pub mod vehicle;
 pub mod verify;
 
+pub use bridge_subsystem::BridgeSubsystem;
+pub use bridge_subsystem::TrackGeometry;
+pub use coupled::{
+    HistoryChannel, MonitorPeak, RunOptions, SimulationCase, SimulationOutput, SimulationResult,
+    simulate, simulate_with,
+};
+pub use modes::{AnalyticBeam, BridgeModes};
 pub use settings::SolverSettings;
+pub use train_subsystem::TrainSubsystem;
 pub use vehicle::{Consist, SafetyPeaks, VehicleParams};
 
 /// Errors of vehicle input and simulation.

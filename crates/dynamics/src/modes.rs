@@ -8,7 +8,7 @@
 //! ωₙ = (nπ/L)√(GJ/I_p)), used by the Frýba and Yang–Yau verification cases so they do
 //! not depend on the FE code.
 
-use curvebridge_bridge::{ModalBasis, Mode, Monitor, MonitorKind};
+use curvebridge_bridge::{ModalBasis, Mode, ModeClass, Monitor, MonitorKind};
 use std::f64::consts::PI;
 
 /// Closed-form simply supported spans (identical, end to end, rigid supports).
@@ -53,16 +53,17 @@ impl AnalyticBeam {
         }
     }
 
-    /// A 32 m-class prestressed concrete double-T girder (physics.md §5.1–5.2 ranges):
-    /// m = 12 t/m, EI_v = 4.8e10·… chosen for f₁ ≈ 3.4 Hz vertical, 5.5 Hz lateral.
+    /// A prestressed concrete double-T girder (physics.md §5.2 ranges for 32 m, scaled
+    /// by (L/32)³): m = 12 t/m, EI_v = 7.5e10 N·m² (f₁ ≈ 3.9 Hz at 32 m), EI_lat = 2e11
+    /// N·m² (f₁ ≈ 6.3 Hz), GJ = 1.5e10 N·m².
     pub fn typical(span_m: f64, n_spans: usize, start_chainage_m: f64) -> Self {
         AnalyticBeam {
             start_chainage_m,
             n_spans,
             span_m,
             mass_per_m: 12_000.0,
-            ei_vertical: 3.45e10 * 1.1 * (span_m / 32.0).powi(3),
-            ei_lateral: 3.45e10 * 3.5 * (span_m / 32.0).powi(3),
+            ei_vertical: 7.5e10 * (span_m / 32.0).powi(3),
+            ei_lateral: 2.0e11 * (span_m / 32.0).powi(3),
             gj: 1.5e10,
             polar_mass_per_m: 12_000.0 * 1.2,
             n_vertical: 6,
@@ -132,6 +133,11 @@ impl BridgeModes {
             .map(|&(_, d, n)| Mode {
                 frequency_hz: beam.omega(d, n) / (2.0 * PI),
                 damping_ratio: beam.damping_ratio,
+                class: [
+                    ModeClass::GirderVertical,
+                    ModeClass::GirderLateral,
+                    ModeClass::GirderTorsional,
+                ][d],
             })
             .collect();
         let mut monitors = Vec::new();
