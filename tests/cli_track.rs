@@ -246,3 +246,17 @@ fn irregularity_bad_input() {
         "writing /nonexistent/dir/irr.csv",
     );
 }
+
+/// --check prints the octave table: 6 octaves × 3 channels for the 1–50 m band.
+#[test]
+fn irregularity_check_table() {
+    let o = run(&["irregularity", "--length", "3000", "--check", "--step", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("var ratio"));
+    assert_eq!(err.lines().filter(|l| l.starts_with("profile ")).count(), 6);
+    assert_eq!(
+        err.lines().filter(|l| l.starts_with("crosslevel ")).count(),
+        6
+    );
+}

@@ -12,6 +12,7 @@ use std::path::PathBuf;
 Examples:
   curvebridge irregularity --class 5 --length 2000 --seed 1 --out irr.csv
   curvebridge irregularity --class 6 --length 500 --band 2,80 --step 0.25 --out -
+  curvebridge irregularity --class 5 --length 5000 --check --out irr.csv
 
 Columns: s_m, profile_m, alignment_m, crosslevel_m, left_vertical_m, right_vertical_m,
 left_lateral_m, right_lateral_m. Vertical is positive up, lateral positive to the
@@ -51,6 +52,10 @@ pub struct Args {
     /// Output CSV file; `-` writes to standard output.
     #[arg(long, value_name = "FILE", default_value = "-")]
     pub out: PathBuf,
+    /// Also print, on standard error, the sample's Welch PSD against the FRA target in
+    /// each octave band (RMS and variance ratio per channel).
+    #[arg(long)]
+    pub check: bool,
 }
 
 fn parse_band(text: &str) -> anyhow::Result<(f64, f64)> {
@@ -142,5 +147,21 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         rms(2),
         target[2] * 1e3
     );
+    if args.check {
+        eprintln!(
+            "{:<11} {:>16} {:>16} {:>16} {:>9}",
+            "channel", "wavelength (m)", "target RMS (mm)", "sample RMS (mm)", "var ratio"
+        );
+        for r in curvebridge_track::irregularity::octave_check(&irr)? {
+            eprintln!(
+                "{:<11} {:>16} {:>16.3} {:>16.3} {:>9.3}",
+                r.channel,
+                format!("{:.2}-{:.2}", r.wavelength_min_m, r.wavelength_max_m),
+                r.target_rms_m * 1e3,
+                r.sample_rms_m * 1e3,
+                r.ratio
+            );
+        }
+    }
     Ok(())
 }

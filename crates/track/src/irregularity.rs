@@ -31,8 +31,10 @@
 //! and thread count.
 
 mod spectrum;
+mod welch;
 
 pub use spectrum::{Channel, FraClass};
+pub use welch::{OctaveCheck, Psd, octave_check, welch_psd};
 
 use crate::TrackError;
 use crate::fft::{C64, Fft};

@@ -6,40 +6,6 @@ fn channel(r: &RailIrregularity, c: usize) -> f64 {
     [r.profile, r.alignment, r.crosslevel][c]
 }
 
-/// Welch PSD (Hann window, 50 % overlap, one-sided, m²/(rad/m)) of `x` sampled every
-/// `ds`; returns (ΔΩ of the bins, PSD per bin k = 0..m/2).
-fn welch(x: &[f64], ds: f64, m: usize) -> (f64, Vec<f64>) {
-    let fft = Fft::new(m);
-    let w: Vec<f64> = (0..m)
-        .map(|j| 0.5 * (1.0 - (2.0 * PI * j as f64 / m as f64).cos()))
-        .collect();
-    let w2: f64 = w.iter().map(|v| v * v).sum();
-    let mut acc = vec![0.0; m / 2 + 1];
-    let mut segments = 0;
-    let mut start = 0;
-    while start + m <= x.len() {
-        let seg = &x[start..start + m];
-        let mean = seg.iter().sum::<f64>() / m as f64;
-        let mut buf: Vec<C64> = seg
-            .iter()
-            .zip(&w)
-            .map(|(v, w)| [(v - mean) * w, 0.0])
-            .collect();
-        fft.forward(&mut buf);
-        for (k, a) in acc.iter_mut().enumerate() {
-            *a += buf[k][0] * buf[k][0] + buf[k][1] * buf[k][1];
-        }
-        segments += 1;
-        start += m / 2;
-    }
-    // One-sided PSD in cycles/m: 2|X|²Δs/Σw²; per rad/m divide by 2π.
-    let scale = 2.0 * ds / w2 / (2.0 * PI) / segments as f64;
-    (
-        2.0 * PI / (m as f64 * ds),
-        acc.iter().map(|a| a * scale).collect(),
-    )
-}
-
 /// Welch PSD of a 5 km sample within ±25 % of the FRA target spectrum (physics.md §2.1)
 /// in every octave band inside the 1–50 m band, classes 1, 3, 5 and 6, all channels.
 #[test]
@@ -53,20 +19,12 @@ fn welch_psd_within_25_percent_per_octave_classes_1_3_5_6() {
         let samples: Vec<RailIrregularity> = (0..n).map(|j| irr.at(j as f64 * ds)).collect();
         for (c, ch) in Channel::ALL.into_iter().enumerate() {
             let x: Vec<f64> = samples.iter().map(|r| channel(r, c)).collect();
-            let (dw, psd) = welch(&x, ds, 1 << 15);
+            let psd = welch_psd(&x, ds, 1 << 15).unwrap();
             let (lo, hi) = (2.0 * PI / 50.0, 2.0 * PI / 1.0);
             let mut o_lo = lo;
             while o_lo * 2.0 <= hi * (1.0 + 1e-12) {
                 let o_hi = o_lo * 2.0;
-                let est: f64 = psd
-                    .iter()
-                    .enumerate()
-                    .filter(|(k, _)| {
-                        let w = *k as f64 * dw;
-                        w >= o_lo && w < o_hi
-                    })
-                    .map(|(_, s)| s * dw)
-                    .sum();
+                let est = psd.band_power(o_lo, o_hi);
                 let want = fra.band_variance(ch, o_lo, o_hi);
                 let ratio = est / want;
                 assert!(
@@ -306,4 +264,20 @@ fn shared_types_are_send_sync() {
     fn check<T: Send + Sync + Clone>() {}
     check::<Irregularity>();
     check::<crate::Route>();
+}
+
+/// octave_check (the CLI's --check) covers the band in octaves for every channel and finds
+/// a class-5 2 km sample within ±25 % of the target in each full octave.
+#[test]
+fn octave_check_of_class5() {
+    let irr = Irregularity::generate(&IrregularityParams::default()).unwrap();
+    let rows = octave_check(&irr).unwrap();
+    assert_eq!(rows.len(), 3 * 6); // 50→25→12.5→6.25→3.125→1.5625→1 m
+    for r in &rows {
+        assert!(r.wavelength_min_m >= 1.0 - 1e-9 && r.wavelength_max_m <= 50.0 + 1e-9);
+        if r.wavelength_max_m / r.wavelength_min_m > 1.99 {
+            assert!((r.ratio - 1.0).abs() < 0.25, "{r:?}");
+        }
+    }
+    assert!(octave_check(&Irregularity::zero()).unwrap().is_empty());
 }
