@@ -94,6 +94,11 @@ fn route_csv_table_and_elements() {
     let a = run(&["route", "--route", &again, "--step", "7", "--csv"]);
     let b = run(&["route", "--step", "7", "--csv"]);
     assert_eq!(stdout(&a), stdout(&b));
+    // --plot draws a figure.
+    let svg = dir.path().join("route.svg");
+    let o = run(&["route", "--step", "5000", "--plot", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     let o = run(&["route", "--help"]);
     assert!(stdout(&o).contains("Examples:"));
 }

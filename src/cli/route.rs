@@ -14,6 +14,7 @@ Examples:
   curvebridge route --route line.toml --json
   curvebridge route --elements              start/end chainage, radius, hand, cant
   curvebridge route --toml > my-line.toml   the default route file, to edit
+  curvebridge route --plot route.svg        plan, curvature, cant and heading figure
 
 Conventions: heading from global X towards Z (Z is right of X, Y up); curvature
 positive for a left-hand curve; cant positive when the right rail is higher
@@ -43,6 +44,10 @@ pub struct Args {
     /// starting point for your own line.
     #[arg(long, conflicts_with_all = ["json", "csv", "elements"])]
     pub toml: bool,
+    /// Also draw the route (plan, curvature, cant, heading along the chainage) into this
+    /// figure (.svg or .png).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
 }
 
 /// One printed point.
@@ -131,6 +136,54 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         render_points(&route, &args)?
     };
     print!("{text}");
+    if let Some(path) = &args.plot {
+        plot(&route, path)?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+/// Four panels: plan seen from above (X to the right, −Z up so that a left-hand curve
+/// turns left on the page), curvature, cant and heading against the chainage.
+fn plot(route: &Route, path: &std::path::Path) -> anyhow::Result<()> {
+    use curvebridge_plot::{Figure, LinePlot, Series};
+    let step = (route.length() / 2000.0).max(0.5);
+    let pts = route.sample(step)?;
+    let along = |f: &dyn Fn(&TrackPoint) -> f64| pts.iter().map(|p| (p.s, f(p))).collect();
+    let (xs, zs): (Vec<f64>, Vec<f64>) = pts.iter().map(|p| (p.x, -p.z)).unzip();
+    let lo = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    // Equal scales on both plan axes (square panels).
+    let half = 0.55 * (hi(&xs) - lo(&xs)).max(hi(&zs) - lo(&zs)).max(1.0);
+    let (cx, cz) = (0.5 * (hi(&xs) + lo(&xs)), 0.5 * (hi(&zs) + lo(&zs)));
+    let mut plan = LinePlot::new(route.name(), "X (m)", "−Z (m)").with_series(Series::from_xy(
+        "centreline",
+        &xs,
+        &zs,
+    ));
+    plan.x_range = Some((cx - half, cx + half));
+    plan.y_range = Some((cz - half, cz + half));
+    let panels = vec![
+        Figure::Line(plan),
+        Figure::Line(
+            LinePlot::new("Curvature (left +)", "s (m)", "ρ (1/km)")
+                .with_series(Series::new("ρ", along(&|p| p.curvature * 1e3))),
+        ),
+        Figure::Line(
+            LinePlot::new("Cant (right rail up +)", "s (m)", "h (mm)")
+                .with_series(Series::new("h", along(&|p| p.cant_height_m() * 1e3))),
+        ),
+        Figure::Line(
+            LinePlot::new("Heading", "s (m)", "α (°)")
+                .with_series(Series::new("α", along(&|p| p.heading.to_degrees()))),
+        ),
+    ];
+    let figure = Figure::Panels {
+        title: String::new(),
+        columns: 2,
+        panels,
+    };
+    curvebridge_plot::save(&figure, path, (1200, 1200))?;
     Ok(())
 }
 
