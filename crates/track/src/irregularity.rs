@@ -301,12 +301,21 @@ impl Irregularity {
             .max(8.0 * p.band_max_m);
         let wanted = (min_period / s.step_m).ceil();
         if wanted > MAX_POINTS as f64 {
+            let (field, value, fix) = if p.length_m >= min_period {
+                ("length_m", p.length_m.to_string(), "a shorter sample")
+            } else {
+                (
+                    "band (m)",
+                    format!("{},{}", p.band_min_m, p.band_max_m),
+                    "a narrower band",
+                )
+            };
             return Err(TrackError::field(
                 o,
-                "length_m",
-                p.length_m,
+                field,
+                value,
                 &format!(
-                    "needs {wanted} grid points at step {} m, more than {MAX_POINTS}: use a coarser step or a shorter sample",
+                    "needs {wanted} grid points at step {} m (period {min_period:.0} m), more than {MAX_POINTS}: use a coarser step or {fix}",
                     s.step_m
                 ),
             ));
