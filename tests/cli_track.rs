@@ -94,6 +94,11 @@ fn route_csv_table_and_elements() {
     let a = run(&["route", "--route", &again, "--step", "7", "--csv"]);
     let b = run(&["route", "--step", "7", "--csv"]);
     assert_eq!(stdout(&a), stdout(&b));
+    // --plot draws a figure.
+    let svg = dir.path().join("route.svg");
+    let o = run(&["route", "--step", "5000", "--plot", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     let o = run(&["route", "--help"]);
     assert!(stdout(&o).contains("Examples:"));
 }
@@ -244,5 +249,19 @@ fn irregularity_bad_input() {
             "10",
         ]),
         "writing /nonexistent/dir/irr.csv",
+    );
+}
+
+/// --check prints the octave table: 6 octaves × 3 channels for the 1–50 m band.
+#[test]
+fn irregularity_check_table() {
+    let o = run(&["irregularity", "--length", "3000", "--check", "--step", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("var ratio"));
+    assert_eq!(err.lines().filter(|l| l.starts_with("profile ")).count(), 6);
+    assert_eq!(
+        err.lines().filter(|l| l.starts_with("crosslevel ")).count(),
+        6
     );
 }
