@@ -342,8 +342,8 @@ pub unsafe fn enter_initialization_mode(c: fmi2Component) -> fmi2Status {
     }
 }
 
-/// Run `Subsystem::initialize` once, in initialization mode (at the first output read or at
-/// `fmi2ExitInitializationMode`).
+/// Run `Subsystem::initialize` in initialization mode when values were set since it last
+/// ran (at an output read or at `fmi2ExitInitializationMode`).
 pub(crate) fn ensure_initialized(inst: &mut Instance, f: &str) -> Result<(), fmi2Status> {
     if inst.state == MachineState::InitializationMode && !inst.initialized {
         if let Err(e) = inst.model.initialize() {

@@ -137,7 +137,9 @@ pub struct Instance {
     /// (type, value reference) → index into `model.variables()`.
     pub index: VarIndex,
     pub setup_done: bool,
-    /// `Subsystem::initialize` has run (lazily in initialization mode, at the latest at exit).
+    /// `Subsystem::initialize` has run with the current inputs: it runs lazily in
+    /// initialization mode, at the first output read after a set (so a master may iterate
+    /// set/get there) and at the latest at `fmi2ExitInitializationMode`.
     pub initialized: bool,
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -235,9 +237,7 @@ impl Instance {
                 v.variability != Variability::Constant
                     && (input || matches!(initial, Some(Initial::Exact | Initial::Approx)))
             }
-            MachineState::InitializationMode => {
-                input || (initial == Some(Initial::Exact) && !self.initialized)
-            }
+            MachineState::InitializationMode => input || initial == Some(Initial::Exact),
             MachineState::StepComplete => {
                 input
                     || (v.causality == Causality::Parameter
@@ -247,16 +247,8 @@ impl Instance {
         };
         (!ok).then(|| {
             format!(
-                "variable '{}' ({:?}, {:?}) cannot be set in state {:?}{}",
-                v.name,
-                v.causality,
-                v.variability,
-                self.state,
-                if self.initialized && self.state == MachineState::InitializationMode {
-                    " after outputs were computed"
-                } else {
-                    ""
-                }
+                "variable '{}' ({:?}, {:?}) cannot be set in state {:?}",
+                v.name, v.causality, v.variability, self.state
             )
         })
     }

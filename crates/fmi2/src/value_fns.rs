@@ -106,7 +106,13 @@ unsafe fn set<T>(
             }
             let vals = std::slice::from_raw_parts(value, n);
             match write(inst, vrs, vals) {
-                Ok(()) => fmi2Status::fmi2OK,
+                Ok(()) => {
+                    if inst.state == crate::instance::MachineState::InitializationMode {
+                        // Outputs read next reflect these values (initialisation reruns).
+                        inst.initialized = false;
+                    }
+                    fmi2Status::fmi2OK
+                }
                 Err(e) => inst.error(f, &e),
             }
         })

@@ -417,3 +417,25 @@ fn instances_on_parallel_threads_give_the_results_they_give_alone() {
     let parallel: Vec<Vec<f64>> = threads.into_iter().map(|t| t.join().unwrap()).collect();
     assert_eq!(parallel, alone);
 }
+
+#[test]
+fn initialization_mode_outputs_follow_values_set_there() {
+    // A master may iterate set/get in initialization mode (FMI 2.0.5 §3.2.3 / §4.2.4).
+    let log = Log::default();
+    let f = instantiate(&log, "", false);
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
+    }
+    assert_eq!(set(&f, osc::X0, 0.5), fmi2OK);
+    assert_eq!(get(&f, osc::X), (fmi2OK, 0.5));
+    assert_eq!(set(&f, osc::X0, 0.25), fmi2OK);
+    assert_eq!(get(&f, osc::X), (fmi2OK, 0.25));
+    unsafe { assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK) };
+    assert_eq!(get(&f, osc::X), (fmi2OK, 0.25));
+    assert_eq!(
+        set(&f, osc::X0, 1.0),
+        fmi2Error,
+        "fixed parameter after initialisation"
+    );
+}
