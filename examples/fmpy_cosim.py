@@ -72,8 +72,9 @@ def connections(src, dst):
 
 def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-seidel",
         tolerance=1e-6, max_iterations=20, record=None):
-    """Run the coupled case; returns {output name: (max, min)} for the bridge FMU, the
-    number of steps, and the recorded time histories ({name: array}) if asked."""
+    """Run the coupled case; returns {output name: (max, min)} of the bridge FMU's outputs,
+    statistics (steps, unconverged steps, mean passes per step) and the time histories
+    ({name: array}, one value per step) of the variables named in `record`."""
     bridge, train = Unit(bridge_path, "bridge"), Unit(train_path, "train")
     units = {"bridge": bridge, "train": train}
     t2b, b2t = connections(train, bridge), connections(bridge, train)
@@ -89,15 +90,20 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
         units[unit].set_start(name, value)
     for u in (bridge, train):
         u.slave.enterInitializationMode()
-    # Initial exchange (no output depends directly on an input: ModelStructure says so).
-    train.set(b2t, bridge.get(b2t))
+    # Initialisation in causal order: the train's chainages (and static loads) follow from
+    # its parameters; the rails under the wheelsets from where they are; the train then
+    # takes those rails (its equilibrium is computed from them). Each FMU recomputes its
+    # outputs from the inputs set in initialization mode.
     bridge.set(t2b, train.get(t2b))
+    train.set(b2t, bridge.get(b2t))
     for u in (bridge, train):
         u.slave.exitInitializationMode()
     outs = bridge.names("output")
     peaks_max = np.full(len(outs), -np.inf)
     peaks_min = np.full(len(outs), np.inf)
     history = {n: [] for n in (record or [])}
+    scale = np.full(len(t2b), 1e-30)
+    unconverged, passes = 0, 0
     n_steps = int(round(stop_time / step))
     for k in range(n_steps):
         t = k * step
@@ -110,29 +116,37 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
             bridge.set(t2b, forces)
             train.set(b2t, rails)
         elif algorithm == "gauss-seidel":
+            # Train first: the bridge then steps under the wheelsets' end-of-step
+            # positions and forces; the train sees the rails one step late.
+            train.slave.doStep(t, h)
+            bridge.set(t2b, train.get(t2b))
             bridge.slave.doStep(t, h)
             y = bridge.get(outs)
             train.set(b2t, bridge.get(b2t))
-            train.slave.doStep(t, h)
-            bridge.set(t2b, train.get(t2b))
         else:
+            # Repeat the step from saved states until two passes give the same forces
+            # (relative to the largest magnitude each connection has carried).
             sb, st = bridge.slave.getFMUstate(), train.slave.getFMUstate()
-            scale = None
-            prev = train.get(t2b)
-            for _ in range(max_iterations):
+            prev = None
+            for it in range(max_iterations):
+                train.slave.doStep(t, h)
+                forces = train.get(t2b)
+                bridge.set(t2b, forces)
                 bridge.slave.doStep(t, h)
                 y = bridge.get(outs)
-                train.set(b2t, bridge.get(b2t))
-                train.slave.doStep(t, h)
-                new = train.get(t2b)
-                scale = np.maximum(np.abs(new), 1e-30) if scale is None else np.maximum(scale, np.abs(new))
-                if np.max(np.abs(new - prev) / scale) <= tolerance:
+                rails = bridge.get(b2t)
+                scale = np.maximum(scale, np.abs(forces))
+                if prev is not None and np.max(np.abs(forces - prev) / scale) <= tolerance:
                     break
+                if it == max_iterations - 1:
+                    unconverged += 1
+                    break
+                prev = forces
                 bridge.slave.setFMUstate(sb)
                 train.slave.setFMUstate(st)
-                bridge.set(t2b, new)
-                prev = new
-            bridge.set(t2b, train.get(t2b))
+                train.set(b2t, rails)
+            passes += it + 1
+            train.set(b2t, rails)
             bridge.slave.freeFMUstate(sb)
             train.slave.freeFMUstate(st)
         # (outputs read right after the bridge's step, before any new input is set)
@@ -144,7 +158,9 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
         u.slave.terminate()
         u.slave.freeInstance()
     peaks = {n: (float(a), float(b)) for n, a, b in zip(outs, peaks_max, peaks_min)}
-    return peaks, n_steps, {n: np.array(v) for n, v in history.items()}
+    stats = {"steps": n_steps, "unconverged_steps": unconverged,
+             "mean_passes": passes / n_steps if algorithm == "iterative" else 1.0}
+    return peaks, stats, {n: np.array(v) for n, v in history.items()}
 
 
 def main(argv=None):
@@ -166,12 +182,12 @@ def main(argv=None):
         if not eq:
             raise SystemExit(f"error: --set {s}: expected FMU.NAME=VALUE")
         settings.append((key, value))
-    peaks, n, _ = run(a.bridge_fmu, a.train_fmu, a.stop_time, a.step, settings, a.algorithm,
-                      a.tolerance)
+    peaks, stats, _ = run(a.bridge_fmu, a.train_fmu, a.stop_time, a.step, settings,
+                          a.algorithm, a.tolerance)
     rows = {k: {"max": v[0], "min": v[1]} for k, v in peaks.items()}
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"steps": n, "peaks": rows}, f, indent=2)
+            json.dump({**stats, "peaks": rows}, f, indent=2)
     for k, v in rows.items():
         print(f"{k:50s} max {v['max']: .6e}  min {v['min']: .6e}")
     return 0
