@@ -25,6 +25,9 @@ pub struct Args {
     /// Study config (TOML; see examples/s-curve/study.toml). Default: the seed's campaign.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Inventory CSV (overrides the config's `inventory`).
+    #[arg(long)]
+    pub inventory: Option<PathBuf>,
     /// Output folder.
     #[arg(long, default_value = "out/study")]
     pub out: PathBuf,
@@ -51,10 +54,13 @@ pub struct Args {
 
 /// Run `curvebridge study`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let config = match &args.config {
+    let mut config = match &args.config {
         Some(p) => StudyConfig::from_path(p)?,
         None => StudyConfig::default(),
     };
+    if let Some(p) = &args.inventory {
+        config.inventory = Some(p.clone());
+    }
     let jobs = args.jobs.unwrap_or(config.jobs);
     let quick = args.quick.then(|| config.quick.clone());
     let study = Study::new(config)?;
