@@ -25,7 +25,8 @@ pub enum AlgorithmArg {
 #[command(after_help = "Examples:\n  \
     curvebridge cosim build/fmu/system.ssp --stop 2 --out results.csv\n  \
     curvebridge cosim system.ssp --algorithm iterative --tolerance 1e-8 --json\n  \
-    curvebridge cosim sys/ --step 0.01 --stop 10 --output-interval 0.1 --outputs a.x,b.y\n\n\
+    curvebridge cosim sys/ --step 0.01 --stop 10 --output-interval 0.1 --outputs a.x,b.y\n  \
+    curvebridge cosim system.ssp --set bridge.speed_kmh=60 --set train.speed_kmh=60\n\n\
     FMUs made with PythonFMU need libpython: it is found through `python3` (or env \
     CURVEBRIDGE_PYTHON), or give its path in env CURVEBRIDGE_LIBPYTHON.")]
 pub struct Args {
@@ -59,6 +60,10 @@ pub struct Args {
     /// Recorded variables as <component>.<variable>, comma-separated [default: every Real output].
     #[arg(long, value_delimiter = ',')]
     pub outputs: Vec<String>,
+    /// Set a parameter (or input start value) after the SSD's values, e.g.
+    /// `--set bridge.speed_kmh=60`; repeatable.
+    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+    pub set: Vec<String>,
     /// Print a JSON summary (steps, iterations, wall time, extremes of every column).
     #[arg(long)]
     pub json: bool,
@@ -100,6 +105,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         algorithm,
         output_interval: args.output_interval,
         outputs: args.outputs.clone(),
+        set: args.set.clone(),
         load: LoadOptions {
             debug_logging: args.fmu_logging,
         },
@@ -108,6 +114,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut sim = CoSimulation::open(&args.system, &settings)
         .map_err(anyhow::Error::msg)
         .with_context(|| format!("cosim {shown}"))?;
+    interrupt::install();
     let bar = progress_bar(&sim);
     let start = sim.time_span().0;
     let mut last = 0u64;
@@ -120,6 +127,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                     b.set_position(ms);
                 }
             }
+            !interrupt::requested()
         })
         .map_err(anyhow::Error::msg)
         .with_context(|| format!("cosim {shown}"))?;
@@ -194,4 +202,32 @@ fn progress_bar(sim: &CoSimulation) -> Option<indicatif::ProgressBar> {
         bar.set_style(style.progress_chars("=> "));
     }
     Some(bar)
+}
+
+/// Ctrl-C (SIGINT) during a run: the handler only sets a flag; the run loop sees it after
+/// the current step, stops, and every FMU instance is terminated and freed on the way out.
+mod interrupt {
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    static REQUESTED: AtomicBool = AtomicBool::new(false);
+    const SIGINT: i32 = 2;
+
+    unsafe extern "C" {
+        fn signal(signum: i32, handler: extern "C" fn(i32)) -> usize;
+    }
+
+    extern "C" fn on_sigint(_: i32) {
+        REQUESTED.store(true, Ordering::SeqCst);
+    }
+
+    pub fn install() {
+        // SAFETY: the handler only stores to an atomic (async-signal-safe).
+        unsafe {
+            signal(SIGINT, on_sigint);
+        }
+    }
+
+    pub fn requested() -> bool {
+        REQUESTED.load(Ordering::Relaxed)
+    }
 }

@@ -10,9 +10,7 @@
 
 use crate::fmu::{FmuSubsystem, LoadOptions};
 use crate::ssp::SspSystem;
-use curvebridge_cosim::{
-    Algorithm, Causality, Connection, Start, Subsystem, System, VarType, Variable,
-};
+use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
 use std::path::Path;
 use std::time::Instant;
 
@@ -30,6 +28,9 @@ pub struct Settings {
     pub output_interval: Option<f64>,
     /// Recorded variables as `<component>.<variable>`; empty = every Real output.
     pub outputs: Vec<String>,
+    /// Parameter or input start values `<component>.<variable>=<value>`, applied after the
+    /// SSD's parameter values.
+    pub set: Vec<String>,
     pub load: LoadOptions,
 }
 
@@ -42,6 +43,7 @@ impl Default for Settings {
             algorithm: Algorithm::Jacobi,
             output_interval: None,
             outputs: Vec::new(),
+            set: Vec::new(),
             load: LoadOptions::default(),
         }
     }
@@ -151,8 +153,9 @@ pub struct Summary {
 pub struct CoSimulation {
     system: System,
     component_names: Vec<String>,
-    /// (component index, value reference) of each recorded column.
-    probes: Vec<(usize, u32)>,
+    /// Recorded columns read per component in one call: (component, value refs, columns).
+    batches: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    scratch: Vec<f64>,
     columns: Vec<Column>,
     start: f64,
     stop: f64,
@@ -170,7 +173,7 @@ fn find_var<'a>(
     })
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub(crate) fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -270,45 +273,14 @@ impl CoSimulation {
                 to: (b, vb.value_reference),
             });
         }
-        // Parameter values (set while instantiated, before fmi2SetupExperiment).
-        for p in &ssp.parameters {
-            let what = format!("parameter '{}.{}'", p.component, p.variable);
-            let k = index(&p.component)
-                .ok_or_else(|| format!("{what}: there is no component '{}'", p.component))?;
-            let v = fmus[k]
-                .variables()
-                .iter()
-                .find(|v| v.name == p.variable)
-                .ok_or_else(|| {
-                    format!(
-                        "{what}: unknown parameter, the FMU of '{}' has no variable '{}'",
-                        p.component, p.variable
-                    )
-                })?
-                .clone();
-            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-                return Err(format!(
-                    "{what}: causality mismatch, the variable is an {} (only parameters and inputs can be given values)",
-                    causality_name(v.causality)
-                ));
-            }
-            let vr = [v.value_reference];
-            let f = &mut fmus[k];
-            let r = match (v.var_type, &p.value) {
-                (VarType::Real, Start::Real(x)) => f.set_real(&vr, &[*x]),
-                (VarType::Real, Start::Integer(i)) => f.set_real(&vr, &[*i as f64]),
-                (VarType::Integer, Start::Integer(i)) => f.set_integer(&vr, &[*i]),
-                (VarType::Boolean, Start::Boolean(b)) => f.set_boolean(&vr, &[*b]),
-                (VarType::String, Start::String(s)) => f.set_string(&vr, &[s.as_str()]),
-                (t, val) => {
-                    return Err(format!(
-                        "{what}: type mismatch, the variable is {t:?} but the value is {val:?}"
-                    ));
-                }
-            };
-            r.map_err(|e| format!("{what}: {e}"))?;
-        }
+        // Parameter values (set while instantiated, before fmi2SetupExperiment): the
+        // SSD's, then the command line's.
         let component_names: Vec<String> = ssp.components.iter().map(|c| c.name.clone()).collect();
+        let mut values = ssp.parameters.clone();
+        for text in &settings.set {
+            values.push(crate::params::parse_set(text, &fmus, &component_names)?);
+        }
+        crate::params::apply(&mut fmus, &component_names, &values)?;
         // Recorded variables.
         let (probes, columns) = probes(&fmus, &component_names, &settings.outputs)?;
         let components: Vec<Box<dyn Subsystem>> = fmus
@@ -331,7 +303,8 @@ impl CoSimulation {
         Ok(CoSimulation {
             system,
             component_names,
-            probes,
+            batches: batches(&probes),
+            scratch: Vec::new(),
             columns,
             start,
             stop,
@@ -354,23 +327,27 @@ impl CoSimulation {
         &self.component_names
     }
 
-    fn sample(&self, row: &mut Vec<f64>) -> Result<(), String> {
+    fn sample(&mut self, row: &mut Vec<f64>) -> Result<(), String> {
         row.clear();
-        for &(c, vr) in &self.probes {
-            let mut v = [0.0];
-            self.system.components[c]
-                .get_real(&[vr], &mut v)
-                .map_err(|e| format!("recording '{}': {e}", self.component_names[c]))?;
-            row.push(v[0]);
+        row.resize(self.columns.len(), 0.0);
+        for (c, vrs, cols) in &self.batches {
+            self.scratch.resize(vrs.len(), 0.0);
+            self.system.components[*c]
+                .get_real(vrs, &mut self.scratch)
+                .map_err(|e| format!("recording '{}': {e}", self.component_names[*c]))?;
+            for (&j, &v) in cols.iter().zip(&self.scratch) {
+                row[j] = v;
+            }
         }
         Ok(())
     }
 
-    /// Step from the start to the stop time. `progress(t)` is called after each step.
+    /// Step from the start to the stop time. `progress(t)` is called after each step; when
+    /// it returns false the run stops with an error (the instances are freed on drop).
     pub fn run(
         &mut self,
         settings: &Settings,
-        progress: &mut dyn FnMut(f64),
+        progress: &mut dyn FnMut(f64) -> bool,
     ) -> Result<(Recording, Summary), String> {
         let h = settings.step;
         if !(h > 0.0 && h.is_finite()) {
@@ -401,7 +378,7 @@ impl CoSimulation {
             columns: self.columns.clone(),
             ..Default::default()
         };
-        let mut row = Vec::with_capacity(self.probes.len());
+        let mut row = Vec::with_capacity(self.columns.len());
         self.sample(&mut row)?;
         rec.times.push(self.start);
         rec.rows.push(row.clone());
@@ -433,11 +410,29 @@ impl CoSimulation {
                 rec.times.push(self.start + done as f64 * h);
                 rec.rows.push(row.clone());
             }
-            progress(self.start + done as f64 * h);
+            let t = self.start + done as f64 * h;
+            if !progress(t) {
+                return Err(format!("interrupted at t = {t} s"));
+            }
         }
         summary.run_wall_s = t0.elapsed().as_secs_f64();
         Ok((rec, summary))
     }
+}
+
+/// Group (component, value reference) probes by component, keeping column positions.
+fn batches(probes: &[(usize, u32)]) -> Vec<(usize, Vec<u32>, Vec<usize>)> {
+    let mut out: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
+    for (j, &(c, vr)) in probes.iter().enumerate() {
+        match out.iter_mut().find(|b| b.0 == c) {
+            Some(b) => {
+                b.1.push(vr);
+                b.2.push(j);
+            }
+            None => out.push((c, vec![vr], vec![j])),
+        }
+    }
+    out
 }
 
 type Probes = (Vec<(usize, u32)>, Vec<Column>);
@@ -469,18 +464,12 @@ fn probes(
         return Ok((probes, columns));
     }
     for name in names {
-        let c = components
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| name.starts_with(&format!("{c}.")))
-            .max_by_key(|(_, c)| c.len())
-            .map(|(i, _)| i)
-            .ok_or_else(|| {
-                format!(
-                    "output '{name}' must be <component>.<variable> with a component of the system ({})",
-                    components.join(", ")
-                )
-            })?;
+        let c = crate::params::component_of(name, components).ok_or_else(|| {
+            format!(
+                "output '{name}' must be <component>.<variable> with a component of the system ({})",
+                components.join(", ")
+            )
+        })?;
         let var = &name[components[c].len() + 1..];
         let v = fmus[c]
             .variables()

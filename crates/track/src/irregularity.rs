@@ -316,7 +316,7 @@ impl Irregularity {
         let u = s / ds;
         let cell = u.floor();
         let t = u - cell;
-        let j0 = (cell as u64 % n as u64) as usize;
+        let j0 = (cell as u64 & (n as u64 - 1)) as usize; // n is a power of two
         let j1 = if j0 + 1 == n { 0 } else { j0 + 1 };
         let (a, b) = (&g.nodes[j0], &g.nodes[j1]);
         // Cubic Hermite basis and derivatives (per unit t).
@@ -340,8 +340,8 @@ impl Irregularity {
         let fade = g.sampling.fade_m;
         if s < fade {
             let x = PI * s / fade;
-            let w = 0.5 * (1.0 - x.cos());
-            let dw = 0.5 * PI / fade * x.sin();
+            let w = 0.5 * (1.0 - libm::cos(x));
+            let dw = 0.5 * PI / fade * libm::sin(x);
             for c in 0..3 {
                 der[c] = w * der[c] + dw * val[c];
                 val[c] *= w;
