@@ -63,7 +63,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let jobs = args.jobs.unwrap_or(config.jobs);
     let quick = args.quick.then(|| config.quick.clone());
-    let study = Study::new(config)?;
+    let study = Study::new(config)?.with_runner_tag(if args.synthetic {
+        "synthetic"
+    } else {
+        "solver"
+    });
     let cases = sweep::select(study.cases(), quick.as_ref(), args.shard)?;
     let out = OutDir::create(&args.out)?;
     let opts = RunOptions {
@@ -71,7 +75,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         resume: args.resume,
         max_new_cases: args.max_cases,
     };
-    let solver = SolverRunner::new(study.route.clone());
+    let solver = SolverRunner::for_study(&study)?;
     let solver_run = |c: &Case| solver.run(c);
     let runner: &sweep::Runner = if args.synthetic {
         &synthetic

@@ -28,9 +28,9 @@
 //! (6–10, label 8 most frequent) correspond to evaluation values of 60–100+ %. A tolerance of
 //! 1e-9 absorbs floating-point noise at the band edges (0.7 → 7, not 6).
 
-use curvebridge_dynamics::{MonitorPeak, SimulationResult};
 use serde::{Deserialize, Serialize};
 
+use crate::case::{Peak, Responses};
 use crate::inventory::InventoryRow;
 use crate::{Result, StudyError};
 
@@ -140,7 +140,7 @@ pub struct Assessment {
 }
 
 /// Largest of `f(peak)` with its position.
-fn governing(peaks: &[MonitorPeak], f: impl Fn(&MonitorPeak) -> f64) -> Option<(usize, f64)> {
+fn governing(peaks: &[Peak], f: impl Fn(&Peak) -> f64) -> Option<(usize, f64)> {
     peaks
         .iter()
         .map(|p| (p.index, f(p)))
@@ -150,7 +150,7 @@ fn governing(peaks: &[MonitorPeak], f: impl Fn(&MonitorPeak) -> f64) -> Option<(
         })
 }
 
-fn check_finite(peaks: &[MonitorPeak], bridge: &str) -> Result<()> {
+fn check_finite(peaks: &[Peak], bridge: &str) -> Result<()> {
     match peaks
         .iter()
         .find(|p| !(p.max.is_finite() && p.min.is_finite()))
@@ -164,11 +164,7 @@ fn check_finite(peaks: &[MonitorPeak], bridge: &str) -> Result<()> {
 }
 
 /// Assess one simulated case of bridge `row`.
-pub fn assess(
-    row: &InventoryRow,
-    sim: &SimulationResult,
-    rule: AmplitudeRule,
-) -> Result<Assessment> {
+pub fn assess(row: &InventoryRow, sim: &Responses, rule: AmplitudeRule) -> Result<Assessment> {
     let id = row.id.as_str();
     for peaks in [
         &sim.midspan_lateral_disp,
@@ -183,7 +179,7 @@ pub fn assess(
             "bridge {id}: the simulation returned no midspan lateral displacement"
         )));
     }
-    let reading = |p: &MonitorPeak, limit_mm: f64| {
+    let reading = |p: &Peak, limit_mm: f64| {
         let (max_mm, min_mm) = (1e3 * p.max, 1e3 * p.min);
         let checked_mm = rule.amplitude(max_mm, min_mm);
         DispReading {
@@ -223,7 +219,7 @@ pub fn assess(
             pier = Some(r);
         }
     }
-    let acc = |peaks: &[MonitorPeak]| {
+    let acc = |peaks: &[Peak]| {
         governing(peaks, |p| p.max.abs().max(p.min.abs()))
             .map(|(_, v)| v)
             .unwrap_or(0.0)

@@ -2,7 +2,6 @@
 //! returns for it, and the record stored per case (`OUT/cases/<bridge>@<speed>kmh.json`).
 
 use curvebridge_bridge::FEATURE_NAMES;
-use curvebridge_dynamics::{MonitorPeak, SimulationResult};
 use serde::{Deserialize, Serialize};
 
 use crate::Result;
@@ -60,12 +59,41 @@ pub fn bridge_seed(study_seed: u64, bridge_id: &str) -> u64 {
     splitmix64(study_seed ^ splitmix64(fnv1a(bridge_id)))
 }
 
+/// Extremes of one monitored response over a run (SI: m, or m/s² after the solver's 20 Hz
+/// low-pass).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Peak {
+    /// e.g. `span[0].midspan_lateral_disp`, `pier[1].top_lateral_disp`.
+    pub name: String,
+    /// Span index (midspan responses) or pier index (pier-top responses), from 0.
+    pub index: usize,
+    pub max: f64,
+    pub min: f64,
+}
+
+/// The peak responses of a case that the code limits check.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Responses {
+    /// Per span: midspan lateral displacement (m).
+    pub midspan_lateral_disp: Vec<Peak>,
+    /// Per span: midspan lateral acceleration (m/s²).
+    pub midspan_lateral_acc: Vec<Peak>,
+    /// Per span: midspan vertical acceleration (m/s²).
+    pub midspan_vertical_acc: Vec<Peak>,
+    /// Per pier: pier-top lateral displacement (m).
+    pub pier_top_lateral_disp: Vec<Peak>,
+    /// Solver time steps.
+    pub steps: usize,
+    /// Solver wall time (s).
+    pub wall_time_s: f64,
+}
+
 /// What a case runner returns.
 #[derive(Debug, Clone)]
 pub struct CaseOutput {
     /// The 22 design features in [`FEATURE_NAMES`] order.
     pub features: [f64; 22],
-    pub sim: SimulationResult,
+    pub responses: Responses,
 }
 
 /// The stored result of one case.
@@ -82,14 +110,9 @@ pub struct CaseRecord {
     /// Feature values in [`FEATURE_NAMES`] order (names in `feature_names`).
     pub feature_names: Vec<String>,
     pub features: Vec<f64>,
-    /// Every monitored peak, SI units (m, m/s²).
-    pub midspan_lateral_disp: Vec<MonitorPeak>,
-    pub midspan_lateral_acc: Vec<MonitorPeak>,
-    pub midspan_vertical_acc: Vec<MonitorPeak>,
-    pub pier_top_lateral_disp: Vec<MonitorPeak>,
+    /// Every monitored peak, SI units (m, m/s²), solver steps and wall time.
+    pub responses: Responses,
     pub assessment: Assessment,
-    pub steps: usize,
-    pub wall_time_s: f64,
 }
 
 impl CaseRecord {
@@ -100,7 +123,7 @@ impl CaseRecord {
         rule: AmplitudeRule,
         fingerprint: &str,
     ) -> Result<CaseRecord> {
-        let assessment = assess(&case.row, &output.sim, rule)?;
+        let assessment = assess(&case.row, &output.responses, rule)?;
         if let Some((i, v)) = output
             .features
             .iter()
@@ -113,7 +136,6 @@ impl CaseRecord {
                 FEATURE_NAMES[i]
             )));
         }
-        let sim = output.sim;
         Ok(CaseRecord {
             schema: CASE_SCHEMA,
             fingerprint: fingerprint.to_string(),
@@ -124,13 +146,8 @@ impl CaseRecord {
             dt_s: case.dt_s,
             feature_names: FEATURE_NAMES.iter().map(|s| s.to_string()).collect(),
             features: output.features.to_vec(),
-            midspan_lateral_disp: sim.midspan_lateral_disp,
-            midspan_lateral_acc: sim.midspan_lateral_acc,
-            midspan_vertical_acc: sim.midspan_vertical_acc,
-            pier_top_lateral_disp: sim.pier_top_lateral_disp,
+            responses: output.responses,
             assessment,
-            steps: sim.steps,
-            wall_time_s: sim.wall_time_s,
         })
     }
 
@@ -142,7 +159,7 @@ impl CaseRecord {
     /// Equal in every simulated value (ignores wall time, which varies run to run).
     pub fn same_result(&self, other: &CaseRecord) -> bool {
         let mut a = self.clone();
-        a.wall_time_s = other.wall_time_s;
+        a.responses.wall_time_s = other.responses.wall_time_s;
         &a == other
     }
 }

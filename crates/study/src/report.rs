@@ -230,8 +230,8 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
     );
 
     // Timing.
-    let total: f64 = recs.iter().map(|r| r.wall_time_s).sum();
-    let steps: usize = recs.iter().map(|r| r.steps).sum();
+    let total: f64 = recs.iter().map(|r| r.responses.wall_time_s).sum();
+    let steps: usize = recs.iter().map(|r| r.responses.steps).sum();
     let _ = writeln!(
         s,
         "\n## Cost\n\nSolver time summed over the {} stored cases: {:.1} s (mean {:.3} s per case, {} time steps in all).",
@@ -275,7 +275,7 @@ mod tests {
             ("B02", 40) => 0.85,
             _ => 1.2,
         };
-        let sim = &mut out.sim;
+        let sim = &mut out.responses;
         for p in sim
             .midspan_lateral_disp
             .iter_mut()

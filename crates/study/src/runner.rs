@@ -1,11 +1,11 @@
 //! Case runners: [`synthetic`], a cheap closed-form stand-in for exercising the sweep
 //! machinery (resume, shards, merge, outputs) — not physics — and the solver runner.
 
-use curvebridge_bridge::MonitorKind;
-use curvebridge_dynamics::{MonitorPeak, SimulationResult};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 
-use crate::Result;
-use crate::case::{Case, CaseOutput, fnv1a};
+use crate::case::{Case, CaseOutput, Peak, Responses, fnv1a};
+use crate::{Result, StudyError};
 
 /// A deterministic pseudo-response of a case in microseconds: quasi-static curving offset
 /// plus a speed-growing dynamic part, with a per-bridge scatter from the case seed. Its
@@ -21,9 +21,8 @@ pub fn synthetic(case: &Case) -> Result<CaseOutput> {
         0.8 + 0.4 * (h >> 11) as f64 / (1u64 << 53) as f64
     };
     let dyn_part = (v / 22.2).powi(2);
-    let peak = |kind, index: usize, amp: f64, offset: f64| MonitorPeak {
-        name: format!("{kind:?}[{index}]"),
-        kind,
+    let peak = |kind: &str, index: usize, amp: f64, offset: f64| Peak {
+        name: format!("{kind}[{index}]"),
         index,
         max: offset + amp,
         min: offset - amp,
@@ -37,32 +36,18 @@ pub fn synthetic(case: &Case) -> Result<CaseOutput> {
     for (i, f) in features.iter_mut().enumerate().skip(4) {
         *f = (i as f64) * 40.0 / row.span_m;
     }
-    let sim = SimulationResult {
+    let responses = Responses {
         midspan_lateral_disp: (0..spans)
             .map(|i| {
                 let amp = 1e-3 * 0.25 * row.span_m / 24.0 * dyn_part * scatter("m");
-                peak(MonitorKind::MidspanLateral, i, amp, 1e-4 * unbalanced)
+                peak("midspan_lateral", i, amp, 1e-4 * unbalanced)
             })
             .collect(),
         midspan_lateral_acc: (0..spans)
-            .map(|i| {
-                peak(
-                    MonitorKind::MidspanLateral,
-                    i,
-                    0.5 * dyn_part * scatter("a"),
-                    0.0,
-                )
-            })
+            .map(|i| peak("midspan_lateral", i, 0.5 * dyn_part * scatter("a"), 0.0))
             .collect(),
         midspan_vertical_acc: (0..spans)
-            .map(|i| {
-                peak(
-                    MonitorKind::MidspanVertical,
-                    i,
-                    1.2 * dyn_part * scatter("v"),
-                    0.0,
-                )
-            })
+            .map(|i| peak("midspan_vertical", i, 1.2 * dyn_part * scatter("v"), 0.0))
             .collect(),
         pier_top_lateral_disp: row
             .pier_heights_m
@@ -70,70 +55,140 @@ pub fn synthetic(case: &Case) -> Result<CaseOutput> {
             .enumerate()
             .map(|(i, h)| {
                 let amp = 1e-3 * (0.3 + 0.02 * h * h / 10.0) * dyn_part * scatter("p");
-                peak(MonitorKind::PierTopLateral, i, amp, 2e-4 * unbalanced)
+                peak("pier_top", i, amp, 2e-4 * unbalanced)
             })
             .collect(),
         steps: (1000.0 * (300.0 + row.length_m()) / v) as usize,
         wall_time_s: 1e-6,
     };
-    Ok(CaseOutput { features, sim })
+    Ok(CaseOutput {
+        features,
+        responses,
+    })
 }
 
+/// A bridge's features, computed once by whichever worker needs them first.
+type FeatureCell = OnceLock<Result<[f64; 22], String>>;
+
 /// The solver runner: design features from the bridge's modal analysis (computed once per
-/// bridge and reused across speeds — only `speed_kmh` differs) and the coupled simulation.
+/// bridge and shared across its speeds — only `speed_kmh` differs) and the coupled
+/// simulation (`curvebridge_dynamics::simulate`) of the train over the bridge.
 pub struct SolverRunner {
     route: curvebridge_track::Route,
-    features: std::sync::Mutex<std::collections::HashMap<String, [f64; 22]>>,
+    consist: curvebridge_dynamics::Consist,
+    features: Mutex<HashMap<String, Arc<FeatureCell>>>,
 }
 
 impl SolverRunner {
-    /// A runner on `route`.
-    pub fn new(route: curvebridge_track::Route) -> SolverRunner {
+    /// A runner on `route` with the train `consist` (`None`: the seed's default train).
+    pub fn new(
+        route: curvebridge_track::Route,
+        consist: Option<curvebridge_dynamics::Consist>,
+    ) -> SolverRunner {
         SolverRunner {
             route,
+            consist: consist.unwrap_or_else(curvebridge_dynamics::Consist::default_train),
             features: Default::default(),
         }
     }
 
+    /// The runner of a study: its route, and its train file when the config names one.
+    pub fn for_study(study: &crate::sweep::Study) -> Result<SolverRunner> {
+        let consist = match (&study.config.train, &study.train_text) {
+            (Some(path), Some(text)) => Some(
+                curvebridge_dynamics::Consist::from_toml_str(
+                    text,
+                    &path.display().to_string(),
+                    path.parent(),
+                )
+                .map_err(|e| StudyError::Input(e.to_string()))?,
+            ),
+            _ => None,
+        };
+        Ok(SolverRunner::new(study.route.clone(), consist))
+    }
+
     /// The simulation case of a study case.
     pub fn simulation_case(&self, case: &Case) -> curvebridge_dynamics::SimulationCase {
-        let irregularity = (case.irregularity_class > 0).then(|| {
+        let mut sim = curvebridge_dynamics::SimulationCase::new(case.row.to_spec(), case.speed_kmh);
+        sim.irregularity = (case.irregularity_class > 0).then(|| {
             curvebridge_track::IrregularityParams::fra(
                 case.irregularity_class,
                 self.route.length(),
                 case.irregularity_seed,
             )
         });
-        curvebridge_dynamics::SimulationCase {
-            bridge: case.row.to_spec(),
-            speed_kmh: case.speed_kmh,
-            irregularity,
-            dt: case.dt_s,
-        }
+        sim.dt = case.dt_s;
+        sim.route = self.route.clone();
+        sim.consist = self.consist.clone();
+        sim
     }
 
-    fn bridge_features(&self, case: &Case) -> Result<[f64; 22]> {
-        if let Some(f) = self
+    /// The 22 design features of the case's bridge at the case's speed.
+    pub fn features(&self, case: &Case) -> Result<[f64; 22]> {
+        let cell = self
             .features
             .lock()
             .expect("no panics hold this lock")
-            .get(&case.row.id)
-        {
-            return Ok(*f);
-        }
-        let _ = &self.route;
-        Err(crate::StudyError::Run(format!(
-            "bridge {}: design features are not available yet (curvebridge_bridge::design_features)",
-            case.row.id
-        )))
+            .entry(case.row.id.clone())
+            .or_default()
+            .clone();
+        let at_any_speed = cell.get_or_init(|| {
+            curvebridge_bridge::design_features(
+                &case.row.to_spec(),
+                &self.route,
+                &curvebridge_bridge::ModalSettings::default(),
+                case.speed_kmh,
+            )
+            .map(|f| f.0)
+            .map_err(|e| format!("bridge {}: modal analysis: {e}", case.row.id))
+        });
+        let mut features = at_any_speed.clone().map_err(StudyError::Run)?;
+        features[0] = case.speed_kmh;
+        Ok(features)
     }
 
     /// Run one case.
     pub fn run(&self, case: &Case) -> Result<CaseOutput> {
-        let mut features = self.bridge_features(case)?;
-        features[0] = case.speed_kmh;
-        let sim = curvebridge_dynamics::simulate(&self.simulation_case(case))
-            .map_err(|e| crate::StudyError::Run(format!("case {}: {e}", case.key())))?;
-        Ok(CaseOutput { features, sim })
+        let features = self.features(case)?;
+        let sim = self.simulate(case, false)?;
+        Ok(CaseOutput {
+            features,
+            responses: responses_of(&sim),
+        })
+    }
+
+    /// Simulate one case, with its time histories when `history` is set.
+    pub fn simulate(
+        &self,
+        case: &Case,
+        history: bool,
+    ) -> Result<curvebridge_dynamics::SimulationResult> {
+        let mut sim_case = self.simulation_case(case);
+        sim_case.record_history = history;
+        curvebridge_dynamics::simulate(&sim_case)
+            .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
+    }
+}
+
+/// The checked responses of a simulation result.
+pub fn responses_of(sim: &curvebridge_dynamics::SimulationResult) -> Responses {
+    let peaks = |list: &[curvebridge_dynamics::MonitorPeak]| -> Vec<Peak> {
+        list.iter()
+            .map(|p| Peak {
+                name: p.name.clone(),
+                index: p.index,
+                max: p.max,
+                min: p.min,
+            })
+            .collect()
+    };
+    Responses {
+        midspan_lateral_disp: peaks(&sim.midspan_lateral_disp),
+        midspan_lateral_acc: peaks(&sim.midspan_lateral_acc),
+        midspan_vertical_acc: peaks(&sim.midspan_vertical_acc),
+        pier_top_lateral_disp: peaks(&sim.pier_top_lateral_disp),
+        steps: sim.steps,
+        wall_time_s: sim.wall_time_s,
     }
 }

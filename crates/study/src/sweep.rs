@@ -89,6 +89,16 @@ impl Study {
         }
     }
 
+    /// Mark the set-up with the runner that computes it (e.g. `solver`, `synthetic`), so
+    /// results of different runners are never mixed in one folder.
+    pub fn with_runner_tag(mut self, tag: &str) -> Study {
+        self.fingerprint = format!(
+            "{:016x}",
+            crate::case::fnv1a(&format!("{}|runner {tag}", self.fingerprint))
+        );
+        self
+    }
+
     /// Every case of the campaign, bridge-major (inventory order) then by speed as listed.
     pub fn cases(&self) -> Vec<Case> {
         let mut speeds = self.config.speeds_kmh.clone();
@@ -300,7 +310,8 @@ pub fn run(
                 Ok(record) => match out.write_case(&record) {
                     Ok(()) => {
                         ran.fetch_add(1, Ordering::SeqCst);
-                        *case_time.lock().expect("no panics hold this lock") += record.wall_time_s;
+                        *case_time.lock().expect("no panics hold this lock") +=
+                            record.responses.wall_time_s;
                         on_event(Event::Finished(&record));
                     }
                     Err(e) => {

@@ -1,6 +1,5 @@
 use super::*;
 use crate::inventory::{AlignmentKind, CurveHand, PierType};
-use curvebridge_bridge::MonitorKind;
 
 fn row(span_m: f64, piers: Vec<f64>) -> InventoryRow {
     InventoryRow {
@@ -20,10 +19,9 @@ fn row(span_m: f64, piers: Vec<f64>) -> InventoryRow {
     }
 }
 
-fn peak(kind: MonitorKind, index: usize, max: f64, min: f64) -> MonitorPeak {
-    MonitorPeak {
-        name: format!("{kind:?}[{index}]"),
-        kind,
+fn peak(kind: &str, index: usize, max: f64, min: f64) -> Peak {
+    Peak {
+        name: format!("{kind}[{index}]"),
         index,
         max,
         min,
@@ -35,8 +33,8 @@ fn sim(
     pier_disp: &[(f64, f64)],
     lat_acc: f64,
     vert_acc: f64,
-) -> SimulationResult {
-    let per_span = |kind, f: &dyn Fn(usize) -> (f64, f64)| {
+) -> Responses {
+    let per_span = |kind: &str, f: &dyn Fn(usize) -> (f64, f64)| {
         (0..span_disp.len())
             .map(|i| {
                 let (a, b) = f(i);
@@ -44,16 +42,14 @@ fn sim(
             })
             .collect::<Vec<_>>()
     };
-    SimulationResult {
-        midspan_lateral_disp: per_span(MonitorKind::MidspanLateral, &|i| span_disp[i]),
-        midspan_lateral_acc: per_span(MonitorKind::MidspanLateral, &|_| (lat_acc, -0.5 * lat_acc)),
-        midspan_vertical_acc: per_span(MonitorKind::MidspanVertical, &|_| {
-            (0.5 * vert_acc, -vert_acc)
-        }),
+    Responses {
+        midspan_lateral_disp: per_span("midspan_lateral", &|i| span_disp[i]),
+        midspan_lateral_acc: per_span("midspan_lateral", &|_| (lat_acc, -0.5 * lat_acc)),
+        midspan_vertical_acc: per_span("midspan_vertical", &|_| (0.5 * vert_acc, -vert_acc)),
         pier_top_lateral_disp: pier_disp
             .iter()
             .enumerate()
-            .map(|(i, &(a, b))| peak(MonitorKind::PierTopLateral, i, a, b))
+            .map(|(i, &(a, b))| peak("pier_top", i, a, b))
             .collect(),
         steps: 1,
         wall_time_s: 0.0,
