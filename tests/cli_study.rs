@@ -176,3 +176,43 @@ fn plot_a_history_csv_as_svg_and_png() {
     let e = one_line_error(&["plot", "--bridge", "Z1", "--speed", "60", "--out", "x.svg"]);
     assert!(e.contains("Z1"), "{e}");
 }
+
+/// Release only (the solver is slow in debug builds): the quick study with the real solver
+/// writes the exact dataset schema with physical values.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "solver run: release builds only")]
+fn quick_study_with_the_solver() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("q");
+    ok(&["study", "--quick", "--out", out.to_str().unwrap()]);
+    let dataset = read(&out.join("dataset.csv"));
+    let mut lines = dataset.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header.len(), 33);
+    assert_eq!(
+        (header[0], header[1], header[32]),
+        ("bridge_id", "speed_kmh", "level")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').skip(1).map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 8);
+    for r in &rows {
+        // Every feature and response is finite; frequencies positive; level = ⌊10·max ratio⌋.
+        assert!(r.iter().all(|v| v.is_finite()), "{r:?}");
+        assert!(r[4..22].iter().all(|&f| f > 0.0), "{r:?}");
+        let (max_ratio, level) = (r[30], r[31]);
+        assert_eq!(level, (10.0 * max_ratio + 1e-9).floor().min(10.0));
+    }
+    let svg = t.path().join("field.svg");
+    ok(&[
+        "plot",
+        "--bridge",
+        "B02",
+        "--speed",
+        "60",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(std::fs::metadata(&svg).unwrap().len() > 1000);
+}

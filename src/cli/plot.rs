@@ -3,8 +3,11 @@
 
 use std::path::PathBuf;
 
+use curvebridge_study::config::StudyConfig;
 use curvebridge_study::figures::{history_figure, save_history};
 use curvebridge_study::history::{History, Signal};
+use curvebridge_study::runner::{SolverRunner, history_of};
+use curvebridge_study::sweep::Study;
 
 /// Arguments of `curvebridge plot`.
 #[derive(clap::Args, Debug)]
@@ -54,20 +57,44 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             h.signal(args.response.as_deref())?,
         )
     } else if args.field_case {
-        anyhow::bail!(
-            "--field-case needs the coupled solver's time histories, which this build does not provide yet"
+        use curvebridge_study::field_case::{FIELD_RESPONSE, FIELD_TRAIN_TOML, field_case};
+        let consist =
+            curvebridge_dynamics::Consist::from_toml_str(FIELD_TRAIN_TOML, "field train", None)?;
+        let runner = SolverRunner::new(curvebridge_track::Route::embedded_default(), Some(consist));
+        let case = field_case();
+        let sim = runner.simulate(&case, true)?;
+        let response = args.response.as_deref().unwrap_or(FIELD_RESPONSE);
+        (
+            format!(
+                "Field case: DF4 + 20 empty C62 at {} km/h over 3 × 24 m on R = 400 m (cf. seed Fig. 9–10)",
+                case.speed_kmh
+            ),
+            history_of(&sim)?.signal(Some(response))?,
         )
     } else if let Some(id) = &args.bridge {
-        let inventory = match &args.inventory {
-            Some(p) => curvebridge_study::Inventory::from_path(p)?,
-            None => curvebridge_study::Inventory::embedded_default(),
-        };
-        let _row = inventory.get(id)?;
-        let Some(_speed) = args.speed else {
+        let mut config = StudyConfig::default();
+        if let Some(p) = &args.inventory {
+            config.inventory = Some(p.clone());
+        }
+        let study = Study::new(config)?;
+        let Some(speed) = args.speed else {
             anyhow::bail!("--bridge {id}: give the train speed with --speed (km/h)")
         };
-        anyhow::bail!(
-            "--bridge needs the coupled solver's time histories, which this build does not provide yet (plot a `simulate --out` CSV with --history)"
+        study.inventory.get(id)?;
+        let mut case = study
+            .cases()
+            .into_iter()
+            .find(|c| &c.row.id == id)
+            .expect("the bridge has cases");
+        case.speed_kmh = speed;
+        let runner = SolverRunner::for_study(&study)?;
+        let sim = runner.simulate(&case, true)?;
+        (
+            format!(
+                "Bridge {id} at {speed} km/h (FRA class {}, study seed {})",
+                case.irregularity_class, study.config.seed
+            ),
+            history_of(&sim)?.signal(args.response.as_deref())?,
         )
     } else {
         anyhow::bail!("say what to plot: --bridge ID --speed V, --history FILE or --field-case")

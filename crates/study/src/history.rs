@@ -72,6 +72,21 @@ impl History {
         Ok(History { names, t, columns })
     }
 
+    /// From a time column and named channels (`(name with unit suffix, values)`).
+    pub fn from_channels(t: Vec<f64>, channels: Vec<(String, Vec<f64>)>) -> Result<History> {
+        if t.len() < 4 {
+            return Err(StudyError::Input(format!(
+                "{} samples; a time history needs at least 4",
+                t.len()
+            )));
+        }
+        let (names, columns): (Vec<String>, Vec<Vec<f64>>) = channels
+            .into_iter()
+            .filter(|(_, v)| v.len() == t.len())
+            .unzip();
+        Ok(History { names, t, columns })
+    }
+
     /// Read a history CSV file.
     pub fn from_path(path: &Path) -> Result<History> {
         let text = std::fs::read_to_string(path).map_err(|e| StudyError::io(path, e))?;
@@ -95,7 +110,7 @@ impl History {
             })?;
         let column = &self.names[i];
         let (scale, unit) = display_unit(column);
-        let bare = ["_m_s2", "_m_s", "_m", "_rad", "_mm"]
+        let bare = ["_m_per_s2", "_m_s2", "_m_s", "_m", "_rad", "_mm"]
             .iter()
             .find_map(|suffix| column.strip_suffix(suffix))
             .unwrap_or(column);
@@ -111,7 +126,7 @@ impl History {
 /// Scale and display unit of a column from its unit suffix: `_m` → mm, `_m_s2` → m/s²,
 /// `_m_s` → mm/s, `_rad` → mrad; anything else unscaled.
 pub fn display_unit(column: &str) -> (f64, &'static str) {
-    if column.ends_with("_m_s2") {
+    if column.ends_with("_m_s2") || column.ends_with("_m_per_s2") {
         (1.0, "m/s²")
     } else if column.ends_with("_m_s") {
         (1e3, "mm/s")

@@ -9,6 +9,7 @@
 pub mod assess;
 pub mod case;
 pub mod config;
+pub mod field_case;
 pub mod figures;
 pub mod history;
 pub mod inventory;

@@ -192,3 +192,14 @@ pub fn responses_of(sim: &curvebridge_dynamics::SimulationResult) -> Responses {
         wall_time_s: sim.wall_time_s,
     }
 }
+
+/// The time histories of a simulation result (needs `record_history`).
+pub fn history_of(sim: &curvebridge_dynamics::SimulationResult) -> Result<crate::history::History> {
+    crate::history::History::from_channels(
+        sim.time_s.clone(),
+        sim.history
+            .iter()
+            .map(|c| (c.name.clone(), c.values.clone()))
+            .collect(),
+    )
+}
