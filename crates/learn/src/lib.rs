@@ -1,4 +1,30 @@
 //! Learning the performance level from design features (seed §3.2–3.3, §4): Fisher score,
 //! RBF SVM one-vs-rest with 5-fold cross-validation, the six tasks, and the predictor.
 //!
-//! (Skeleton: the implementation lands with the learning work.)
+//! - [`dataset`]: reading the labelled `dataset.csv` (feature names are a parameter);
+//! - [`fisher`]: Fisher score (seed eq. 13) and ranking;
+//! - [`scaler`]: standardisation on a training set;
+//! - [`kernel`], [`smo`], [`ovr`]: the RBF one-vs-rest SVM (own SMO on a shared kernel
+//!   matrix, checked against linfa-svm);
+//! - [`cv`]: stratified k-fold cross-validation over a logarithmic C–γ grid;
+//! - [`tasks`]: the six tasks of seed Table 2 and accuracy against the number of features;
+//! - [`model`]: the model file and the fast predictor;
+//! - [`run`]: `run_learning`, the outputs (CSV, figures, model) and the summary.
+
+pub mod cv;
+pub mod dataset;
+pub mod error;
+pub mod fisher;
+pub mod kernel;
+pub mod model;
+pub mod ovr;
+pub mod run;
+pub mod scaler;
+pub mod smo;
+pub mod synthetic;
+pub mod tasks;
+
+pub use dataset::Dataset;
+pub use error::{LearnError, Result};
+pub use model::{ModelFile, Predictor};
+pub use run::{LearnConfig, LearnSummary, run_learning};

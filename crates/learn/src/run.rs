@@ -1,0 +1,579 @@
+//! The learning stage end to end: `run_learning` reads a dataset, runs the six tasks,
+//! trains the final model on all samples and writes every output:
+//!
+//! | file | content |
+//! |---|---|
+//! | `fisher.csv` | Fisher score of every feature per task, their mean and its rank (seed Fig. 15) |
+//! | `tasks.csv` | per task and k: features, chosen C and γ, CV and test accuracy (seed Fig. 16) |
+//! | `splits.csv` | train/test membership of every row per task (to reproduce elsewhere) |
+//! | `confusion_task_N.csv` | confusion matrix of each task's best model |
+//! | `fisher.{svg,png}`, `accuracy.{svg,png}`, `confusion.{svg,png}` | the figures |
+//! | `model.json` | the predictor trained on all samples |
+//! | `summary.json`, `summary.md` | [`LearnSummary`] |
+//!
+//! The final model uses the k of task 6's best accuracy (the random split covers all
+//! speeds, like the predictor's use), the top-k features by Fisher score on all samples,
+//! and C, γ chosen by cross-validation on all samples.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use ndarray::Axis;
+use serde::{Deserialize, Serialize};
+
+use curvebridge_plot::{BarChart, BarGroup, Figure, Heatmap, LinePlot, Series};
+
+use crate::cv::{self, CvConfig};
+use crate::dataset::Dataset;
+use crate::error::{LearnError, Result, io_err};
+use crate::model::{MODEL_SCHEMA, MODEL_SCHEMA_VERSION, ModelFile, TrainingInfo};
+use crate::scaler::Scaler;
+use crate::tasks::{self, SEED_BEST_ACCURACY_PCT, TaskResult};
+use crate::{fisher, kernel, ovr};
+
+/// Settings of the learning stage.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LearnConfig {
+    /// Feature column names (the CLI passes `curvebridge_bridge::FEATURE_NAMES`).
+    pub feature_names: Vec<String>,
+    /// The feature holding the train speed in km/h (tasks 1–5 split on it).
+    pub speed_feature: String,
+    /// Cross-validation grid and folds.
+    pub cv: CvConfig,
+    /// Test share of task 6's random split.
+    pub test_fraction: f64,
+    /// Seed of task 6's split.
+    pub split_seed: u64,
+    /// Worker threads (0: one per core).
+    pub threads: usize,
+    /// Draw the figures.
+    pub figures: bool,
+}
+
+impl LearnConfig {
+    /// Defaults for the given feature names (speed feature `speed_kmh`, 5-fold CV on the
+    /// default grid, 20 % test share, seed 2024).
+    pub fn new<S: AsRef<str>>(feature_names: &[S]) -> LearnConfig {
+        LearnConfig {
+            feature_names: feature_names
+                .iter()
+                .map(|s| s.as_ref().to_string())
+                .collect(),
+            speed_feature: "speed_kmh".into(),
+            cv: CvConfig::default(),
+            test_fraction: 0.2,
+            split_seed: 2024,
+            threads: 0,
+            figures: true,
+        }
+    }
+}
+
+/// Everything learned from a dataset (before writing files).
+#[derive(Debug, Clone)]
+pub struct Learned {
+    /// The six tasks' results.
+    pub tasks: Vec<TaskResult>,
+    /// Fisher scores on all samples.
+    pub fisher_all: Vec<f64>,
+    /// The final model.
+    pub model: ModelFile,
+}
+
+/// Run the six tasks and train the final model on `ds`.
+pub fn learn_dataset(ds: &Dataset, cfg: &LearnConfig) -> Result<Learned> {
+    let task_list = tasks::seed_tasks(ds, &cfg.speed_feature, cfg.test_fraction, cfg.split_seed)?;
+    let results = tasks::run_tasks(ds, &task_list, &cfg.cv, cfg.threads)?;
+    let k = results
+        .last()
+        .map(|r| r.best().k)
+        .unwrap_or(ds.feature_names.len());
+    let fisher_all = fisher::fisher_scores(ds.x.view(), &ds.levels);
+    let ranking = fisher::ranking(&fisher_all);
+    let model = train_final(ds, &ranking[..k], &cfg.cv)?;
+    Ok(Learned {
+        tasks: results,
+        fisher_all,
+        model,
+    })
+}
+
+/// Train the model file on all samples with the given feature indices.
+pub fn train_final(ds: &Dataset, features: &[usize], cv_cfg: &CvConfig) -> Result<ModelFile> {
+    let x = ds.x.select(Axis(1), features);
+    let scaler = Scaler::fit(x.view());
+    let z = scaler.transform(x.view());
+    let what = format!("{} (all samples)", ds.source.display());
+    let choice = cv::grid_search(z.view(), &ds.levels, cv_cfg, &what)?;
+    let classes = cv::classes_of(&ds.levels, &what)?;
+    let kmat = kernel::rbf(&kernel::sq_dists(z.view()), choice.gamma);
+    let fit = ovr::fit_on_kernel(&kmat, &ds.levels, &classes, choice.c, cv_cfg.tol);
+    Ok(ModelFile {
+        schema: MODEL_SCHEMA.into(),
+        schema_version: MODEL_SCHEMA_VERSION,
+        features: features
+            .iter()
+            .map(|&i| ds.feature_names[i].clone())
+            .collect(),
+        scaler,
+        kernel: "rbf".into(),
+        svm: fit.to_model(z.view(), choice.gamma, choice.c),
+        training: TrainingInfo {
+            dataset: ds.source.display().to_string(),
+            samples: ds.len(),
+            k: features.len(),
+            cv_accuracy: choice.cv_accuracy,
+            folds: cv_cfg.folds,
+            c_grid: cv_cfg.c_grid.clone(),
+            gamma_grid: cv_cfg.gamma_grid.clone(),
+        },
+    })
+}
+
+/// One task's line of the summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TaskSummary {
+    /// Task number 1–6.
+    pub task: usize,
+    /// Held-out speed (km/h) for tasks 1–5.
+    pub test_speed_kmh: Option<f64>,
+    /// Training samples.
+    pub n_train: usize,
+    /// Test samples.
+    pub n_test: usize,
+    /// Number of features of the best test accuracy.
+    pub best_k: usize,
+    /// Best test accuracy (%).
+    pub accuracy_pct: f64,
+    /// The seed's best accuracy (%).
+    pub seed_accuracy_pct: f64,
+    /// C chosen by cross-validation at the best k.
+    pub c: f64,
+    /// γ chosen by cross-validation at the best k.
+    pub gamma: f64,
+    /// Test accuracy with all features (%).
+    pub all_features_accuracy_pct: f64,
+}
+
+/// The final model's line of the summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelSummary {
+    /// The model file.
+    pub path: String,
+    /// Its input features.
+    pub features: Vec<String>,
+    /// Chosen C.
+    pub c: f64,
+    /// Chosen γ.
+    pub gamma: f64,
+    /// Cross-validated accuracy on all samples (%).
+    pub cv_accuracy_pct: f64,
+    /// Number of support vectors (union over classes).
+    pub support_vectors: usize,
+}
+
+/// The summary of a learning run (for the study report).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LearnSummary {
+    /// The dataset file.
+    pub dataset: String,
+    /// Number of samples.
+    pub samples: usize,
+    /// Number of samples per level, ascending level.
+    pub level_counts: Vec<(u32, usize)>,
+    /// Per task.
+    pub tasks: Vec<TaskSummary>,
+    /// Features by decreasing mean Fisher score over the six tasks, with that mean.
+    pub fisher_ranking: Vec<(String, f64)>,
+    /// The final model.
+    pub model: ModelSummary,
+    /// Wall time of the learning (s), without file output.
+    pub learning_time_s: f64,
+    /// Files written.
+    pub files: Vec<String>,
+}
+
+impl LearnSummary {
+    /// The task table as Markdown (accuracy beside the seed's).
+    pub fn task_table_markdown(&self) -> String {
+        let mut s = String::new();
+        s.push_str("| task | test set | train / test | best k | accuracy (%) | seed (%) | all 22 features (%) | C | γ |\n");
+        s.push_str("|---|---|---|---|---|---|---|---|---|\n");
+        for t in &self.tasks {
+            let set = match t.test_speed_kmh {
+                Some(v) => format!("{v} km/h"),
+                None => "random 20 %".into(),
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} / {} | {} | {:.1} | {:.1} | {:.1} | {} | {} |",
+                t.task,
+                set,
+                t.n_train,
+                t.n_test,
+                t.best_k,
+                t.accuracy_pct,
+                t.seed_accuracy_pct,
+                t.all_features_accuracy_pct,
+                t.c,
+                t.gamma
+            );
+        }
+        s
+    }
+
+    /// The whole summary as Markdown.
+    pub fn to_markdown(&self) -> String {
+        let mut s = format!(
+            "## Learned predictor\n\nDataset `{}`: {} samples; levels ",
+            self.dataset, self.samples
+        );
+        let counts: Vec<String> = self
+            .level_counts
+            .iter()
+            .map(|(l, n)| format!("{l}: {n}"))
+            .collect();
+        s.push_str(&counts.join(", "));
+        s.push_str(".\n\n");
+        s.push_str(&self.task_table_markdown());
+        let top: Vec<String> = self
+            .fisher_ranking
+            .iter()
+            .take(5)
+            .map(|(n, v)| format!("`{n}` ({v:.3})"))
+            .collect();
+        let _ = writeln!(
+            s,
+            "\nTop five features by mean Fisher score: {}.",
+            top.join(", ")
+        );
+        let _ = writeln!(
+            s,
+            "\nFinal model (`{}`): {} features, C = {}, γ = {}, {} support vectors, 5-fold CV accuracy {:.1} %. Learning took {:.1} s.",
+            self.model.path,
+            self.model.features.len(),
+            self.model.c,
+            self.model.gamma,
+            self.model.support_vectors,
+            self.model.cv_accuracy_pct,
+            self.learning_time_s
+        );
+        s
+    }
+}
+
+/// Read `dataset_path`, learn, and write every output into `out_dir`.
+pub fn run_learning(
+    dataset_path: &Path,
+    out_dir: &Path,
+    cfg: &LearnConfig,
+) -> Result<LearnSummary> {
+    let ds = Dataset::from_csv_path(dataset_path, &cfg.feature_names)?;
+    std::fs::create_dir_all(out_dir).map_err(io_err(out_dir))?;
+    let t0 = Instant::now();
+    let learned = learn_dataset(&ds, cfg)?;
+    let learning_time_s = t0.elapsed().as_secs_f64();
+    let mut files = Vec::new();
+    write_outputs(&ds, &learned, out_dir, cfg, &mut files)?;
+    let summary = summarise(
+        &ds,
+        &learned,
+        &out_dir.join("model.json"),
+        learning_time_s,
+        files,
+    );
+    let sj = out_dir.join("summary.json");
+    let text =
+        serde_json::to_string_pretty(&summary).map_err(|e| LearnError::Data(e.to_string()))?;
+    std::fs::write(&sj, text).map_err(io_err(&sj))?;
+    let sm = out_dir.join("summary.md");
+    std::fs::write(&sm, summary.to_markdown()).map_err(io_err(&sm))?;
+    let mut summary = summary;
+    summary.files.push(sj.display().to_string());
+    summary.files.push(sm.display().to_string());
+    Ok(summary)
+}
+
+fn mean_fisher(learned: &Learned) -> Vec<f64> {
+    let d = learned.fisher_all.len();
+    let nt = learned.tasks.len().max(1) as f64;
+    (0..d)
+        .map(|j| learned.tasks.iter().map(|t| t.fisher[j]).sum::<f64>() / nt)
+        .collect()
+}
+
+fn summarise(
+    ds: &Dataset,
+    learned: &Learned,
+    model_path: &Path,
+    learning_time_s: f64,
+    files: Vec<String>,
+) -> LearnSummary {
+    let level_counts = ds
+        .classes()
+        .into_iter()
+        .map(|c| (c, ds.levels.iter().filter(|&&l| l == c).count()))
+        .collect();
+    let tasks = learned
+        .tasks
+        .iter()
+        .map(|t| {
+            let b = t.best();
+            TaskSummary {
+                task: t.task.id,
+                test_speed_kmh: t.task.test_speed_kmh,
+                n_train: t.task.train.len(),
+                n_test: t.task.test.len(),
+                best_k: b.k,
+                accuracy_pct: 100.0 * b.test_accuracy,
+                seed_accuracy_pct: SEED_BEST_ACCURACY_PCT
+                    .get(t.task.id - 1)
+                    .copied()
+                    .unwrap_or(f64::NAN),
+                c: b.choice.c,
+                gamma: b.choice.gamma,
+                all_features_accuracy_pct: 100.0
+                    * t.per_k.last().map(|r| r.test_accuracy).unwrap_or(f64::NAN),
+            }
+        })
+        .collect();
+    let mean = mean_fisher(learned);
+    let fisher_ranking = fisher::ranking(&mean)
+        .into_iter()
+        .map(|j| (ds.feature_names[j].clone(), mean[j]))
+        .collect();
+    let m = &learned.model;
+    LearnSummary {
+        dataset: ds.source.display().to_string(),
+        samples: ds.len(),
+        level_counts,
+        tasks,
+        fisher_ranking,
+        model: ModelSummary {
+            path: model_path.display().to_string(),
+            features: m.features.clone(),
+            c: m.svm.c,
+            gamma: m.svm.gamma,
+            cv_accuracy_pct: 100.0 * m.training.cv_accuracy,
+            support_vectors: m.svm.support_vectors.len(),
+        },
+        learning_time_s,
+        files,
+    }
+}
+
+struct Out<'a> {
+    dir: &'a Path,
+    files: &'a mut Vec<String>,
+}
+
+impl Out<'_> {
+    fn csv(&mut self, name: &str, header: &[String], rows: &[Vec<String>]) -> Result<()> {
+        let path = self.dir.join(name);
+        let err = |e: csv::Error| LearnError::Csv {
+            path: path.clone(),
+            message: e.to_string(),
+        };
+        let mut w = csv::Writer::from_path(&path).map_err(err)?;
+        w.write_record(header).map_err(err)?;
+        for r in rows {
+            w.write_record(r).map_err(err)?;
+        }
+        w.flush().map_err(io_err(&path))?;
+        self.files.push(path.display().to_string());
+        Ok(())
+    }
+
+    fn figure(&mut self, stem: &str, fig: &Figure, size: (u32, u32)) -> Result<()> {
+        for ext in ["svg", "png"] {
+            let path: PathBuf = self.dir.join(format!("{stem}.{ext}"));
+            curvebridge_plot::save(fig, &path, size)?;
+            self.files.push(path.display().to_string());
+        }
+        Ok(())
+    }
+}
+
+fn strings<T: ToString>(v: impl IntoIterator<Item = T>) -> Vec<String> {
+    v.into_iter().map(|x| x.to_string()).collect()
+}
+
+fn write_outputs(
+    ds: &Dataset,
+    learned: &Learned,
+    dir: &Path,
+    cfg: &LearnConfig,
+    files: &mut Vec<String>,
+) -> Result<()> {
+    let mut out = Out { dir, files };
+    let names = &ds.feature_names;
+    let tasks = &learned.tasks;
+    let mean = mean_fisher(learned);
+    let rank = fisher::ranking(&mean);
+
+    // fisher.csv
+    let mut header = strings(["feature_number", "feature"]);
+    header.extend(tasks.iter().map(|t| format!("task_{}", t.task.id)));
+    header.extend(strings(["mean", "rank_of_mean", "all_samples"]));
+    let rows: Vec<Vec<String>> = (0..names.len())
+        .map(|j| {
+            let mut r = vec![(j + 1).to_string(), names[j].clone()];
+            r.extend(tasks.iter().map(|t| t.fisher[j].to_string()));
+            r.push(mean[j].to_string());
+            r.push((rank.iter().position(|&x| x == j).unwrap_or(0) + 1).to_string());
+            r.push(learned.fisher_all[j].to_string());
+            r
+        })
+        .collect();
+    out.csv("fisher.csv", &header, &rows)?;
+
+    // tasks.csv
+    let header = strings([
+        "task",
+        "test_speed_kmh",
+        "k",
+        "features",
+        "c",
+        "gamma",
+        "cv_accuracy",
+        "test_accuracy",
+        "n_train",
+        "n_test",
+        "best_for_task",
+    ]);
+    let mut rows = Vec::new();
+    for t in tasks {
+        let best_k = t.best().k;
+        for r in &t.per_k {
+            rows.push(vec![
+                t.task.id.to_string(),
+                t.task
+                    .test_speed_kmh
+                    .map(|v| v.to_string())
+                    .unwrap_or_default(),
+                r.k.to_string(),
+                r.features
+                    .iter()
+                    .map(|&j| names[j].as_str())
+                    .collect::<Vec<_>>()
+                    .join(";"),
+                r.choice.c.to_string(),
+                r.choice.gamma.to_string(),
+                format!("{:.6}", r.choice.cv_accuracy),
+                format!("{:.6}", r.test_accuracy),
+                t.task.train.len().to_string(),
+                t.task.test.len().to_string(),
+                (r.k == best_k).to_string(),
+            ]);
+        }
+    }
+    out.csv("tasks.csv", &header, &rows)?;
+
+    // splits.csv
+    let mut header = strings(["row", "bridge_id", "level"]);
+    header.extend(tasks.iter().map(|t| format!("task_{}", t.task.id)));
+    let rows: Vec<Vec<String>> = (0..ds.len())
+        .map(|i| {
+            let mut r = vec![
+                (i + 1).to_string(),
+                ds.bridge_ids[i].clone(),
+                ds.levels[i].to_string(),
+            ];
+            r.extend(tasks.iter().map(|t| {
+                if t.task.test.binary_search(&i).is_ok() {
+                    "test"
+                } else {
+                    "train"
+                }
+                .to_string()
+            }));
+            r
+        })
+        .collect();
+    out.csv("splits.csv", &header, &rows)?;
+
+    // Confusion matrices.
+    let classes = ds.classes();
+    let mut heatmaps = Vec::new();
+    for t in tasks {
+        let b = t.best();
+        let truth: Vec<u32> = t.task.test.iter().map(|&i| ds.levels[i]).collect();
+        let m = tasks::confusion(&classes, &truth, &b.predictions);
+        let mut header = vec!["true_level".to_string()];
+        header.extend(classes.iter().map(|c| format!("predicted_{c}")));
+        let rows: Vec<Vec<String>> = classes
+            .iter()
+            .zip(&m)
+            .map(|(c, row)| {
+                let mut r = vec![c.to_string()];
+                r.extend(strings(row));
+                r
+            })
+            .collect();
+        out.csv(&format!("confusion_task_{}.csv", t.task.id), &header, &rows)?;
+        heatmaps.push(Figure::Heatmap(Heatmap {
+            title: format!(
+                "Task {} (k = {}, {:.1} %)",
+                t.task.id,
+                b.k,
+                100.0 * b.test_accuracy
+            ),
+            x_label: "predicted level".into(),
+            y_label: "true level".into(),
+            columns: strings(&classes),
+            rows: strings(&classes),
+            values: m
+                .iter()
+                .map(|r| r.iter().map(|&v| v as f64).collect())
+                .collect(),
+            decimals: 0,
+        }));
+    }
+
+    let model_path = dir.join("model.json");
+    learned.model.save(&model_path)?;
+    out.files.push(model_path.display().to_string());
+
+    if cfg.figures {
+        let mut chart = BarChart::new(
+            "Fisher score per feature (seed Fig. 15)",
+            "feature",
+            "Fisher score (-)",
+            names.clone(),
+        );
+        for t in tasks {
+            chart = chart.with_group(BarGroup::new(
+                format!("task {}", t.task.id),
+                t.fisher.clone(),
+            ));
+        }
+        chart = chart.with_group(BarGroup::new("mean", mean.clone()));
+        out.figure("fisher", &chart.into(), (1400, 700))?;
+
+        let mut plot = LinePlot::new(
+            "Test accuracy against the number of Fisher-ranked features (seed Fig. 16)",
+            "number of features k",
+            "test accuracy (%)",
+        );
+        plot.markers = true;
+        plot.x_range = Some((0.5, names.len() as f64 + 0.5));
+        for t in tasks {
+            let pts = t
+                .per_k
+                .iter()
+                .map(|r| (r.k as f64, 100.0 * r.test_accuracy))
+                .collect();
+            plot = plot.with_series(Series::new(format!("task {}", t.task.id), pts));
+        }
+        out.figure("accuracy", &plot.into(), (1000, 650))?;
+
+        let panels = Figure::Panels {
+            title: "Confusion matrices of each task's best model".into(),
+            columns: 3,
+            panels: heatmaps,
+        };
+        out.figure("confusion", &panels, (1350, 850))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,297 @@
+//! The six prediction tasks of seed Table 2 and the accuracy against the number of
+//! Fisher-ranked features (seed Figs. 15–16).
+//!
+//! Tasks 1–5 leave one speed out: train on four speeds, test on the fifth (task 1 tests
+//! 80 km/h, 2 → 70, 3 → 60, 4 → 50, 5 → 40). Task 6 is a stratified, seeded random split
+//! of all speeds, `test_fraction` of every class to the test set (at least one sample of a
+//! class stays in training). For each task the Fisher scores are computed on its training
+//! set; for k = 1…d the top-k features are standardised on the training set, C and γ chosen
+//! by cross-validation ([`crate::cv`]), the model fitted on the whole training set and
+//! scored on the test set. The (task, k) jobs run on a local rayon pool; every job is
+//! deterministic, so results do not depend on the thread count.
+
+use ndarray::{Array2, Axis};
+use rand::SeedableRng;
+use rand::seq::SliceRandom;
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::cv::{self, CvChoice, CvConfig};
+use crate::dataset::Dataset;
+use crate::error::{LearnError, Result};
+use crate::scaler::Scaler;
+use crate::{fisher, kernel, ovr};
+
+/// Test speed of tasks 1–5 (km/h), seed Table 2.
+pub const LEAVE_OUT_SPEEDS_KMH: [f64; 5] = [80.0, 70.0, 60.0, 50.0, 40.0];
+/// The seed's best accuracy per task (%), seed §4.
+pub const SEED_BEST_ACCURACY_PCT: [f64; 6] = [76.3, 79.2, 80.6, 81.1, 75.0, 86.9];
+
+/// One train/test split.
+#[derive(Debug, Clone, Serialize)]
+pub struct Task {
+    /// Task number, 1–6.
+    pub id: usize,
+    /// Held-out speed (km/h) for tasks 1–5; `None` for the random split.
+    pub test_speed_kmh: Option<f64>,
+    /// Row indices of the training set.
+    pub train: Vec<usize>,
+    /// Row indices of the test set.
+    pub test: Vec<usize>,
+}
+
+/// The six tasks on a dataset whose speed column is `speed_feature`.
+pub fn seed_tasks(
+    ds: &Dataset,
+    speed_feature: &str,
+    test_fraction: f64,
+    seed: u64,
+) -> Result<Vec<Task>> {
+    let si = ds.feature_index(speed_feature).ok_or_else(|| {
+        LearnError::Data(format!(
+            "{}: the speed feature `{speed_feature}` is not among the features",
+            ds.source.display()
+        ))
+    })?;
+    let n = ds.len();
+    let mut tasks = Vec::new();
+    for (t, &v) in LEAVE_OUT_SPEEDS_KMH.iter().enumerate() {
+        let is_test = |i: usize| (ds.x[[i, si]] - v).abs() < 1e-6;
+        let test: Vec<usize> = (0..n).filter(|&i| is_test(i)).collect();
+        let train: Vec<usize> = (0..n).filter(|&i| !is_test(i)).collect();
+        if test.is_empty() {
+            return Err(LearnError::Data(format!(
+                "{}: task {} tests {v} km/h, but no row has {speed_feature} = {v}",
+                ds.source.display(),
+                t + 1
+            )));
+        }
+        tasks.push(Task {
+            id: t + 1,
+            test_speed_kmh: Some(v),
+            train,
+            test,
+        });
+    }
+    if !(test_fraction > 0.0 && test_fraction < 1.0) {
+        return Err(LearnError::Config(format!(
+            "test fraction {test_fraction} must be in (0, 1)"
+        )));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut test = Vec::new();
+    for c in ds.classes() {
+        let mut idx: Vec<usize> = (0..n).filter(|&i| ds.levels[i] == c).collect();
+        idx.shuffle(&mut rng);
+        let k = ((test_fraction * idx.len() as f64).round() as usize).min(idx.len() - 1);
+        test.extend_from_slice(&idx[..k]);
+    }
+    test.sort_unstable();
+    let train: Vec<usize> = (0..n).filter(|i| test.binary_search(i).is_err()).collect();
+    tasks.push(Task {
+        id: 6,
+        test_speed_kmh: None,
+        train,
+        test,
+    });
+    Ok(tasks)
+}
+
+/// The result of one task with the top-k features.
+#[derive(Debug, Clone, Serialize)]
+pub struct KResult {
+    /// Number of features used.
+    pub k: usize,
+    /// Indices of the features used (best first).
+    pub features: Vec<usize>,
+    /// Hyper-parameters chosen by cross-validation, and their CV accuracy.
+    pub choice: CvChoice,
+    /// Fraction of the test set predicted correctly.
+    pub test_accuracy: f64,
+    /// Predicted level of each test sample (in the task's test order).
+    pub predictions: Vec<u32>,
+}
+
+/// The result of one task for every k.
+#[derive(Debug, Clone, Serialize)]
+pub struct TaskResult {
+    /// The task.
+    pub task: Task,
+    /// Fisher score of every feature on the training set.
+    pub fisher: Vec<f64>,
+    /// Feature indices by decreasing score.
+    pub ranking: Vec<usize>,
+    /// One entry per k = 1…d.
+    pub per_k: Vec<KResult>,
+}
+
+impl TaskResult {
+    /// The entry with the highest test accuracy (ties: the smallest k).
+    pub fn best(&self) -> &KResult {
+        let mut best = &self.per_k[0];
+        for r in &self.per_k {
+            if r.test_accuracy > best.test_accuracy {
+                best = r;
+            }
+        }
+        best
+    }
+}
+
+/// Select rows and columns of the feature matrix.
+pub fn select(x: &Array2<f64>, rows: &[usize], cols: &[usize]) -> Array2<f64> {
+    x.select(Axis(0), rows).select(Axis(1), cols)
+}
+
+/// One task prepared for learning: features in ranking order, standardised on its
+/// training set (per feature, so the first k columns are the top-k standardised).
+struct Prepared {
+    fisher: Vec<f64>,
+    ranking: Vec<usize>,
+    z_train: Array2<f64>,
+    z_test: Array2<f64>,
+    y_train: Vec<u32>,
+    classes: Vec<u32>,
+    fold: Vec<usize>,
+}
+
+fn prepare(ds: &Dataset, t: &Task, cfg: &CvConfig) -> Result<Prepared> {
+    let what = format!("task {} training set", t.id);
+    let xtr = ds.x.select(Axis(0), &t.train);
+    let y_train: Vec<u32> = t.train.iter().map(|&i| ds.levels[i]).collect();
+    let fisher = fisher::fisher_scores(xtr.view(), &y_train);
+    let ranking = fisher::ranking(&fisher);
+    let xtr = xtr.select(Axis(1), &ranking);
+    let xte = select(&ds.x, &t.test, &ranking);
+    let scaler = Scaler::fit(xtr.view());
+    let classes = cv::classes_of(&y_train, &what)?;
+    let fold = cv::stratified_folds(&y_train, cfg.folds, cfg.seed, &what)?;
+    Ok(Prepared {
+        fisher,
+        ranking,
+        z_train: scaler.transform(xtr.view()),
+        z_test: scaler.transform(xte.view()),
+        y_train,
+        classes,
+        fold,
+    })
+}
+
+/// Fit with the first k columns and the chosen hyper-parameters; score on the test set.
+fn final_k(
+    ds: &Dataset,
+    t: &Task,
+    p: &Prepared,
+    k: usize,
+    choice: CvChoice,
+    cfg: &CvConfig,
+) -> KResult {
+    let ztr = p.z_train.slice(ndarray::s![.., ..k]);
+    let zte = p.z_test.slice(ndarray::s![.., ..k]);
+    let kmat = kernel::rbf(&kernel::sq_dists(ztr), choice.gamma);
+    let fit = ovr::fit_on_kernel(&kmat, &p.y_train, &p.classes, choice.c, cfg.tol);
+    let kx = kernel::rbf(&kernel::cross_sq_dists(zte, ztr), choice.gamma);
+    let ntr = t.train.len();
+    let predictions: Vec<u32> = (0..t.test.len())
+        .map(|i| fit.predict_with(|j| kx[i * ntr + j]))
+        .collect();
+    let correct = predictions
+        .iter()
+        .zip(&t.test)
+        .filter(|(p, i)| **p == ds.levels[**i])
+        .count();
+    KResult {
+        k,
+        features: p.ranking[..k].to_vec(),
+        choice,
+        test_accuracy: correct as f64 / t.test.len() as f64,
+        predictions,
+    }
+}
+
+/// Run every task for k = 1…d on a local pool of `threads` threads (0: one per core).
+///
+/// Three parallel phases: cross-validation counts per (task, fold) for every k and grid
+/// cell; the choice of C, γ per (task, k); the final fit and test per (task, k).
+pub fn run_tasks(
+    ds: &Dataset,
+    tasks: &[Task],
+    cfg: &CvConfig,
+    threads: usize,
+) -> Result<Vec<TaskResult>> {
+    cfg.validate()?;
+    let d = ds.feature_names.len();
+    let ks: Vec<usize> = (1..=d).collect();
+    let prepared: Vec<Prepared> = tasks
+        .iter()
+        .map(|t| prepare(ds, t, cfg))
+        .collect::<Result<_>>()?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| LearnError::Config(format!("thread pool: {e}")))?;
+    let fold_jobs: Vec<(usize, usize)> = (0..tasks.len())
+        .flat_map(|t| (0..cfg.folds).map(move |f| (t, f)))
+        .collect();
+    let counts: Vec<Vec<Vec<Vec<usize>>>> = pool.install(|| {
+        fold_jobs
+            .par_iter()
+            .map(|&(t, f)| {
+                let p = &prepared[t];
+                cv::fold_counts(
+                    p.z_train.view(),
+                    &p.y_train,
+                    &p.classes,
+                    &p.fold,
+                    f,
+                    &ks,
+                    cfg,
+                )
+            })
+            .collect()
+    });
+    let mut choices = vec![Vec::with_capacity(d); tasks.len()];
+    for (t, ch) in choices.iter_mut().enumerate() {
+        let task_counts = &counts[t * cfg.folds..(t + 1) * cfg.folds];
+        for ki in 0..d {
+            let mut total = vec![vec![0usize; cfg.gamma_grid.len()]; cfg.c_grid.len()];
+            for fold in task_counts {
+                cv::add_counts(&mut total, &fold[ki]);
+            }
+            ch.push(cv::choose(&total, cfg, tasks[t].train.len()));
+        }
+    }
+    let k_jobs: Vec<(usize, usize)> = (0..tasks.len())
+        .flat_map(|t| (1..=d).map(move |k| (t, k)))
+        .collect();
+    let results: Vec<KResult> = pool.install(|| {
+        k_jobs
+            .par_iter()
+            .map(|&(t, k)| final_k(ds, &tasks[t], &prepared[t], k, choices[t][k - 1], cfg))
+            .collect()
+    });
+    let mut it = results.into_iter();
+    Ok(tasks
+        .iter()
+        .zip(prepared)
+        .map(|(t, p)| TaskResult {
+            task: t.clone(),
+            fisher: p.fisher,
+            ranking: p.ranking,
+            per_k: it.by_ref().take(d).collect(),
+        })
+        .collect())
+}
+
+/// Confusion matrix `m[true][predicted]` over `classes` (labels outside are ignored).
+pub fn confusion(classes: &[u32], truth: &[u32], predicted: &[u32]) -> Vec<Vec<usize>> {
+    let pos = |c: u32| classes.iter().position(|&x| x == c);
+    let mut m = vec![vec![0; classes.len()]; classes.len()];
+    for (t, p) in truth.iter().zip(predicted) {
+        if let (Some(a), Some(b)) = (pos(*t), pos(*p)) {
+            m[a][b] += 1;
+        }
+    }
+    m
+}
