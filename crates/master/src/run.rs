@@ -1,0 +1,345 @@
+//! Running an SSP system: load every FMU of the description as an [`FmuSubsystem`], check
+//! each connection and parameter against the FMUs' modelDescription.xml, apply the
+//! parameter values, and step the system with a `curvebridge_cosim::master` algorithm at a
+//! fixed communication step, recording chosen variables at an output interval.
+//!
+//! Communication points are `t_k = start + k·h` (computed, not accumulated, so no drift
+//! reaches the FMUs). Any failure — a missing FMU, an unknown connector, a type or
+//! causality mismatch, a failing fmi2DoStep — is an error naming the component and,
+//! for steps, the time and status; dropping the [`CoSimulation`] frees every instance.
+
+use crate::fmu::{FmuSubsystem, LoadOptions};
+use crate::record::{self, Column, Recording};
+use crate::ssp::SspSystem;
+use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
+use std::path::Path;
+use std::time::Instant;
+
+/// Numerical and recording settings of a run.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Communication step h (s).
+    pub step: f64,
+    /// Start time (s); `None` = the SSD's DefaultExperiment, else 0.
+    pub start_time: Option<f64>,
+    /// Stop time (s); `None` = the SSD's DefaultExperiment (required then).
+    pub stop_time: Option<f64>,
+    pub algorithm: Algorithm,
+    /// Time between recorded rows (s), a multiple of `step`; `None` = every step.
+    pub output_interval: Option<f64>,
+    /// Recorded variables as `<component>.<variable>`; empty = every Real output.
+    pub outputs: Vec<String>,
+    /// Parameter or input start values `<component>.<variable>=<value>`, applied after the
+    /// SSD's parameter values.
+    pub set: Vec<String>,
+    pub load: LoadOptions,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            step: 1e-3,
+            start_time: None,
+            stop_time: None,
+            algorithm: Algorithm::Jacobi,
+            output_interval: None,
+            outputs: Vec::new(),
+            set: Vec::new(),
+            load: LoadOptions::default(),
+        }
+    }
+}
+
+/// What the run cost and how the coupling converged.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct Summary {
+    pub components: usize,
+    pub connections: usize,
+    pub steps: usize,
+    pub start_time_s: f64,
+    pub stop_time_s: f64,
+    pub step_s: f64,
+    /// Passes over the components, summed over the steps.
+    pub iterations_total: usize,
+    /// Most passes in one step.
+    pub iterations_max: usize,
+    /// Largest residual of a step's last pass (0 for the explicit algorithms).
+    pub residual_max: f64,
+    /// Iterative steps that stopped at the iteration limit above the tolerance.
+    pub unconverged_steps: usize,
+    /// Loading, instantiating and initialising (s, wall clock).
+    pub setup_wall_s: f64,
+    /// The stepping loop including recording (s, wall clock).
+    pub run_wall_s: f64,
+}
+
+/// A loaded system, ready to run.
+pub struct CoSimulation {
+    system: System,
+    component_names: Vec<String>,
+    /// Recorded columns read per component in one call: (component, value refs, columns).
+    batches: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    scratch: Vec<f64>,
+    columns: Vec<Column>,
+    start: f64,
+    stop: f64,
+    setup_wall_s: f64,
+}
+
+fn find_var<'a>(
+    vars: &'a [Variable],
+    comp: &str,
+    name: &str,
+    what: &str,
+) -> Result<&'a Variable, String> {
+    vars.iter().find(|v| v.name == name).ok_or_else(|| {
+        format!("{what}: unknown connector, component '{comp}' (its FMU) has no variable '{name}'")
+    })
+}
+
+pub(crate) fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+impl CoSimulation {
+    /// Read the system file and load its FMUs.
+    pub fn open(path: &Path, settings: &Settings) -> Result<Self, String> {
+        let ssp = SspSystem::open(path)?;
+        Self::from_ssp(&ssp, settings)
+    }
+
+    /// Load, parameterise, connect and initialise the FMUs of `ssp`.
+    pub fn from_ssp(ssp: &SspSystem, settings: &Settings) -> Result<Self, String> {
+        let t0 = Instant::now();
+        if ssp.components.is_empty() {
+            return Err(format!("system '{}' has no components", ssp.name));
+        }
+        let iterative = matches!(settings.algorithm, Algorithm::Iterative { .. });
+        let mut fmus = Vec::with_capacity(ssp.components.len());
+        for c in &ssp.components {
+            if !c.source.exists() {
+                return Err(format!(
+                    "component '{}': FMU {} does not exist",
+                    c.name,
+                    c.source.display()
+                ));
+            }
+            let mut f = FmuSubsystem::load(&c.source, &c.name, &settings.load)
+                .map_err(|e| format!("component '{}': {e}", c.name))?;
+            if iterative
+                && !f
+                    .model_description()
+                    .co_simulation
+                    .can_get_and_set_fmu_state
+            {
+                return Err(format!(
+                    "component '{}' ({}) cannot save and restore its state (canGetAndSetFMUstate \
+                     is not true), which the iterative algorithm needs: use --algorithm jacobi or gauss-seidel",
+                    c.name,
+                    f.model_description().model_name
+                ));
+            }
+            f.set_no_rollback(!iterative);
+            fmus.push(f);
+        }
+        let index = |name: &str| ssp.components.iter().position(|c| c.name == name);
+        // Connections, checked against the FMUs.
+        let mut connections = Vec::new();
+        for (i, c) in ssp.connections.iter().enumerate() {
+            let what = format!(
+                "connection {} ({}.{} -> {}.{})",
+                i + 1,
+                c.from.0,
+                c.from.1,
+                c.to.0,
+                c.to.1
+            );
+            let dangling =
+                |n: &str| format!("{what}: dangling connection, there is no component '{n}'");
+            let a = index(&c.from.0).ok_or_else(|| dangling(&c.from.0))?;
+            let b = index(&c.to.0).ok_or_else(|| dangling(&c.to.0))?;
+            let va = find_var(fmus[a].variables(), &c.from.0, &c.from.1, &what)?;
+            let vb = find_var(fmus[b].variables(), &c.to.0, &c.to.1, &what)?;
+            for (v, comp, want) in [
+                (va, &c.from.0, Causality::Output),
+                (vb, &c.to.0, Causality::Input),
+            ] {
+                if v.causality != want {
+                    return Err(format!(
+                        "{what}: causality mismatch, '{comp}.{}' is an {} of its FMU but must be an {}",
+                        v.name,
+                        causality_name(v.causality),
+                        causality_name(want)
+                    ));
+                }
+            }
+            if va.var_type != vb.var_type {
+                return Err(format!(
+                    "{what}: type mismatch, '{}.{}' is {:?} but '{}.{}' is {:?}",
+                    c.from.0, va.name, va.var_type, c.to.0, vb.name, vb.var_type
+                ));
+            }
+            if va.var_type != VarType::Real {
+                return Err(format!(
+                    "{what}: only Real connections are supported, this one is {:?}",
+                    va.var_type
+                ));
+            }
+            connections.push(Connection {
+                from: (a, va.value_reference),
+                to: (b, vb.value_reference),
+            });
+        }
+        // Parameter values (set while instantiated, before fmi2SetupExperiment): the
+        // SSD's, then the command line's.
+        let component_names: Vec<String> = ssp.components.iter().map(|c| c.name.clone()).collect();
+        let mut values = ssp.parameters.clone();
+        for text in &settings.set {
+            values.push(crate::params::parse_set(text, &fmus, &component_names)?);
+        }
+        crate::params::apply(&mut fmus, &component_names, &values)?;
+        // Recorded variables.
+        let (probes, columns) = record::probes(&fmus, &component_names, &settings.outputs)?;
+        let components: Vec<Box<dyn Subsystem>> = fmus
+            .into_iter()
+            .map(|f| Box::new(f) as Box<dyn Subsystem>)
+            .collect();
+        let mut system = System::new(components, connections).map_err(|e| e.to_string())?;
+        let start = settings.start_time.or(ssp.start_time).unwrap_or(0.0);
+        let stop = settings.stop_time.or(ssp.stop_time).ok_or_else(|| {
+            "no stop time: give --stop or a DefaultExperiment stopTime in the SSD".to_string()
+        })?;
+        if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater) {
+            return Err(format!(
+                "stop time {stop} s is not after the start time {start} s"
+            ));
+        }
+        system
+            .initialize(start, Some(stop))
+            .map_err(|e| format!("initialisation: {e}"))?;
+        Ok(CoSimulation {
+            system,
+            component_names,
+            batches: record::batches(&probes),
+            scratch: Vec::new(),
+            columns,
+            start,
+            stop,
+            setup_wall_s: t0.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// Start and stop time of the run (s).
+    pub fn time_span(&self) -> (f64, f64) {
+        (self.start, self.stop)
+    }
+
+    /// The recorded columns.
+    pub fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+
+    /// Component names in system order.
+    pub fn component_names(&self) -> &[String] {
+        &self.component_names
+    }
+
+    fn sample(&mut self, row: &mut Vec<f64>) -> Result<(), String> {
+        row.clear();
+        row.resize(self.columns.len(), 0.0);
+        for (c, vrs, cols) in &self.batches {
+            self.scratch.resize(vrs.len(), 0.0);
+            self.system.components[*c]
+                .get_real(vrs, &mut self.scratch)
+                .map_err(|e| format!("recording '{}': {e}", self.component_names[*c]))?;
+            for (&j, &v) in cols.iter().zip(&self.scratch) {
+                row[j] = v;
+            }
+        }
+        Ok(())
+    }
+
+    /// Step from the start to the stop time. `progress(t)` is called after each step; when
+    /// it returns false the run stops with an error (the instances are freed on drop).
+    pub fn run(
+        &mut self,
+        settings: &Settings,
+        progress: &mut dyn FnMut(f64) -> bool,
+    ) -> Result<(Recording, Summary), String> {
+        let h = settings.step;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(format!("step {h} s must be positive"));
+        }
+        let span = self.stop - self.start;
+        let n = (span / h).round() as usize;
+        if n == 0 || ((n as f64) * h - span).abs() > 1e-9 * span.max(1.0) {
+            return Err(format!(
+                "the run from {} s to {} s is not a whole number of {h} s steps",
+                self.start, self.stop
+            ));
+        }
+        let every = match settings.output_interval {
+            None => 1,
+            Some(dt) => {
+                let m = (dt / h).round() as usize;
+                if m == 0 || ((m as f64) * h - dt).abs() > 1e-9 * dt.max(1.0) {
+                    return Err(format!(
+                        "output interval {dt} s is not a whole multiple of the step {h} s"
+                    ));
+                }
+                m
+            }
+        };
+        let t0 = Instant::now();
+        let mut rec = Recording {
+            columns: self.columns.clone(),
+            ..Default::default()
+        };
+        let mut row = Vec::with_capacity(self.columns.len());
+        self.sample(&mut row)?;
+        rec.times.push(self.start);
+        rec.rows.push(row.clone());
+        let mut summary = Summary {
+            components: self.component_names.len(),
+            connections: self.system.connections.len(),
+            steps: n,
+            start_time_s: self.start,
+            stop_time_s: self.stop,
+            step_s: h,
+            setup_wall_s: self.setup_wall_s,
+            ..Default::default()
+        };
+        for k in 0..n {
+            let t = self.start + k as f64 * h;
+            let r = self
+                .system
+                .step(t, h, settings.algorithm)
+                .map_err(|e| e.to_string())?;
+            summary.iterations_total += r.iterations;
+            summary.iterations_max = summary.iterations_max.max(r.iterations);
+            summary.residual_max = summary.residual_max.max(r.residual);
+            if !r.converged {
+                summary.unconverged_steps += 1;
+            }
+            let done = k + 1;
+            if done % every == 0 || done == n {
+                self.sample(&mut row)?;
+                rec.times.push(self.start + done as f64 * h);
+                rec.rows.push(row.clone());
+            }
+            let t = self.start + done as f64 * h;
+            if !progress(t) {
+                return Err(format!("interrupted at t = {t} s"));
+            }
+        }
+        summary.run_wall_s = t0.elapsed().as_secs_f64();
+        Ok((rec, summary))
+    }
+}
