@@ -51,6 +51,9 @@ pub struct Args {
     /// Iterative: most passes per step.
     #[arg(long, default_value_t = 20)]
     pub max_iterations: usize,
+    /// Iterative: under-relaxation factor w of the exchanged values, 0 < w ≤ 1.
+    #[arg(long, default_value_t = 1.0)]
+    pub relaxation: f64,
     /// Write the recorded variables to this CSV file [default: stdout, unless --json].
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -104,6 +107,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         start_time: args.start,
         stop_time: args.stop,
         algorithm,
+        relaxation: args.relaxation,
         output_interval: args.output_interval,
         outputs: args.outputs.clone(),
         set: args.set.clone(),

@@ -25,6 +25,8 @@ pub struct Settings {
     /// Stop time (s); `None` = the SSD's DefaultExperiment (required then).
     pub stop_time: Option<f64>,
     pub algorithm: Algorithm,
+    /// Under-relaxation factor of the iterative algorithm, 0 < w ≤ 1 (1 = none).
+    pub relaxation: f64,
     /// Time between recorded rows (s), a multiple of `step`; `None` = every step.
     pub output_interval: Option<f64>,
     /// Recorded variables as `<component>.<variable>`; empty = every Real output.
@@ -42,6 +44,7 @@ impl Default for Settings {
             start_time: None,
             stop_time: None,
             algorithm: Algorithm::Jacobi,
+            relaxation: 1.0,
             output_interval: None,
             outputs: Vec::new(),
             set: Vec::new(),
@@ -212,6 +215,9 @@ impl CoSimulation {
             .map(|f| Box::new(f) as Box<dyn Subsystem>)
             .collect();
         let mut system = System::new(components, connections).map_err(|e| e.to_string())?;
+        system
+            .set_relaxation(settings.relaxation)
+            .map_err(|e| e.to_string())?;
         let start = settings.start_time.or(ssp.start_time).unwrap_or(0.0);
         let stop = settings.stop_time.or(ssp.stop_time).ok_or_else(|| {
             "no stop time: give --stop or a DefaultExperiment stopTime in the SSD".to_string()

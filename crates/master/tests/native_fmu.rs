@@ -92,10 +92,14 @@ fn written_ssp_runs_the_oscillator_to_each_algorithms_closed_form() {
             1e-10,
         ),
     ];
-    for (algorithm, (x, y), tol) in cases {
+    // Under-relaxation changes the path to the fixed point, not the fixed point.
+    let relaxed = (cases[2].0, cases[2].1, cases[2].2, 0.6);
+    let cases = cases.map(|(a, z, tol)| (a, z, tol, 1.0));
+    for (algorithm, (x, y), tol, relaxation) in cases.into_iter().chain([relaxed]) {
         let settings = Settings {
             step: h,
             algorithm,
+            relaxation,
             ..Settings::default()
         };
         let mut sim = CoSimulation::open(&ssp, &settings).unwrap();
