@@ -4,7 +4,7 @@
 
 use anyhow::Context;
 use curvebridge_cosim::Algorithm;
-use curvebridge_master::run::Extremes;
+use curvebridge_master::Extremes;
 use curvebridge_master::{CoSimulation, LoadOptions, Settings};
 use std::io::IsTerminal;
 use std::path::PathBuf;

@@ -119,9 +119,17 @@ impl SolverRunner {
             )
         });
         sim.dt = case.dt_s;
-        sim.route = self.route.clone();
-        sim.consist = self.consist.clone();
         sim
+    }
+
+    /// The run options of this runner (route and train), with or without histories.
+    fn run_options(&self, history: bool) -> curvebridge_dynamics::coupled::RunOptions {
+        curvebridge_dynamics::coupled::RunOptions {
+            route: self.route.clone(),
+            consist: self.consist.clone(),
+            record_history: history,
+            ..Default::default()
+        }
     }
 
     /// The 22 design features of the case's bridge at the case's speed.
@@ -163,16 +171,20 @@ impl SolverRunner {
         &self,
         case: &Case,
         history: bool,
-    ) -> Result<curvebridge_dynamics::SimulationResult> {
-        let mut sim_case = self.simulation_case(case);
-        sim_case.record_history = history;
-        curvebridge_dynamics::simulate(&sim_case)
-            .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
+    ) -> Result<curvebridge_dynamics::coupled::SimulationOutput> {
+        let sim_case = self.simulation_case(case);
+        curvebridge_dynamics::coupled::simulate_with(
+            &sim_case,
+            &self.run_options(history),
+            &mut |_, _| {},
+        )
+        .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
     }
 }
 
 /// The checked responses of a simulation result.
-pub fn responses_of(sim: &curvebridge_dynamics::SimulationResult) -> Responses {
+pub fn responses_of(out: &curvebridge_dynamics::coupled::SimulationOutput) -> Responses {
+    let sim = &out.result;
     let peaks = |list: &[curvebridge_dynamics::MonitorPeak]| -> Vec<Peak> {
         list.iter()
             .map(|p| Peak {
@@ -194,7 +206,9 @@ pub fn responses_of(sim: &curvebridge_dynamics::SimulationResult) -> Responses {
 }
 
 /// The time histories of a simulation result (needs `record_history`).
-pub fn history_of(sim: &curvebridge_dynamics::SimulationResult) -> Result<crate::history::History> {
+pub fn history_of(
+    sim: &curvebridge_dynamics::coupled::SimulationOutput,
+) -> Result<crate::history::History> {
     crate::history::History::from_channels(
         sim.time_s.clone(),
         sim.history
