@@ -9,10 +9,9 @@
 //! for steps, the time and status; dropping the [`CoSimulation`] frees every instance.
 
 use crate::fmu::{FmuSubsystem, LoadOptions};
+use crate::record::{self, Column, Recording};
 use crate::ssp::SspSystem;
-use curvebridge_cosim::{
-    Algorithm, Causality, Connection, Start, Subsystem, System, VarType, Variable,
-};
+use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
 use std::path::Path;
 use std::time::Instant;
 
@@ -26,10 +25,15 @@ pub struct Settings {
     /// Stop time (s); `None` = the SSD's DefaultExperiment (required then).
     pub stop_time: Option<f64>,
     pub algorithm: Algorithm,
+    /// Under-relaxation factor of the iterative algorithm, 0 < w ≤ 1 (1 = none).
+    pub relaxation: f64,
     /// Time between recorded rows (s), a multiple of `step`; `None` = every step.
     pub output_interval: Option<f64>,
     /// Recorded variables as `<component>.<variable>`; empty = every Real output.
     pub outputs: Vec<String>,
+    /// Parameter or input start values `<component>.<variable>=<value>`, applied after the
+    /// SSD's parameter values.
+    pub set: Vec<String>,
     pub load: LoadOptions,
 }
 
@@ -40,87 +44,12 @@ impl Default for Settings {
             start_time: None,
             stop_time: None,
             algorithm: Algorithm::Jacobi,
+            relaxation: 1.0,
             output_interval: None,
             outputs: Vec::new(),
+            set: Vec::new(),
             load: LoadOptions::default(),
         }
-    }
-}
-
-/// A recorded column.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Column {
-    /// `<component>.<variable>`.
-    pub name: String,
-    pub unit: Option<String>,
-}
-
-/// The recorded time series: `rows[i][j]` is column `j` at `times[i]` (s).
-#[derive(Debug, Clone, Default)]
-pub struct Recording {
-    pub columns: Vec<Column>,
-    pub times: Vec<f64>,
-    pub rows: Vec<Vec<f64>>,
-}
-
-/// Extremes of one recorded column over the run.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Extremes {
-    pub name: String,
-    pub unit: Option<String>,
-    pub min: f64,
-    pub max: f64,
-    /// max |value|.
-    pub peak_abs: f64,
-    pub last: f64,
-}
-
-impl Recording {
-    /// Min, max, peak |value| and last value of every column.
-    pub fn extremes(&self) -> Vec<Extremes> {
-        self.columns
-            .iter()
-            .enumerate()
-            .map(|(j, c)| {
-                let vals = self.rows.iter().map(|r| r[j]);
-                let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
-                for v in vals {
-                    min = min.min(v);
-                    max = max.max(v);
-                }
-                Extremes {
-                    name: c.name.clone(),
-                    unit: c.unit.clone(),
-                    min,
-                    max,
-                    peak_abs: min.abs().max(max.abs()),
-                    last: self.rows.last().map_or(f64::NAN, |r| r[j]),
-                }
-            })
-            .collect()
-    }
-
-    /// Column headers: `time_s`, then `<component>.<variable>` with ` [unit]` when known.
-    pub fn headers(&self) -> Vec<String> {
-        let mut h = vec!["time_s".to_string()];
-        h.extend(self.columns.iter().map(|c| match &c.unit {
-            Some(u) => format!("{} [{u}]", c.name),
-            None => c.name.clone(),
-        }));
-        h
-    }
-
-    /// Write as CSV with a header row.
-    pub fn write_csv<W: std::io::Write>(&self, out: W) -> Result<(), String> {
-        let mut w = csv::Writer::from_writer(out);
-        let e = |e: csv::Error| format!("writing CSV: {e}");
-        w.write_record(self.headers()).map_err(e)?;
-        for (t, row) in self.times.iter().zip(&self.rows) {
-            let mut rec = vec![t.to_string()];
-            rec.extend(row.iter().map(|v| v.to_string()));
-            w.write_record(rec).map_err(e)?;
-        }
-        w.flush().map_err(|e| format!("writing CSV: {e}"))
     }
 }
 
@@ -151,8 +80,9 @@ pub struct Summary {
 pub struct CoSimulation {
     system: System,
     component_names: Vec<String>,
-    /// (component index, value reference) of each recorded column.
-    probes: Vec<(usize, u32)>,
+    /// Recorded columns read per component in one call: (component, value refs, columns).
+    batches: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    scratch: Vec<f64>,
     columns: Vec<Column>,
     start: f64,
     stop: f64,
@@ -170,7 +100,7 @@ fn find_var<'a>(
     })
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub(crate) fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -270,52 +200,24 @@ impl CoSimulation {
                 to: (b, vb.value_reference),
             });
         }
-        // Parameter values (set while instantiated, before fmi2SetupExperiment).
-        for p in &ssp.parameters {
-            let what = format!("parameter '{}.{}'", p.component, p.variable);
-            let k = index(&p.component)
-                .ok_or_else(|| format!("{what}: there is no component '{}'", p.component))?;
-            let v = fmus[k]
-                .variables()
-                .iter()
-                .find(|v| v.name == p.variable)
-                .ok_or_else(|| {
-                    format!(
-                        "{what}: unknown parameter, the FMU of '{}' has no variable '{}'",
-                        p.component, p.variable
-                    )
-                })?
-                .clone();
-            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-                return Err(format!(
-                    "{what}: causality mismatch, the variable is an {} (only parameters and inputs can be given values)",
-                    causality_name(v.causality)
-                ));
-            }
-            let vr = [v.value_reference];
-            let f = &mut fmus[k];
-            let r = match (v.var_type, &p.value) {
-                (VarType::Real, Start::Real(x)) => f.set_real(&vr, &[*x]),
-                (VarType::Real, Start::Integer(i)) => f.set_real(&vr, &[*i as f64]),
-                (VarType::Integer, Start::Integer(i)) => f.set_integer(&vr, &[*i]),
-                (VarType::Boolean, Start::Boolean(b)) => f.set_boolean(&vr, &[*b]),
-                (VarType::String, Start::String(s)) => f.set_string(&vr, &[s.as_str()]),
-                (t, val) => {
-                    return Err(format!(
-                        "{what}: type mismatch, the variable is {t:?} but the value is {val:?}"
-                    ));
-                }
-            };
-            r.map_err(|e| format!("{what}: {e}"))?;
-        }
+        // Parameter values (set while instantiated, before fmi2SetupExperiment): the
+        // SSD's, then the command line's.
         let component_names: Vec<String> = ssp.components.iter().map(|c| c.name.clone()).collect();
+        let mut values = ssp.parameters.clone();
+        for text in &settings.set {
+            values.push(crate::params::parse_set(text, &fmus, &component_names)?);
+        }
+        crate::params::apply(&mut fmus, &component_names, &values)?;
         // Recorded variables.
-        let (probes, columns) = probes(&fmus, &component_names, &settings.outputs)?;
+        let (probes, columns) = record::probes(&fmus, &component_names, &settings.outputs)?;
         let components: Vec<Box<dyn Subsystem>> = fmus
             .into_iter()
             .map(|f| Box::new(f) as Box<dyn Subsystem>)
             .collect();
         let mut system = System::new(components, connections).map_err(|e| e.to_string())?;
+        system
+            .set_relaxation(settings.relaxation)
+            .map_err(|e| e.to_string())?;
         let start = settings.start_time.or(ssp.start_time).unwrap_or(0.0);
         let stop = settings.stop_time.or(ssp.stop_time).ok_or_else(|| {
             "no stop time: give --stop or a DefaultExperiment stopTime in the SSD".to_string()
@@ -331,7 +233,8 @@ impl CoSimulation {
         Ok(CoSimulation {
             system,
             component_names,
-            probes,
+            batches: record::batches(&probes),
+            scratch: Vec::new(),
             columns,
             start,
             stop,
@@ -354,23 +257,27 @@ impl CoSimulation {
         &self.component_names
     }
 
-    fn sample(&self, row: &mut Vec<f64>) -> Result<(), String> {
+    fn sample(&mut self, row: &mut Vec<f64>) -> Result<(), String> {
         row.clear();
-        for &(c, vr) in &self.probes {
-            let mut v = [0.0];
-            self.system.components[c]
-                .get_real(&[vr], &mut v)
-                .map_err(|e| format!("recording '{}': {e}", self.component_names[c]))?;
-            row.push(v[0]);
+        row.resize(self.columns.len(), 0.0);
+        for (c, vrs, cols) in &self.batches {
+            self.scratch.resize(vrs.len(), 0.0);
+            self.system.components[*c]
+                .get_real(vrs, &mut self.scratch)
+                .map_err(|e| format!("recording '{}': {e}", self.component_names[*c]))?;
+            for (&j, &v) in cols.iter().zip(&self.scratch) {
+                row[j] = v;
+            }
         }
         Ok(())
     }
 
-    /// Step from the start to the stop time. `progress(t)` is called after each step.
+    /// Step from the start to the stop time. `progress(t)` is called after each step; when
+    /// it returns false the run stops with an error (the instances are freed on drop).
     pub fn run(
         &mut self,
         settings: &Settings,
-        progress: &mut dyn FnMut(f64),
+        progress: &mut dyn FnMut(f64) -> bool,
     ) -> Result<(Recording, Summary), String> {
         let h = settings.step;
         if !(h > 0.0 && h.is_finite()) {
@@ -401,7 +308,7 @@ impl CoSimulation {
             columns: self.columns.clone(),
             ..Default::default()
         };
-        let mut row = Vec::with_capacity(self.probes.len());
+        let mut row = Vec::with_capacity(self.columns.len());
         self.sample(&mut row)?;
         rec.times.push(self.start);
         rec.rows.push(row.clone());
@@ -433,72 +340,12 @@ impl CoSimulation {
                 rec.times.push(self.start + done as f64 * h);
                 rec.rows.push(row.clone());
             }
-            progress(self.start + done as f64 * h);
+            let t = self.start + done as f64 * h;
+            if !progress(t) {
+                return Err(format!("interrupted at t = {t} s"));
+            }
         }
         summary.run_wall_s = t0.elapsed().as_secs_f64();
         Ok((rec, summary))
     }
-}
-
-type Probes = (Vec<(usize, u32)>, Vec<Column>);
-
-/// Resolve `<component>.<variable>` names (longest component-name match), or take every
-/// Real output when `names` is empty.
-fn probes(
-    fmus: &[FmuSubsystem],
-    components: &[String],
-    names: &[String],
-) -> Result<Probes, String> {
-    let mut probes = Vec::new();
-    let mut columns = Vec::new();
-    let mut push = |c: usize, v: &Variable| {
-        probes.push((c, v.value_reference));
-        columns.push(Column {
-            name: format!("{}.{}", components[c], v.name),
-            unit: v.unit.clone(),
-        });
-    };
-    if names.is_empty() {
-        for (c, f) in fmus.iter().enumerate() {
-            for v in f.variables() {
-                if v.causality == Causality::Output && v.var_type == VarType::Real {
-                    push(c, v);
-                }
-            }
-        }
-        return Ok((probes, columns));
-    }
-    for name in names {
-        let c = components
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| name.starts_with(&format!("{c}.")))
-            .max_by_key(|(_, c)| c.len())
-            .map(|(i, _)| i)
-            .ok_or_else(|| {
-                format!(
-                    "output '{name}' must be <component>.<variable> with a component of the system ({})",
-                    components.join(", ")
-                )
-            })?;
-        let var = &name[components[c].len() + 1..];
-        let v = fmus[c]
-            .variables()
-            .iter()
-            .find(|v| v.name == var)
-            .ok_or_else(|| {
-                format!(
-                    "output '{name}': component '{}' has no variable '{var}'",
-                    components[c]
-                )
-            })?;
-        if v.var_type != VarType::Real {
-            return Err(format!(
-                "output '{name}' is {:?}; only Real variables are recorded",
-                v.var_type
-            ));
-        }
-        push(c, v);
-    }
-    Ok((probes, columns))
 }

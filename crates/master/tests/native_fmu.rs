@@ -74,6 +74,9 @@ fn written_ssp_runs_the_oscillator_to_each_algorithms_closed_form() {
     let tmp = tempfile::tempdir().unwrap();
     let (_, fmu) = common::build_integrators(tmp.path(), 1, true);
     let ssp = oscillator_ssp(tmp.path(), &fmu, &[]);
+    if let Ok(keep) = std::env::var("CURVEBRIDGE_KEEP_SSP") {
+        std::fs::copy(&ssp, keep).unwrap();
+    }
     let (h, n) = (1e-3f64, 1000u32);
     let (r, th) = ((1.0 + h * h).powf(n as f64 / 2.0), n as f64 * h.atan());
     let gs = mat_pow([[1.0, -h], [h, 1.0 - h * h]], n);
@@ -89,14 +92,18 @@ fn written_ssp_runs_the_oscillator_to_each_algorithms_closed_form() {
             1e-10,
         ),
     ];
-    for (algorithm, (x, y), tol) in cases {
+    // Under-relaxation changes the path to the fixed point, not the fixed point.
+    let relaxed = (cases[2].0, cases[2].1, cases[2].2, 0.6);
+    let cases = cases.map(|(a, z, tol)| (a, z, tol, 1.0));
+    for (algorithm, (x, y), tol, relaxation) in cases.into_iter().chain([relaxed]) {
         let settings = Settings {
             step: h,
             algorithm,
+            relaxation,
             ..Settings::default()
         };
         let mut sim = CoSimulation::open(&ssp, &settings).unwrap();
-        let (rec, summary) = sim.run(&settings, &mut |_| {}).unwrap();
+        let (rec, summary) = sim.run(&settings, &mut |_| true).unwrap();
         let names: Vec<&str> = rec.columns.iter().map(|c| c.name.as_str()).collect();
         assert_eq!(names, ["a.x[0]", "b.x[0]"]);
         let last = rec.rows.last().unwrap();
@@ -129,7 +136,7 @@ fn failing_step_is_reported_and_every_instance_freed() {
     };
     let mut sim = CoSimulation::from_ssp(&system, &settings).unwrap();
     assert_eq!(live.count(), 2);
-    let err = sim.run(&settings, &mut |_| {}).unwrap_err();
+    let err = sim.run(&settings, &mut |_| true).unwrap_err();
     for needle in [
         "t = 0.5 s",
         "FMU 'b'",
@@ -144,6 +151,33 @@ fn failing_step_is_reported_and_every_instance_freed() {
     system.components[1].source = tmp.path().join("missing.fmu");
     assert!(CoSimulation::from_ssp(&system, &settings).is_err());
     assert_eq!(live.count(), 0);
+}
+
+#[test]
+fn iterative_run_frees_its_fmu_states() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (unpacked, fmu) = common::build_integrators(tmp.path(), 1, true);
+    let live = common::Live::open(&unpacked);
+    let ssp = oscillator_ssp(tmp.path(), &fmu, &[]);
+    let mut system = curvebridge_master::ssp::SspSystem::open(&ssp).unwrap();
+    for c in &mut system.components {
+        c.source = unpacked.clone();
+    }
+    let settings = Settings {
+        step: 0.01,
+        algorithm: Algorithm::Iterative {
+            tolerance: 1e-10,
+            max_iterations: 20,
+        },
+        ..Settings::default()
+    };
+    let mut sim = CoSimulation::from_ssp(&system, &settings).unwrap();
+    let (_, summary) = sim.run(&settings, &mut |_| true).unwrap();
+    assert!(summary.iterations_max >= 2);
+    // One saved state per instance at any time, all freed with the instances.
+    assert_eq!((live.count(), live.states()), (2, 2));
+    drop(sim);
+    assert_eq!((live.count(), live.states()), (0, 0));
 }
 
 #[test]

@@ -18,6 +18,7 @@
 
 mod file;
 mod geometry;
+mod resolve;
 
 pub use file::{CantRule, ElementSpec, RouteSpec, Start};
 
@@ -50,6 +51,22 @@ impl TrackPoint {
     /// Radius |1/ρ| (m); infinite on a tangent.
     pub fn radius_m(&self) -> f64 {
         1.0 / self.curvature.abs()
+    }
+    /// Unit tangent in global (X, Y, Z).
+    pub fn tangent(&self) -> [f64; 3] {
+        let (s, c) = self.heading.sin_cos();
+        [c, 0.0, s]
+    }
+    /// Horizontal unit vector to the right of the tangent, global (X, Y, Z).
+    pub fn right(&self) -> [f64; 3] {
+        let (s, c) = self.heading.sin_cos();
+        [-s, 0.0, c]
+    }
+    /// Global position (m) of the point `right_m` to the right (horizontally) and `up_m`
+    /// above the centreline point, e.g. a girder axis or a bearing for the bridge model.
+    pub fn offset(&self, right_m: f64, up_m: f64) -> [f64; 3] {
+        let r = self.right();
+        [self.x + right_m * r[0], up_m, self.z + right_m * r[2]]
     }
 }
 
@@ -138,6 +155,7 @@ impl Element {
 
 #[derive(Debug)]
 struct RouteData {
+    spec: RouteSpec,
     name: String,
     origin: String,
     elements: Vec<Element>,
@@ -174,7 +192,7 @@ impl Route {
     }
     /// Build a route from an in-memory description (validated like a file).
     pub fn from_spec(spec: &RouteSpec, origin: &str) -> Result<Route, TrackError> {
-        let mut elements = file::resolve(spec, origin)?;
+        let mut elements = resolve::resolve(spec, origin)?;
         let mut tables = Vec::with_capacity(elements.len());
         let mut pos = [spec.start.x_m, spec.start.z_m];
         let mut heading = spec.start.heading_deg.to_radians();
@@ -190,6 +208,7 @@ impl Route {
         let length = elements.last().map_or(0.0, |e| e.end_m);
         Ok(Route {
             data: Arc::new(RouteData {
+                spec: spec.clone(),
                 name: spec.name.clone(),
                 origin: origin.to_string(),
                 elements,
@@ -245,6 +264,15 @@ impl Route {
     /// Chainage where a bridge of a [`Route::single_curve`] route starts (m).
     pub fn single_curve_bridge_start_m() -> f64 {
         SINGLE_CURVE_RUN_IN_M + SINGLE_CURVE_TRANSITION_M + SINGLE_CURVE_MARGIN_M
+    }
+    /// The description the route was built from.
+    pub fn spec(&self) -> &RouteSpec {
+        &self.data.spec
+    }
+    /// The route as a route-file TOML text ([`Route::from_toml_str`] reads it back to the
+    /// same route), e.g. to hand a route to an FMU as a string parameter.
+    pub fn to_toml_string(&self) -> String {
+        file::to_toml(&self.data.spec)
     }
     /// Name given in the file.
     pub fn name(&self) -> &str {
