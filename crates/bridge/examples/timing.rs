@@ -37,4 +37,14 @@ fn main() {
         let _ = (t0, t1, asm.k.nrows());
     }
     println!("best of 15: eigen {best_eig:.1} ms, whole analysis {best_all:.1} ms");
+    // Eigenvalues only (no vectors), for the split of the EVD cost.
+    let m = BridgeModel::build(&spec, &line, &opts).unwrap();
+    let asm = m.frame.assemble();
+    let mut best = f64::INFINITY;
+    for _ in 0..15 {
+        let t = Instant::now();
+        let _ = asm.k.self_adjoint_eigenvalues(faer::Side::Lower).unwrap();
+        best = best.min(t.elapsed().as_secs_f64() * 1e3);
+    }
+    println!("best of 15: eigenvalues of K alone (no vectors, no reduction) {best:.1} ms");
 }
