@@ -89,7 +89,7 @@ pub struct Args {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
-    /// Write the mode shapes (CSV: node, part, x_m, y_m, z_m, per-mode DOFs) to FILE.
+    /// Write the mode shapes (CSV: node, x_m, y_m, z_m, per-mode DOFs, part) to FILE.
     #[arg(long, value_name = "FILE")]
     pub modes_out: Option<PathBuf>,
 }

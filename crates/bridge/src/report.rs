@@ -1,11 +1,11 @@
 //! What `curvebridge modal` prints: a serialisable summary of a solved bridge (modes with
 //! classes, monitors, the 22 features by name, in schema order) and the mode-shape CSV.
 //!
-//! Mode-shape CSV columns: `node`, `part` (`girder<i>` / `pier<j>`), `x_m`, `y_m`, `z_m`
-//! (global position: X, Z plan, Y up, girder centroid at Y = 0), then per kept mode k
-//! (from 1) `mode<k>_ux_m`, `mode<k>_uy_m`, `mode<k>_uz_m`, `mode<k>_rx_rad`,
-//! `mode<k>_ry_rad`, `mode<k>_rz_rad`: global displacements and rotations per unit modal
-//! coordinate (mass-normalised, φᵀMφ = 1, so m·kg^-½ and rad·kg^-½).
+//! Mode-shape CSV columns: `node`, `x_m`, `y_m`, `z_m` (global position: X, Z plan, Y up,
+//! girder centroid at Y = 0), then per kept mode k (from 1) `mode<k>_ux_m`,
+//! `mode<k>_uy_m`, `mode<k>_uz_m`, `mode<k>_rx_rad`, `mode<k>_ry_rad`, `mode<k>_rz_rad`:
+//! global displacements and rotations per unit modal coordinate (mass-normalised,
+//! φᵀMφ = 1, so m·kg^-½ and rad·kg^-½), and last `part` (`girder<i>` / `pier<j>`).
 
 use crate::assembly::Part;
 use crate::classify::ModeClass;
@@ -147,13 +147,13 @@ impl ModalReport {
 /// Write the mode shapes of the kept modes as CSV (columns in the module doc).
 pub fn write_mode_shapes_csv(a: &Analysis, w: &mut dyn Write) -> std::io::Result<()> {
     let n = a.n_selected;
-    let mut header = String::from("node,part,x_m,y_m,z_m");
+    let mut header = String::from("node,x_m,y_m,z_m");
     for k in 1..=n {
         for c in ["ux_m", "uy_m", "uz_m", "rx_rad", "ry_rad", "rz_rad"] {
             header += &format!(",mode{k}_{c}");
         }
     }
-    writeln!(w, "{header}")?;
+    writeln!(w, "{header},part")?;
     let frame = &a.model.frame;
     let mut part_of = vec![String::new(); frame.nodes.len()];
     for e in &frame.elements {
@@ -166,16 +166,13 @@ pub fn write_mode_shapes_csv(a: &Analysis, w: &mut dyn Write) -> std::io::Result
         }
     }
     for (node, p) in frame.nodes.iter().enumerate() {
-        let mut line = format!(
-            "{node},{},{:.4},{:.4},{:.4}",
-            part_of[node], p[0], p[1], p[2]
-        );
+        let mut line = format!("{node},{:.4},{:.4},{:.4}", p[0], p[1], p[2]);
         for j in 0..n {
             for v in a.node_shape(j, node) {
                 line += &format!(",{v:.6e}");
             }
         }
-        writeln!(w, "{line}")?;
+        writeln!(w, "{line},{}", part_of[node])?;
     }
     Ok(())
 }
