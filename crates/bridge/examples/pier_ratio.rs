@@ -50,7 +50,7 @@ fn main() {
         let ratio = d(*p.nodes.last().unwrap()) / d(p.nodes[1]);
         println!(
             "span {span} H {h} Δh {dh}: f {:.3} Hz, top/ground {ratio:.2}",
-            an.omega2[j].sqrt() / 6.2832
+            eigen::frequency_hz(an.omega2[j])
         );
     }
 }
