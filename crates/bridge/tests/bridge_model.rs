@@ -395,3 +395,25 @@ fn foundation_springs_lower_the_pier_frequency_and_stiff_springs_recover_the_fix
     assert!(soft < 0.95 * fixed, "{soft} vs {fixed}");
     assert!((stiff - fixed).abs() < 0.01 * fixed, "{stiff} vs {fixed}");
 }
+
+#[test]
+fn analytic_beam_basis_matches_closed_form_sine_modes_tol_1e_6() {
+    // φ_n(x) = √(2/(mL))·sin(nπx/L), f_n = n²π/(2L²)·√(EI/m) (Yang & Yau beam, physics.md §6.2).
+    let (l, ei, m) = (25.0, 2.87e9 * 2.9, 2303.0);
+    let b = ModalBasis::simply_supported_beam(100.0, l, ei, m, 3, 0.0);
+    let f1 = std::f64::consts::PI / (2.0 * l * l) * (ei / m).sqrt();
+    assert!((b.modes[0].frequency_hz - f1).abs() < 1e-9 && (f1 - 4.78).abs() < 0.01);
+    let mut out = vec![[0.0; 3]; 3];
+    for x in [0.3, 7.1, 12.5, 20.0] {
+        b.track_shapes(100.0 + x, &mut out);
+        for (n, o) in out.iter().enumerate() {
+            let k = (n + 1) as f64;
+            let want = (2.0 / (m * l)).sqrt() * (k * std::f64::consts::PI * x / l).sin();
+            assert!(
+                (o[0] - want).abs() < 1e-6 * (2.0 / (m * l)).sqrt(),
+                "x {x} mode {k}"
+            );
+        }
+    }
+    assert!((b.monitors[0].shape[0] - (2.0 / (m * l)).sqrt()).abs() < 1e-12);
+}
