@@ -1,10 +1,310 @@
-//! `curvebridge simulate` (not yet implemented).
+//! `curvebridge simulate`: one coupled train–bridge run. The bridge comes from the
+//! inventory (`--bridge ID [--inventory FILE]`, on the embedded seed route) or is
+//! described on a single left-hand curve (`--span --pier-height --radius [--spans]`).
+//! Prints the peak responses (mm and m/s² at this edge, units in the key names), the
+//! running-safety indices, wall time and steps; `--out` writes the time histories.
+
+use anyhow::Context;
+use curvebridge_bridge::BridgeSpec;
+use curvebridge_dynamics::{Consist, MonitorPeak, RunOptions, SimulationCase, SimulationOutput};
+use curvebridge_track::{IrregularityParams, Route};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
 
 /// Arguments of `curvebridge simulate`.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+#[command(
+    after_help = "Examples:\n  curvebridge simulate --span 32 --pier-height 20 --radius 400 --speed 60 --json\n  curvebridge simulate --bridge B07 --speed 80 --irregularity-class 5 --seed 3 --out history.csv\n  curvebridge simulate --span 24 --pier-height 12 --radius 500 --spans 3 --speed 40 --train my-train.toml"
+)]
+pub struct Args {
+    /// Bridge id in the inventory (on the embedded seed route).
+    #[arg(long, conflicts_with_all = ["span", "radius"])]
+    pub bridge: Option<String>,
+    /// Inventory CSV (default: the embedded seed inventory).
+    #[arg(long, requires = "bridge")]
+    pub inventory: Option<PathBuf>,
+    /// Span length (m) of a bridge on a single left-hand curve.
+    #[arg(long, requires = "radius")]
+    pub span: Option<f64>,
+    /// Pier height (m), every pier.
+    #[arg(long, default_value_t = 20.0)]
+    pub pier_height: f64,
+    /// Curve radius (m).
+    #[arg(long, requires = "span")]
+    pub radius: Option<f64>,
+    /// Number of spans.
+    #[arg(long, default_value_t = 2)]
+    pub spans: usize,
+    /// Train speed (km/h).
+    #[arg(long)]
+    pub speed: f64,
+    /// Consist TOML (default: DF4 + 10 loaded + 10 empty C62).
+    #[arg(long)]
+    pub train: Option<PathBuf>,
+    /// FRA irregularity class 1–6, 0 for none.
+    #[arg(long, default_value_t = 5)]
+    pub irregularity_class: u8,
+    /// Seed of the irregularity.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Time step (s).
+    #[arg(long, default_value_t = 0.001)]
+    pub dt: f64,
+    /// Write the time histories as CSV (header with units).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(serde::Serialize)]
+struct SpanOut {
+    index: usize,
+    midspan_lateral_disp_max_mm: f64,
+    midspan_lateral_disp_min_mm: f64,
+    midspan_lateral_amplitude_mm: f64,
+    midspan_lateral_acc_max_abs_m_per_s2: f64,
+    midspan_vertical_acc_max_abs_m_per_s2: f64,
+    midspan_vertical_disp_max_abs_mm: f64,
+}
+
+#[derive(serde::Serialize)]
+struct PierOut {
+    index: usize,
+    top_lateral_disp_max_mm: f64,
+    top_lateral_disp_min_mm: f64,
+    top_lateral_amplitude_mm: f64,
+}
+
+#[derive(serde::Serialize)]
+struct SafetyOut {
+    derailment_coefficient: f64,
+    wheel_unloading_ratio: f64,
+    wheelset_lateral_force_kn: f64,
+    carbody_lateral_acc_m_per_s2: f64,
+    carbody_vertical_acc_m_per_s2: f64,
+}
+
+#[derive(serde::Serialize)]
+struct Report {
+    bridge_id: String,
+    speed_kmh: f64,
+    irregularity_class: u8,
+    seed: u64,
+    dt_s: f64,
+    train: String,
+    spans: Vec<SpanOut>,
+    piers: Vec<PierOut>,
+    safety: SafetyOut,
+    steps: usize,
+    wall_time_s: f64,
+    mean_coupling_iterations: f64,
+    max_coupling_iterations: usize,
+    unconverged_steps: usize,
+}
+
+fn find(list: &[MonitorPeak], i: usize) -> Option<&MonitorPeak> {
+    list.iter().find(|p| p.index == i)
+}
+
+fn report(args: &Args, id: &str, train: &str, o: &SimulationOutput) -> Report {
+    let r = &o.result;
+    let spans = r
+        .midspan_lateral_disp
+        .iter()
+        .map(|d| SpanOut {
+            index: d.index,
+            midspan_lateral_disp_max_mm: 1e3 * d.max,
+            midspan_lateral_disp_min_mm: 1e3 * d.min,
+            midspan_lateral_amplitude_mm: 0.5e3 * (d.max - d.min),
+            midspan_lateral_acc_max_abs_m_per_s2: find(&r.midspan_lateral_acc, d.index)
+                .map_or(0.0, |p| p.abs_max()),
+            midspan_vertical_acc_max_abs_m_per_s2: find(&r.midspan_vertical_acc, d.index)
+                .map_or(0.0, |p| p.abs_max()),
+            midspan_vertical_disp_max_abs_mm: 1e3
+                * find(&o.midspan_vertical_disp, d.index).map_or(0.0, |p| p.abs_max()),
+        })
+        .collect();
+    let piers = r
+        .pier_top_lateral_disp
+        .iter()
+        .map(|p| PierOut {
+            index: p.index,
+            top_lateral_disp_max_mm: 1e3 * p.max,
+            top_lateral_disp_min_mm: 1e3 * p.min,
+            top_lateral_amplitude_mm: 0.5e3 * (p.max - p.min),
+        })
+        .collect();
+    let s = &o.safety;
+    Report {
+        bridge_id: id.to_string(),
+        speed_kmh: args.speed,
+        irregularity_class: args.irregularity_class,
+        seed: args.seed,
+        dt_s: args.dt,
+        train: train.to_string(),
+        spans,
+        piers,
+        safety: SafetyOut {
+            derailment_coefficient: s.derailment_coefficient,
+            wheel_unloading_ratio: s.wheel_unloading,
+            wheelset_lateral_force_kn: 1e-3 * s.wheelset_lateral_force_n,
+            carbody_lateral_acc_m_per_s2: s.carbody_lateral_acc,
+            carbody_vertical_acc_m_per_s2: s.carbody_vertical_acc,
+        },
+        steps: r.steps,
+        wall_time_s: r.wall_time_s,
+        mean_coupling_iterations: o.mean_coupling_iterations,
+        max_coupling_iterations: o.max_coupling_iterations,
+        unconverged_steps: o.unconverged_steps,
+    }
+}
+
+fn write_history(path: &PathBuf, o: &SimulationOutput) -> anyhow::Result<()> {
+    let file =
+        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    let mut w = std::io::BufWriter::new(file);
+    write!(w, "t_s")?;
+    for c in &o.history {
+        write!(w, ",{}", c.name)?;
+    }
+    writeln!(w)?;
+    for (k, t) in o.time_s.iter().enumerate() {
+        write!(w, "{t:.6}")?;
+        for c in &o.history {
+            write!(w, ",{:.6e}", c.values[k])?;
+        }
+        writeln!(w)?;
+    }
+    w.flush()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
 
 /// Run `curvebridge simulate`.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("`curvebridge simulate` is not implemented yet")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    if !(args.speed.is_finite() && args.speed > 0.0 && args.speed <= 400.0) {
+        anyhow::bail!("--speed {} km/h is not in (0, 400]", args.speed);
+    }
+    if args.irregularity_class > 6 {
+        anyhow::bail!(
+            "--irregularity-class {} is not 0 (none) or an FRA class 1–6",
+            args.irregularity_class
+        );
+    }
+    let mut opts = RunOptions::default();
+    let spec = if let Some(id) = &args.bridge {
+        let inv = match &args.inventory {
+            Some(p) => curvebridge_study::inventory::Inventory::from_path(p)
+                .map_err(|e| anyhow::anyhow!("{e}"))?,
+            None => curvebridge_study::inventory::Inventory::embedded_default(),
+        };
+        let row = inv.get(id).map_err(|e| anyhow::anyhow!("{e}"))?;
+        row.to_spec()
+    } else {
+        let (Some(span), Some(radius)) = (args.span, args.radius) else {
+            anyhow::bail!("give either --bridge ID or --span, --pier-height and --radius");
+        };
+        if !(span.is_finite() && (5.0..=100.0).contains(&span)) {
+            anyhow::bail!("--span {span} m is not in 5–100 m");
+        }
+        if !(radius.is_finite() && radius >= 100.0) {
+            anyhow::bail!("--radius {radius} m must be at least 100 m");
+        }
+        if !(args.pier_height.is_finite() && args.pier_height > 0.0 && args.pier_height <= 100.0) {
+            anyhow::bail!("--pier-height {} m is not in (0, 100]", args.pier_height);
+        }
+        if !(1..=20).contains(&args.spans) {
+            anyhow::bail!("--spans {} is not in 1–20", args.spans);
+        }
+        let length = span * args.spans as f64;
+        opts.route = Route::single_curve(radius, length).map_err(|e| anyhow::anyhow!("{e}"))?;
+        BridgeSpec {
+            id: format!("L{span}-H{}-R{radius}", args.pier_height),
+            start_chainage_m: Route::single_curve_bridge_start_m(),
+            n_spans: args.spans,
+            span_m: span,
+            pier_heights_m: vec![args.pier_height; args.spans - 1],
+            girder_b2_m: 1.8,
+            pier_b2_m: 1.8,
+            delta_h_m: 0.0,
+        }
+    };
+    if let Some(p) = &args.train {
+        opts.consist = Consist::from_file(p)?;
+    }
+    opts.record_history = args.out.is_some();
+    let mut case = SimulationCase::new(spec.clone(), args.speed);
+    case.dt = args.dt;
+    if args.irregularity_class > 0 {
+        let length = opts.route.length().max(spec.start_chainage_m + 1000.0);
+        case.irregularity = Some(IrregularityParams::fra(
+            args.irregularity_class,
+            length,
+            args.seed,
+        ));
+    }
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(1);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} simulate [{bar:40}] {pos}/{len} steps ({eta})",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        b
+    });
+    let out = curvebridge_dynamics::simulate_with(&case, &opts, &mut |done, total| {
+        if let Some(b) = &bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+        }
+    })?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    if let Some(p) = &args.out {
+        write_history(p, &out)?;
+    }
+    let rep = report(&args, &spec.id, &opts.consist.name, &out);
+    if args.json {
+        super::print_json(&rep)?;
+    } else {
+        println!(
+            "bridge {} at {} km/h, {} ({} steps, {:.2} s wall)",
+            rep.bridge_id, rep.speed_kmh, rep.train, rep.steps, rep.wall_time_s
+        );
+        for s in &rep.spans {
+            println!(
+                "  span {}: midspan lateral {:+.3} / {:+.3} mm, lateral acc {:.3} m/s², vertical acc {:.3} m/s², vertical disp {:.3} mm",
+                s.index,
+                s.midspan_lateral_disp_min_mm,
+                s.midspan_lateral_disp_max_mm,
+                s.midspan_lateral_acc_max_abs_m_per_s2,
+                s.midspan_vertical_acc_max_abs_m_per_s2,
+                s.midspan_vertical_disp_max_abs_mm
+            );
+        }
+        for p in &rep.piers {
+            println!(
+                "  pier {}: top lateral {:+.3} / {:+.3} mm",
+                p.index, p.top_lateral_disp_min_mm, p.top_lateral_disp_max_mm
+            );
+        }
+        let s = &rep.safety;
+        println!(
+            "  train: Q/P {:.3}, ΔP/P {:.3}, wheelset lateral force {:.1} kN, carbody acc lateral {:.3} / vertical {:.3} m/s²",
+            s.derailment_coefficient,
+            s.wheel_unloading_ratio,
+            s.wheelset_lateral_force_kn,
+            s.carbody_lateral_acc_m_per_s2,
+            s.carbody_vertical_acc_m_per_s2
+        );
+        if let Some(p) = &args.out {
+            println!("  time histories: {}", p.display());
+        }
+    }
+    Ok(())
 }

@@ -643,7 +643,7 @@ impl BridgeSubsystem {
         self.q = vec![0.0; n];
         self.qd = vec![0.0; n];
         self.qdd = vec![0.0; n];
-        self.shapes = vec![[0.0; 3]; n * (self.n_ws + 1)];
+        self.shapes = vec![[0.0; 3]; n * (self.n_ws + 2)];
         self.modal_force = vec![0.0; n];
         self.built = Some(Built {
             modes,
@@ -713,14 +713,31 @@ impl BridgeSubsystem {
                     b.modes.track_shapes(s, row);
                 }
                 let len = ahead.len();
-                let ahead = &mut ahead[len - n..];
+                let (ahead, behind) = ahead[len - 2 * n..].split_at_mut(n);
                 b.modes.track_shapes(s + ds, ahead);
+                b.modes.track_shapes(s - ds, behind);
+                // Convective slope ∂w/∂s: the smaller one-sided difference (minmod), so a
+                // step of the shapes at a span joint or abutment gives no velocity spike.
+                let mut wf = [0.0; 3];
+                let mut wb = [0.0; 3];
                 for k in 0..n {
-                    let (p, pa) = (row[k], ahead[k]);
+                    let (p, pa, pb) = (row[k], ahead[k], behind[k]);
                     for c in 0..3 {
                         out[c] += p[c] * self.q[k];
-                        out[3 + c] += p[c] * self.qd[k] + v * (pa[c] - p[c]) / ds * self.q[k];
+                        out[3 + c] += p[c] * self.qd[k];
+                        wf[c] += (pa[c] - p[c]) * self.q[k];
+                        wb[c] += (p[c] - pb[c]) * self.q[k];
                     }
+                }
+                for c in 0..3 {
+                    let slope = if wf[c] * wb[c] <= 0.0 {
+                        0.0
+                    } else if wf[c].abs() < wb[c].abs() {
+                        wf[c]
+                    } else {
+                        wb[c]
+                    };
+                    out[3 + c] += v * slope / ds;
                 }
             }
         }

@@ -17,6 +17,10 @@ use crate::contact::{ContactForces, ContactModel, WheelsetKinematics};
 use crate::linalg::{Dense, matvec_add};
 use model::{G, Layout};
 
+/// Time constant of the low-pass on the rail acceleration that drives the wheelset
+/// inertia (s): 3 ms (corner ≈ 50 Hz).
+pub const RAIL_ACC_TAU_S: f64 = 0.003;
+
 /// Rail motion and track geometry under one wheelset (moving track frame).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct RailInput {
@@ -101,6 +105,8 @@ pub struct VehicleState {
     /// Contact lateral force and yaw moment on each wheelset at the last step.
     pub fz: Vec<f64>,
     pub my: Vec<f64>,
+    /// Low-passed rail vertical and roll acceleration under each wheelset (m/s², rad/s²).
+    pub ap: Vec<f64>,
     pub peaks: SafetyPeaks,
 }
 
@@ -131,7 +137,7 @@ impl VehicleState {
     }
     /// Number of values [`VehicleState::flatten`] writes.
     pub fn flat_len(&self) -> usize {
-        3 * self.u.len() + 2 * self.up.len() + 4 * self.fz.len() + 5
+        3 * self.u.len() + 3 * self.up.len() + 4 * self.fz.len() + 5
     }
     /// Read back what [`VehicleState::flatten`] wrote.
     pub fn unflatten(&mut self, src: &[f64]) {
@@ -146,6 +152,7 @@ impl VehicleState {
             &mut self.rail_vz,
             &mut self.fz,
             &mut self.my,
+            &mut self.ap,
         ] {
             let n = s.len();
             s.copy_from_slice(&src[pos..pos + n]);
@@ -327,6 +334,7 @@ impl Vehicle {
             rail_vz: vec![0.0; nw],
             fz: vec![0.0; nw],
             my: vec![0.0; nw],
+            ap: vec![0.0; np],
             peaks: SafetyPeaks::default(),
         };
         Ok(Vehicle {
@@ -508,6 +516,8 @@ impl Vehicle {
                 st.up[2 * w + 1] = r.roll;
                 st.vp[2 * w] = 0.0;
                 st.vp[2 * w + 1] = 0.0;
+                st.ap[2 * w] = 0.0;
+                st.ap[2 * w + 1] = 0.0;
                 st.rail_z[w] = r.z;
                 st.rail_vz[w] = 0.0;
             }
@@ -639,10 +649,19 @@ impl Vehicle {
             st.v[i] = self.vstar[i] + 0.5 * h * st.a[i];
             st.u[i] = self.ustar[i] + 0.25 * h * h * st.a[i];
         }
+        // Rail acceleration under the wheelset for its inertia force, low-passed (one pole,
+        // RAIL_ACC_TAU_S): the rail's own flexibility spreads the impulse of a slope kink
+        // (span ends, joints) over a few milliseconds.
         let mut ap = [0.0f64; 16];
+        let alpha = h / (RAIL_ACC_TAU_S + h);
         for (w, r) in rails.iter().enumerate() {
-            ap[2 * w] = (r.vy - st.vp[2 * w]) / h;
-            ap[2 * w + 1] = (r.vroll - st.vp[2 * w + 1]) / h;
+            for (k, dv) in [
+                (2 * w, r.vy - st.vp[2 * w]),
+                (2 * w + 1, r.vroll - st.vp[2 * w + 1]),
+            ] {
+                st.ap[k] += alpha * (dv / h - st.ap[k]);
+                ap[k] = st.ap[k];
+            }
             st.up[2 * w] = r.y;
             st.up[2 * w + 1] = r.roll;
             st.vp[2 * w] = r.vy;
