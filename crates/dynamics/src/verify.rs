@@ -297,14 +297,15 @@ pub fn steady_curving(
         .collect();
     let mut out = vec![0.0; n];
     let mut sum = 0.0;
-    for k in 1..10_000 {
+    // The sudden curve excites lightly damped carbody modes: average the last 10 s of 40 s.
+    for k in 1..40_000 {
         train.do_step(k as f64 * h, h).map_err(e)?;
-        if k >= 9000 {
+        if k >= 30_000 {
             train.get_real(&fz, &mut out).map_err(e)?;
             sum += out.iter().sum::<f64>();
         }
     }
-    Ok(sum / 999.0)
+    Ok(sum / 9_999.0)
 }
 
 fn small_case(

@@ -698,13 +698,15 @@ mod tests {
                 let rails = curve(veh.n_wheelsets(), 400.0, 0.06);
                 let expect = p.total_mass_kg() * (v * v / 400.0 - G * 0.06 / 1.5);
                 let mut sum = 0.0;
-                for k in 0..8000 {
+                // A sudden curve excites lightly damped carbody modes: average the last
+                // 10 s of a 40 s run.
+                for k in 0..40_000 {
                     veh.step(&rails);
-                    if k >= 7000 {
+                    if k >= 30_000 {
                         sum += veh.loads().iter().map(|l| l.fz).sum::<f64>();
                     }
                 }
-                let got = sum / 1000.0;
+                let got = sum / 10_000.0;
                 assert!(
                     (got - expect).abs() / expect.abs() < 0.02,
                     "{name} {kmh}: {got} vs {expect}"
