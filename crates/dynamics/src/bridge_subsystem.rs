@@ -155,6 +155,8 @@ pub struct BridgeSubsystem {
     mon_peak: Vec<f64>,
     mon_filter: Vec<FilterState>,
     // scratch
+    /// Per wheelset: chainage of the cached track values, and irregularity (6) + geometry (2).
+    track_cache: Vec<(f64, [f64; 8])>,
     shapes: Vec<[f64; 3]>,
     modal_force: Vec<f64>,
 }
@@ -417,6 +419,7 @@ impl BridgeSubsystem {
             mon: vec![0.0; n_mon],
             mon_peak: vec![0.0; n_mon],
             mon_filter: vec![[0.0; 4]; n_mon],
+            track_cache: vec![(f64::NAN, [0.0; 8]); n_ws],
             shapes: Vec::new(),
             modal_force: Vec::new(),
         }
@@ -667,37 +670,48 @@ impl BridgeSubsystem {
         let v = self.speed_kmh / 3.6;
         let mut geo = [0.0; 2];
         let ds = 1e-3;
+        self.track_cache
+            .iter_mut()
+            .for_each(|c| c.0 = if b.h == 0.0 { f64::NAN } else { c.0 });
         for j in 0..self.n_ws {
             let s = self.inputs[4 * j];
             let out = &mut self.outputs[8 * j..8 * j + 8];
-            b.geometry.at(s, &mut geo);
-            let mut irr = [0.0; 6];
-            if let Some(irreg) = &b.irregularity {
-                let x = (s - self.fade_start_m) / self.fade_m.max(1e-9);
-                let w = smooth_ramp(x);
-                if w > 0.0 {
-                    let dw = if self.fade_m > 0.0 {
-                        smooth_ramp_slope(x) / self.fade_m
-                    } else {
-                        0.0
-                    };
-                    let (a, d) = irreg.at_and_slope(s);
-                    let val = [
-                        0.5 * (a.left_vertical + a.right_vertical),
-                        0.5 * (a.left_lateral + a.right_lateral),
-                        (a.left_vertical - a.right_vertical) / (2.0 * RAIL_SEMI_SPACING_M),
-                    ];
-                    let slope = [
-                        0.5 * (d.left_vertical + d.right_vertical),
-                        0.5 * (d.left_lateral + d.right_lateral),
-                        (d.left_vertical - d.right_vertical) / (2.0 * RAIL_SEMI_SPACING_M),
-                    ];
-                    for k in 0..3 {
-                        irr[k] = w * val[k];
-                        irr[3 + k] = w * slope[k] + dw * val[k];
+            let cache = &mut self.track_cache[j];
+            if cache.0 != s {
+                b.geometry.at(s, &mut geo);
+                let mut irr = [0.0; 6];
+                if let Some(irreg) = &b.irregularity {
+                    let x = (s - self.fade_start_m) / self.fade_m.max(1e-9);
+                    let w = smooth_ramp(x);
+                    if w > 0.0 {
+                        let dw = if self.fade_m > 0.0 {
+                            smooth_ramp_slope(x) / self.fade_m
+                        } else {
+                            0.0
+                        };
+                        let (a, d) = irreg.at_and_slope(s);
+                        let val = [
+                            0.5 * (a.left_vertical + a.right_vertical),
+                            0.5 * (a.left_lateral + a.right_lateral),
+                            (a.left_vertical - a.right_vertical) / (2.0 * RAIL_SEMI_SPACING_M),
+                        ];
+                        let slope = [
+                            0.5 * (d.left_vertical + d.right_vertical),
+                            0.5 * (d.left_lateral + d.right_lateral),
+                            (d.left_vertical - d.right_vertical) / (2.0 * RAIL_SEMI_SPACING_M),
+                        ];
+                        for k in 0..3 {
+                            irr[k] = w * val[k];
+                            irr[3 + k] = w * slope[k] + dw * val[k];
+                        }
                     }
                 }
+                cache.0 = s;
+                cache.1[..6].copy_from_slice(&irr);
+                cache.1[6..].copy_from_slice(&geo);
             }
+            let irr = &cache.1[..6];
+            let geo = &cache.1[6..];
             out[0] = irr[0];
             out[1] = irr[1];
             out[2] = irr[2];

@@ -125,6 +125,36 @@ pub fn creep_coefficients(n: f64, r_wheel: f64, r_rail: f64) -> [f64; 4] {
     ]
 }
 
+/// sin and cos, by Taylor series for the small angles of contact and cant (|x| < 0.3 rad,
+/// error < 1e-12), else the library functions.
+#[inline]
+pub fn sin_cos_small(x: f64) -> (f64, f64) {
+    if x.abs() < 0.3 {
+        let x2 = x * x;
+        let s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
+        let c = 1.0
+            - x2 / 2.0
+                * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0 * (1.0 - x2 / 90.0))));
+        (s, c)
+    } else {
+        x.sin_cos()
+    }
+}
+
+/// Cube root; Newton from 1 for the usual load ratios 0.5–2 (relative error < 1e-12).
+#[inline]
+pub fn cbrt_ratio(x: f64) -> f64 {
+    if (0.5..=2.0).contains(&x) {
+        let mut s = (2.0 + x) / 3.0;
+        for _ in 0..4 {
+            s -= (s * s * s - x) / (3.0 * s * s);
+        }
+        s
+    } else {
+        x.cbrt()
+    }
+}
+
 /// Shen–Hedrick–Elkins saturation factor for a linear resultant `f` against `mu_n` = μN.
 #[inline]
 pub fn saturation(f: f64, mu_n: f64) -> f64 {
@@ -147,6 +177,7 @@ pub struct ContactModel {
     /// Reference normal load N₀ (N) and the coefficients there.
     pub n0: f64,
     pub f0: [f64; 4],
+    cos_delta0: f64,
 }
 
 /// Kinematic state of a wheelset relative to the rails.
@@ -186,6 +217,7 @@ impl ContactModel {
             r0,
             n0,
             f0: creep_coefficients(n0, r0, profile.rail_crown_radius_m),
+            cos_delta0: profile.contact_angle_rad.cos(),
         }
     }
 
@@ -195,7 +227,7 @@ impl ContactModel {
         if n <= 0.0 {
             return [0.0; 4];
         }
-        let s = (n / self.n0).cbrt(); // ∝ a, b
+        let s = cbrt_ratio(n / self.n0); // ∝ a, b
         let s2 = s * s;
         [
             self.f0[0] * s2,
@@ -246,15 +278,15 @@ impl ContactModel {
         };
         let sgn = [-1.0, 1.0];
         for j in 0..2 {
-            let (s, c) = ang[j].sin_cos();
+            let (s, c) = sin_cos_small(ang[j]);
             let n = (fy[j] / c).max(0.0);
             out.normal[j] = n;
             let f = self.coefficients(n);
-            let xi_sp = yaw_rate * p.contact_angle_rad.cos() + sgn[j] * s / self.r0;
+            let xi_sp = yaw_rate * self.cos_delta0 + sgn[j] * s / self.r0;
             let tx = -f[0] * xi_x[j];
             let ty = -f[1] * xi_y - f[2] * xi_sp;
             let msp = f[2] * xi_y - f[3] * xi_sp;
-            let eps = saturation(tx.hypot(ty), p.friction_coefficient * n);
+            let eps = saturation((tx * tx + ty * ty).sqrt(), p.friction_coefficient * n);
             let (tx, ty, msp) = (eps * tx, eps * ty, eps * msp);
             // Normal force lateral component points to the track centre (seed eq. 5).
             let mut fz = -sgn[j] * n * s + ty * c;
@@ -304,6 +336,22 @@ mod tests {
         let (k, e) = elliptic_ke(std::f64::consts::FRAC_1_SQRT_2);
         assert!((k - 1.854_074_677_301_371_9).abs() < 1e-12);
         assert!((e - 1.350_643_881_047_675_5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn fast_sin_cos_and_cube_root_match_library_1e12() {
+        for i in -300..300 {
+            let x = i as f64 * 1e-3;
+            let (s, c) = sin_cos_small(x);
+            assert!(
+                (s - x.sin()).abs() < 1e-12 && (c - x.cos()).abs() < 1e-12,
+                "{x}"
+            );
+        }
+        for i in 1..400 {
+            let x = i as f64 * 0.01;
+            assert!((cbrt_ratio(x) - x.cbrt()).abs() < 1e-12 * x.cbrt(), "{x}");
+        }
     }
 
     #[test]

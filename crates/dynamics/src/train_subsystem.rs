@@ -501,3 +501,163 @@ impl Subsystem for TrainSubsystem {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry};
+    use crate::modes::{AnalyticBeam, BridgeModes};
+    use crate::vehicle::VehicleParams;
+
+    fn pair() -> (TrainSubsystem, BridgeSubsystem) {
+        let mut c = Consist::single(VehicleParams::embedded("c62-loaded").unwrap());
+        c.vehicles
+            .push(VehicleParams::embedded("c62-empty").unwrap());
+        let mut t = TrainSubsystem::new(c);
+        let n = t.n_wheelsets();
+        let mut b = BridgeSubsystem::with_modes(
+            TrackGeometry::Uniform {
+                curvature: 1.0 / 400.0,
+                cant: 0.05,
+            },
+            BridgeModes::analytic(AnalyticBeam::typical(16.0, 2, 10.0)),
+            n,
+        );
+        t.set_real(&[1], &[12.0]).unwrap();
+        b.set_integer(&[0, 1], &[5, 9]).unwrap();
+        t.setup(0.0, None).unwrap();
+        b.setup(0.0, Some(3.0)).unwrap();
+        t.initialize().unwrap();
+        b.initialize().unwrap();
+        (t, b)
+    }
+
+    fn exchange(t: &mut TrainSubsystem, b: &mut BridgeSubsystem, h: f64, k: usize) {
+        let n = t.n_wheelsets();
+        for j in 0..n {
+            let l = *t.load(j);
+            b.set_wheelset(j, t.chainage(j, (k + 1) as f64 * h), l.fy, l.fz, l.mx);
+        }
+        b.do_step(k as f64 * h, h).unwrap();
+        for j in 0..n {
+            let o = b.wheelset_outputs(j);
+            t.set_rail(
+                j,
+                RailInput {
+                    y: o[0],
+                    z: o[1],
+                    roll: o[2],
+                    vy: o[3],
+                    vz: o[4],
+                    vroll: o[5],
+                    curvature: o[6],
+                    cant: o[7],
+                },
+            );
+        }
+        t.do_step(k as f64 * h, h).unwrap();
+    }
+
+    #[test]
+    fn save_restore_and_redo_is_bit_identical_for_both_subsystems() {
+        let (mut t, mut b) = pair();
+        let h = 1e-3;
+        for k in 0..1500 {
+            exchange(&mut t, &mut b, h, k);
+        }
+        let (mut st, mut sb) = (Vec::new(), Vec::new());
+        t.save_state(&mut st).unwrap();
+        b.save_state(&mut sb).unwrap();
+        let mut first = Vec::new();
+        for k in 1500..1800 {
+            exchange(&mut t, &mut b, h, k);
+        }
+        t.save_state(&mut first).unwrap();
+        b.save_state(&mut first).unwrap();
+        t.restore_state(&st).unwrap();
+        b.restore_state(&sb).unwrap();
+        for k in 1500..1800 {
+            exchange(&mut t, &mut b, h, k);
+        }
+        let mut second = Vec::new();
+        t.save_state(&mut second).unwrap();
+        b.save_state(&mut second).unwrap();
+        assert_eq!(first, second);
+        // Restoring into a fresh, initialised pair works too.
+        let (mut t2, mut b2) = pair();
+        t2.restore_state(&st).unwrap();
+        b2.restore_state(&sb).unwrap();
+        for k in 1500..1800 {
+            exchange(&mut t2, &mut b2, h, k);
+        }
+        let mut third = Vec::new();
+        t2.save_state(&mut third).unwrap();
+        b2.save_state(&mut third).unwrap();
+        assert_eq!(first, third);
+    }
+
+    #[test]
+    fn variables_are_consistent_and_bad_inputs_rejected() {
+        let (mut t, mut b) = pair();
+        let n = t.n_wheelsets();
+        // Every train input has a bridge output of the same name and vice versa.
+        for v in t
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+        {
+            assert!(
+                b.variables()
+                    .iter()
+                    .any(|w| w.name == v.name && w.causality == Causality::Output),
+                "{}",
+                v.name
+            );
+        }
+        for v in b
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+        {
+            assert!(
+                t.variables()
+                    .iter()
+                    .any(|w| w.name == v.name && w.causality == Causality::Output),
+                "{}",
+                v.name
+            );
+        }
+        assert_eq!(
+            t.variables()
+                .iter()
+                .filter(|v| v.causality == Causality::Output)
+                .count(),
+            4 * n + 5
+        );
+        let fy = t
+            .variables()
+            .iter()
+            .find(|v| v.name == "wheelset[0].rail_y")
+            .unwrap()
+            .value_reference;
+        assert!(matches!(
+            t.set_real(&[fy], &[f64::NAN]),
+            Err(SubsystemError::InvalidValue { .. })
+        ));
+        let s = b
+            .variables()
+            .iter()
+            .find(|v| v.name == "wheelset[0].Fy")
+            .unwrap()
+            .value_reference;
+        assert!(matches!(
+            b.set_real(&[s], &[f64::INFINITY]),
+            Err(SubsystemError::InvalidValue { .. })
+        ));
+        assert!(matches!(
+            t.set_real(&[0], &[50.0]),
+            Err(SubsystemError::NotSettable { .. })
+        ));
+        assert!(b.restore_state(b"nonsense").is_err());
+    }
+}

@@ -13,7 +13,7 @@ pub use params::{
 };
 
 use crate::DynamicsError;
-use crate::contact::{ContactForces, ContactModel, WheelsetKinematics};
+use crate::contact::{ContactForces, ContactModel, WheelsetKinematics, sin_cos_small};
 use crate::linalg::{Dense, matvec_add};
 use model::{G, Layout};
 
@@ -55,10 +55,9 @@ pub struct WheelsetLoad {
 #[derive(Debug, Clone)]
 struct Block {
     idx: Vec<usize>,
-    /// S⁻¹, S⁻¹C, S⁻¹K with S = M + h/2 C + h²/4 K (row-major, n×n).
-    sinv: Vec<f64>,
-    sinv_c: Vec<f64>,
-    sinv_k: Vec<f64>,
+    /// Row-major n × 3n operator [S⁻¹ | −S⁻¹C | −S⁻¹K], S = M + h/2 C + h²/4 K, applied to
+    /// [F; v*; u*] gives the new accelerations.
+    op: Vec<f64>,
 }
 
 /// Running safety maxima of a vehicle.
@@ -91,7 +90,7 @@ impl SafetyPeaks {
 }
 
 /// The dynamic state of one vehicle (everything `save_state` must hold).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct VehicleState {
     pub u: Vec<f64>,
     pub v: Vec<f64>,
@@ -110,6 +109,38 @@ pub struct VehicleState {
     pub peaks: SafetyPeaks,
 }
 
+impl Clone for VehicleState {
+    fn clone(&self) -> Self {
+        VehicleState {
+            u: self.u.clone(),
+            v: self.v.clone(),
+            a: self.a.clone(),
+            up: self.up.clone(),
+            vp: self.vp.clone(),
+            rail_z: self.rail_z.clone(),
+            rail_vz: self.rail_vz.clone(),
+            fz: self.fz.clone(),
+            my: self.my.clone(),
+            ap: self.ap.clone(),
+            peaks: self.peaks,
+        }
+    }
+    /// Copy without allocating (the coupling iteration does this every step).
+    fn clone_from(&mut self, o: &Self) {
+        self.u.clone_from(&o.u);
+        self.v.clone_from(&o.v);
+        self.a.clone_from(&o.a);
+        self.up.clone_from(&o.up);
+        self.vp.clone_from(&o.vp);
+        self.rail_z.clone_from(&o.rail_z);
+        self.rail_vz.clone_from(&o.rail_vz);
+        self.fz.clone_from(&o.fz);
+        self.my.clone_from(&o.my);
+        self.ap.clone_from(&o.ap);
+        self.peaks = o.peaks;
+    }
+}
+
 impl VehicleState {
     /// All values as one flat list (for saving).
     pub fn flatten(&self, out: &mut Vec<f64>) {
@@ -123,6 +154,7 @@ impl VehicleState {
             &self.rail_vz,
             &self.fz,
             &self.my,
+            &self.ap,
         ] {
             out.extend_from_slice(s);
         }
@@ -174,18 +206,17 @@ impl VehicleState {
 pub struct Vehicle {
     pub params: VehicleParams,
     nf: usize,
-    np: usize,
     nw: usize,
     speed: f64,
     h: f64,
     blocks: Vec<Block>,
     /// Coupling of the free to the prescribed coordinates, nf×np and np×nf, np×np.
-    k_fp: Vec<f64>,
-    c_fp: Vec<f64>,
-    k_pf: Vec<f64>,
-    c_pf: Vec<f64>,
-    k_pp: Vec<f64>,
-    c_pp: Vec<f64>,
+    k_fp: Sparse,
+    c_fp: Sparse,
+    k_pf: Sparse,
+    c_pf: Sparse,
+    k_pp: Sparse,
+    c_pp: Sparse,
     /// Free stiffness incl. nominal creep (static/steady-curving equilibrium).
     kff: Dense,
     /// Nominal creep terms per wheelset.
@@ -204,6 +235,29 @@ pub struct Vehicle {
     /// Vertical rail force on each wheelset and left−right difference at the last contact update (N).
     fyt: Vec<f64>,
     fyd: Vec<f64>,
+}
+
+/// Non-zeros of a row-major matrix, (row, column, value).
+#[derive(Debug, Clone)]
+struct Sparse(Vec<(u16, u16, f64)>);
+
+impl Sparse {
+    fn new(a: &[f64], cols: usize) -> Sparse {
+        Sparse(
+            a.iter()
+                .enumerate()
+                .filter(|(_, v)| **v != 0.0)
+                .map(|(k, &v)| ((k / cols) as u16, (k % cols) as u16, v))
+                .collect(),
+        )
+    }
+    /// y −= A x.
+    #[inline]
+    fn sub_from(&self, x: &[f64], y: &mut [f64]) {
+        for &(i, j, v) in &self.0 {
+            y[i as usize] -= v * x[j as usize];
+        }
+    }
 }
 
 fn sub(m: &Dense, rows: &[usize], cols: &[usize]) -> Vec<f64> {
@@ -311,12 +365,15 @@ impl Vehicle {
                     sinv_k[i * n + j] = ak;
                 }
             }
-            blocks.push(Block {
-                idx,
-                sinv: sinv.a,
-                sinv_c,
-                sinv_k,
-            });
+            let mut op = vec![0.0; 3 * n * n];
+            for i in 0..n {
+                for j in 0..n {
+                    op[i * 3 * n + j] = sinv.get(i, j);
+                    op[i * 3 * n + n + j] = -sinv_c[i * n + j];
+                    op[i * 3 * n + 2 * n + j] = -sinv_k[i * n + j];
+                }
+            }
+            blocks.push(Block { idx, op });
         }
         if k.inverse().is_none() {
             return Err(DynamicsError::Invalid(format!(
@@ -340,17 +397,16 @@ impl Vehicle {
         Ok(Vehicle {
             params: params.clone(),
             nf,
-            np,
             nw,
             speed,
             h,
             blocks,
-            k_fp: sub(&asm.k, &free, &presc),
-            c_fp: sub(&asm.c, &free, &presc),
-            k_pf: sub(&asm.k, &presc, &free),
-            c_pf: sub(&asm.c, &presc, &free),
-            k_pp: sub(&asm.k, &presc, &presc),
-            c_pp: sub(&asm.c, &presc, &presc),
+            k_fp: Sparse::new(&sub(&asm.k, &free, &presc), np),
+            c_fp: Sparse::new(&sub(&asm.c, &free, &presc), np),
+            k_pf: Sparse::new(&sub(&asm.k, &presc, &free), nf),
+            c_pf: Sparse::new(&sub(&asm.c, &presc, &free), nf),
+            k_pp: Sparse::new(&sub(&asm.k, &presc, &presc), np),
+            c_pp: Sparse::new(&sub(&asm.c, &presc, &presc), np),
             kff: k,
             c_nom,
             k_nom,
@@ -391,8 +447,9 @@ impl Vehicle {
         f.fill(0.0);
         let na = p.axle_positions_m.len();
         let body = |f: &mut [f64], base: usize, m: f64, rho: f64, gam: f64| {
-            f[base] += m * (rho * v2 - G * gam.sin());
-            f[base + 1] += m * G * (1.0 - gam.cos());
+            let (sg, cg) = sin_cos_small(gam);
+            f[base] += m * (rho * v2 - G * sg);
+            f[base + 1] += m * G * (1.0 - cg);
         };
         let rho_all = rails.iter().map(|r| r.curvature).sum::<f64>() / self.nw as f64;
         let gam_all = rails.iter().map(|r| r.cant).sum::<f64>() / self.nw as f64;
@@ -407,7 +464,7 @@ impl Vehicle {
         for (w, r) in rails.iter().enumerate() {
             let i = Layout::wheelset_lateral(w);
             let mw = p.wheelset.mass_kg;
-            f[i] += mw * (r.curvature * v2 - G * r.cant.sin());
+            f[i] += mw * (r.curvature * v2 - G * sin_cos_small(r.cant).0);
             // Contact at the last state, shifted linearly to the new rail position.
             let dz = r.z - st.rail_z[w];
             let dvz = if with_velocity {
@@ -430,13 +487,13 @@ impl Vehicle {
             up[2 * w] = r.y;
             up[2 * w + 1] = r.roll;
         }
-        matvec_add(&self.k_fp, self.nf, self.np, &up, f, -1.0);
+        self.k_fp.sub_from(&up, f);
         if with_velocity {
             for (w, r) in rails.iter().enumerate() {
                 up[2 * w] = r.vy;
                 up[2 * w + 1] = r.vroll;
             }
-            matvec_add(&self.c_fp, self.nf, self.np, &up, f, -1.0);
+            self.c_fp.sub_from(&up, f);
         }
         self.fp = up;
     }
@@ -449,18 +506,19 @@ impl Vehicle {
         // Dynamic suspension forces on the prescribed coordinates.
         let fp = &mut self.fp;
         fp.fill(0.0);
-        matvec_add(&self.k_pf, self.np, self.nf, &st.u, fp, -1.0);
-        matvec_add(&self.k_pp, self.np, self.np, &st.up, fp, -1.0);
-        matvec_add(&self.c_pf, self.np, self.nf, &st.v, fp, -1.0);
-        matvec_add(&self.c_pp, self.np, self.np, &st.vp, fp, -1.0);
+        self.k_pf.sub_from(&st.u, fp);
+        self.k_pp.sub_from(&st.up, fp);
+        self.c_pf.sub_from(&st.v, fp);
+        self.c_pp.sub_from(&st.vp, fp);
         let ws = &p.wheelset;
         let b = p.wheel.contact_semi_spacing_m;
         let mut peaks = st.peaks;
         for (w, r) in rails.iter().enumerate() {
             let i = Layout::wheelset_lateral(w);
             let (ay, aroll) = ap.map_or((0.0, 0.0), |a| (a[2 * w], a[2 * w + 1]));
-            let fy_total =
-                2.0 * self.p0 + ws.mass_kg * ay - ws.mass_kg * G * (1.0 - r.cant.cos()) - fp[2 * w];
+            let fy_total = 2.0 * self.p0 + ws.mass_kg * ay
+                - ws.mass_kg * G * (1.0 - sin_cos_small(r.cant).1)
+                - fp[2 * w];
             let fy_diff =
                 (ws.roll_inertia_kgm2 * aroll - fp[2 * w + 1] + ws.wheel_radius_m * st.fz[w]) / b;
             let kin = WheelsetKinematics {
@@ -621,27 +679,20 @@ impl Vehicle {
             self.vstar[i] = st.v[i] + 0.5 * h * st.a[i];
             self.ustar[i] = st.u[i] + h * st.v[i] + 0.25 * h * h * st.a[i];
         }
-        let mut rhs = [0.0f64; 64];
-        let mut loc_u = [0.0f64; 64];
-        let mut loc_v = [0.0f64; 64];
+        let mut x = [0.0f64; 3 * 64];
         for b in &self.blocks {
             let n = b.idx.len();
             for (l, &g) in b.idx.iter().enumerate() {
-                rhs[l] = self.force[g];
-                loc_u[l] = self.ustar[g];
-                loc_v[l] = self.vstar[g];
+                x[l] = self.force[g];
+                x[n + l] = self.vstar[g];
+                x[2 * n + l] = self.ustar[g];
             }
-            for l in 0..n {
-                let (rs, rc, rk) = (
-                    &b.sinv[l * n..(l + 1) * n],
-                    &b.sinv_c[l * n..(l + 1) * n],
-                    &b.sinv_k[l * n..(l + 1) * n],
-                );
+            let x = &x[..3 * n];
+            for (row, &g) in b.op.chunks_exact(3 * n).zip(&b.idx) {
                 let mut acc = 0.0;
-                for m in 0..n {
-                    acc += rs[m] * rhs[m] - rc[m] * loc_v[m] - rk[m] * loc_u[m];
+                for (a, xi) in row.iter().zip(x) {
+                    acc += a * xi;
                 }
-                let g = b.idx[l];
                 st.a[g] = acc;
             }
         }
