@@ -84,6 +84,21 @@ fn route_csv_table_and_elements() {
     assert_eq!(els[4]["hand"], "right");
     assert_eq!(els[4]["start_m"], 3690.0);
     assert!((els[4]["cant_start_mm"].as_f64().unwrap() + 85.0).abs() < 1e-9);
+    // --toml prints a file that reads back to the same route.
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&["route", "--toml"]);
+    let path = write(dir.path(), "copy.toml", &stdout(&o));
+    let o = run(&["route", "--route", &path, "--toml"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let again = write(dir.path(), "again.toml", &stdout(&o));
+    let a = run(&["route", "--route", &again, "--step", "7", "--csv"]);
+    let b = run(&["route", "--step", "7", "--csv"]);
+    assert_eq!(stdout(&a), stdout(&b));
+    // --plot draws a figure.
+    let svg = dir.path().join("route.svg");
+    let o = run(&["route", "--step", "5000", "--plot", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     let o = run(&["route", "--help"]);
     assert!(stdout(&o).contains("Examples:"));
 }
@@ -234,5 +249,19 @@ fn irregularity_bad_input() {
             "10",
         ]),
         "writing /nonexistent/dir/irr.csv",
+    );
+}
+
+/// --check prints the octave table: 6 octaves × 3 channels for the 1–50 m band.
+#[test]
+fn irregularity_check_table() {
+    let o = run(&["irregularity", "--length", "3000", "--check", "--step", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("var ratio"));
+    assert_eq!(err.lines().filter(|l| l.starts_with("profile ")).count(), 6);
+    assert_eq!(
+        err.lines().filter(|l| l.starts_with("crosslevel ")).count(),
+        6
     );
 }

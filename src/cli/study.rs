@@ -25,6 +25,9 @@ pub struct Args {
     /// Study config (TOML; see examples/s-curve/study.toml). Default: the seed's campaign.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Inventory CSV (overrides the config's `inventory`).
+    #[arg(long)]
+    pub inventory: Option<PathBuf>,
     /// Output folder.
     #[arg(long, default_value = "out/study")]
     pub out: PathBuf,
@@ -51,13 +54,20 @@ pub struct Args {
 
 /// Run `curvebridge study`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let config = match &args.config {
+    let mut config = match &args.config {
         Some(p) => StudyConfig::from_path(p)?,
         None => StudyConfig::default(),
     };
+    if let Some(p) = &args.inventory {
+        config.inventory = Some(p.clone());
+    }
     let jobs = args.jobs.unwrap_or(config.jobs);
     let quick = args.quick.then(|| config.quick.clone());
-    let study = Study::new(config)?;
+    let study = Study::new(config)?.with_runner_tag(if args.synthetic {
+        "synthetic"
+    } else {
+        "solver"
+    });
     let cases = sweep::select(study.cases(), quick.as_ref(), args.shard)?;
     let out = OutDir::create(&args.out)?;
     let opts = RunOptions {
@@ -65,7 +75,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         resume: args.resume,
         max_new_cases: args.max_cases,
     };
-    let solver = SolverRunner::new(study.route.clone());
+    let solver = SolverRunner::for_study(&study)?;
     let solver_run = |c: &Case| solver.run(c);
     let runner: &sweep::Runner = if args.synthetic {
         &synthetic

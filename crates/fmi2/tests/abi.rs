@@ -394,3 +394,48 @@ fn a_panic_in_the_model_becomes_fatal_and_the_process_lives_on() {
     assert_eq!(step(&g, 0.01, 0.01), fmi2Error);
     assert!(log.contains("fault injected"));
 }
+
+#[test]
+fn instances_on_parallel_threads_give_the_results_they_give_alone() {
+    // Different instances may be called concurrently (fmi.md §8.6): nothing is shared.
+    fn run(force: f64) -> Vec<f64> {
+        let log = Log::default();
+        let f = instantiate(&log, "", false);
+        start(&f, None);
+        set(&f, osc::F, force);
+        (0..500)
+            .map(|n| {
+                assert_eq!(step(&f, n as f64 * 0.01, 0.01), fmi2OK);
+                get(&f, osc::X).1
+            })
+            .collect()
+    }
+    let alone: Vec<Vec<f64>> = (0..4).map(|k| run(k as f64)).collect();
+    let threads: Vec<_> = (0..4)
+        .map(|k| std::thread::spawn(move || run(k as f64)))
+        .collect();
+    let parallel: Vec<Vec<f64>> = threads.into_iter().map(|t| t.join().unwrap()).collect();
+    assert_eq!(parallel, alone);
+}
+
+#[test]
+fn initialization_mode_outputs_follow_values_set_there() {
+    // A master may iterate set/get in initialization mode (FMI 2.0.5 §3.2.3 / §4.2.4).
+    let log = Log::default();
+    let f = instantiate(&log, "", false);
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
+    }
+    assert_eq!(set(&f, osc::X0, 0.5), fmi2OK);
+    assert_eq!(get(&f, osc::X), (fmi2OK, 0.5));
+    assert_eq!(set(&f, osc::X0, 0.25), fmi2OK);
+    assert_eq!(get(&f, osc::X), (fmi2OK, 0.25));
+    unsafe { assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK) };
+    assert_eq!(get(&f, osc::X), (fmi2OK, 0.25));
+    assert_eq!(
+        set(&f, osc::X0, 1.0),
+        fmi2Error,
+        "fixed parameter after initialisation"
+    );
+}

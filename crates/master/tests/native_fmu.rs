@@ -92,10 +92,14 @@ fn written_ssp_runs_the_oscillator_to_each_algorithms_closed_form() {
             1e-10,
         ),
     ];
-    for (algorithm, (x, y), tol) in cases {
+    // Under-relaxation changes the path to the fixed point, not the fixed point.
+    let relaxed = (cases[2].0, cases[2].1, cases[2].2, 0.6);
+    let cases = cases.map(|(a, z, tol)| (a, z, tol, 1.0));
+    for (algorithm, (x, y), tol, relaxation) in cases.into_iter().chain([relaxed]) {
         let settings = Settings {
             step: h,
             algorithm,
+            relaxation,
             ..Settings::default()
         };
         let mut sim = CoSimulation::open(&ssp, &settings).unwrap();
@@ -147,6 +151,33 @@ fn failing_step_is_reported_and_every_instance_freed() {
     system.components[1].source = tmp.path().join("missing.fmu");
     assert!(CoSimulation::from_ssp(&system, &settings).is_err());
     assert_eq!(live.count(), 0);
+}
+
+#[test]
+fn iterative_run_frees_its_fmu_states() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (unpacked, fmu) = common::build_integrators(tmp.path(), 1, true);
+    let live = common::Live::open(&unpacked);
+    let ssp = oscillator_ssp(tmp.path(), &fmu, &[]);
+    let mut system = curvebridge_master::ssp::SspSystem::open(&ssp).unwrap();
+    for c in &mut system.components {
+        c.source = unpacked.clone();
+    }
+    let settings = Settings {
+        step: 0.01,
+        algorithm: Algorithm::Iterative {
+            tolerance: 1e-10,
+            max_iterations: 20,
+        },
+        ..Settings::default()
+    };
+    let mut sim = CoSimulation::from_ssp(&system, &settings).unwrap();
+    let (_, summary) = sim.run(&settings, &mut |_| true).unwrap();
+    assert!(summary.iterations_max >= 2);
+    // One saved state per instance at any time, all freed with the instances.
+    assert_eq!((live.count(), live.states()), (2, 2));
+    drop(sim);
+    assert_eq!((live.count(), live.states()), (0, 0));
 }
 
 #[test]
