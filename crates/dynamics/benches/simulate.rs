@@ -1,0 +1,48 @@
+//! Benchmark (plain timing, no harness): the default 21-vehicle train over one 32 m span
+//! at 40 km/h (the longest run) with dt = 1 ms and class-5 irregularity, R = 400 m.
+//! Run: `cargo bench -p curvebridge-dynamics --bench simulate`. Prints the best wall
+//! time of 3 runs, the steps, and the cost per step and per wheelset-step.
+
+use curvebridge_bridge::BridgeSpec;
+use curvebridge_dynamics::{RunOptions, SimulationCase, simulate_with};
+use curvebridge_track::{IrregularityParams, Route};
+
+fn main() {
+    let route = Route::single_curve(400.0, 32.0).expect("route");
+    let spec = BridgeSpec {
+        id: "bench".into(),
+        start_chainage_m: Route::single_curve_bridge_start_m(),
+        n_spans: 1,
+        span_m: 32.0,
+        pier_heights_m: vec![],
+        girder_b2_m: 1.8,
+        pier_b2_m: 1.8,
+        delta_h_m: 0.0,
+    };
+    let mut case = SimulationCase::new(spec, 40.0);
+    case.irregularity = Some(IrregularityParams::fra(5, route.length(), 1));
+    let mut opts = RunOptions {
+        route,
+        ..RunOptions::default()
+    };
+    // Modal analysis once, outside the timed loop (the study reuses it too).
+    let ms = curvebridge_bridge::ModalSettings::default();
+    let basis = curvebridge_bridge::modal_basis(&case.bridge, &opts.route, &ms).expect("modes");
+    opts.modes = Some(curvebridge_dynamics::BridgeModes::Fe(basis));
+    let n_ws = opts.consist.n_wheelsets();
+    let mut best = f64::INFINITY;
+    let mut steps = 0;
+    let mut iters = 0.0;
+    for _ in 0..3 {
+        let t = std::time::Instant::now();
+        let out = simulate_with(&case, &opts, &mut |_, _| {}).expect("run");
+        best = best.min(t.elapsed().as_secs_f64());
+        steps = out.result.steps;
+        iters = out.mean_coupling_iterations;
+    }
+    println!(
+        "default train (21 vehicles, {n_ws} wheelsets), 1 × 32 m span, 40 km/h, dt = 1 ms: best of 3 = {best:.3} s wall, {steps} steps, {:.1} µs/step, {:.3} µs per wheelset-step, {iters:.2} coupling passes/step",
+        1e6 * best / steps as f64,
+        1e6 * best / (steps * n_ws) as f64
+    );
+}
