@@ -7,6 +7,20 @@ use curvebridge_bridge::BridgeSpec;
 use curvebridge_dynamics::{RunOptions, SimulationCase, simulate_with};
 use curvebridge_track::{IrregularityParams, Route};
 
+/// CPU time of this process (s) from /proc (Linux; 0 elsewhere): on a shared machine the
+/// wall time overstates the cost.
+fn cpu_time_s() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else {
+        return 0.0;
+    };
+    let Some(rest) = stat.rsplit(')').next() else {
+        return 0.0;
+    };
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = |i: usize| f.get(i).and_then(|x| x.parse::<f64>().ok()).unwrap_or(0.0);
+    (ticks(11) + ticks(12)) / 100.0
+}
+
 fn main() {
     let route = Route::single_curve(400.0, 32.0).expect("route");
     let spec = BridgeSpec {
@@ -33,16 +47,19 @@ fn main() {
     let mut best = f64::INFINITY;
     let mut steps = 0;
     let mut iters = 0.0;
+    let mut best_cpu = f64::INFINITY;
     for _ in 0..3 {
         let t = std::time::Instant::now();
+        let c = cpu_time_s();
         let out = simulate_with(&case, &opts, &mut |_, _| {}).expect("run");
         best = best.min(t.elapsed().as_secs_f64());
+        best_cpu = best_cpu.min(cpu_time_s() - c);
         steps = out.result.steps;
         iters = out.mean_coupling_iterations;
     }
     println!(
-        "default train (21 vehicles, {n_ws} wheelsets), 1 × 32 m span, 40 km/h, dt = 1 ms: best of 3 = {best:.3} s wall, {steps} steps, {:.1} µs/step, {:.3} µs per wheelset-step, {iters:.2} coupling passes/step",
-        1e6 * best / steps as f64,
-        1e6 * best / (steps * n_ws) as f64
+        "default train (21 vehicles, {n_ws} wheelsets), 1 × 32 m span, 40 km/h, dt = 1 ms: best of 3 = {best:.3} s wall ({best_cpu:.2} s CPU), {steps} steps, {:.1} µs/step, {:.3} µs per wheelset-step (CPU), {iters:.2} coupling passes/step",
+        1e6 * best_cpu / steps as f64,
+        1e6 * best_cpu / (steps * n_ws) as f64
     );
 }
