@@ -265,6 +265,12 @@ pub fn simulate_with(
     }
     let mut snap = Vec::new();
     let mut prev_f = vec![[0.0f64; 3]; n_ws];
+    let mut last_loads: Vec<[f64; 3]> = (0..n_ws)
+        .map(|j| {
+            let l = train.load(j);
+            [l.fy, l.fz, l.mx]
+        })
+        .collect();
     let mut on_vehicle = vec![false; n_veh];
     let (mut total_iter, mut max_iter, mut unconverged) = (0usize, 0usize, 0usize);
     for n in 0..steps {
@@ -276,7 +282,15 @@ pub fn simulate_with(
         for j in 0..n_ws {
             let s = train.chainage(j, t1);
             let l = *train.load(j);
-            bridge.set_wheelset(j, s, l.fy, l.fz, l.mx);
+            // Predictor: linear extrapolation of the loads from the last two steps.
+            let q = last_loads[j];
+            let f = [2.0 * l.fy - q[0], 2.0 * l.fz - q[1], 2.0 * l.mx - q[2]];
+            last_loads[j] = [l.fy, l.fz, l.mx];
+            if n > 0 {
+                bridge.set_wheelset(j, s, f[0], f[1], f[2]);
+            } else {
+                bridge.set_wheelset(j, s, l.fy, l.fz, l.mx);
+            }
             if bridge.on_bridge(s) || bridge.on_bridge(train.chainage(j, t)) {
                 on_vehicle[train.vehicle_of(j)] = true;
                 any_on = true;
