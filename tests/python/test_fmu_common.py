@@ -1,6 +1,8 @@
 """Shared helpers of the FMU tests (no tests here): locate the release build, build what is missing."""
 
 import os
+
+import numpy as np
 import subprocess
 from pathlib import Path
 
@@ -59,3 +61,16 @@ fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDeriva
 fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
 fmi2GetBooleanStatus fmi2GetStringStatus
 """.split())
+
+
+def fryba_midspan(t, v, L, EI, mu, P, modes=31):
+    """Frýba's undamped series (physics.md §6.1), midspan, 0 ≤ t ≤ L/v, odd modes."""
+    w1 = np.pi ** 2 * np.sqrt(EI / mu) / L ** 2
+    om = np.pi * v / L
+    alpha = om / w1
+    w0 = 2 * P * L ** 3 / (np.pi ** 4 * EI)
+    w = np.zeros_like(t)
+    for j in range(1, 2 * modes, 2):
+        w += (w0 / (j ** 2 * (j ** 2 - alpha ** 2)) * (np.sin(j * om * t) - alpha / j * np.sin(j ** 2 * w1 * t))
+              * np.sin(j * np.pi / 2))
+    return w

@@ -13,8 +13,8 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from test_fmu_common import (ALLOWED_LIBS, FMI2_CS_FUNCTIONS, exported_symbols, linked_libraries,
-                         pack_test_fmus)
+from test_fmu_common import (ALLOWED_LIBS, FMI2_CS_FUNCTIONS, exported_symbols, fryba_midspan,
+                             linked_libraries, pack_test_fmus)
 
 
 @pytest.fixture(scope="module")
@@ -40,19 +40,6 @@ def test_archive_layout_deflate_only_and_exports(fmus, tmp_path):
         assert exported_symbols(so) == FMI2_CS_FUNCTIONS
         libs = linked_libraries(so)
         assert all(any(a in lib for a in ALLOWED_LIBS) for lib in libs), libs
-
-
-def fryba_midspan(t, v, L, EI, mu, P, modes=31):
-    """Frýba's undamped series (physics.md §6.1), midspan, 0 ≤ t ≤ L/v, odd modes."""
-    w1 = np.pi ** 2 * np.sqrt(EI / mu) / L ** 2
-    om = np.pi * v / L
-    alpha = om / w1
-    w0 = 2 * P * L ** 3 / (np.pi ** 4 * EI)
-    w = np.zeros_like(t)
-    for j in range(1, 2 * modes, 2):
-        w += (w0 / (j ** 2 * (j ** 2 - alpha ** 2)) * (np.sin(j * om * t) - alpha / j * np.sin(j ** 2 * w1 * t))
-              * np.sin(j * np.pi / 2))
-    return w
 
 
 @pytest.mark.parametrize("alpha", [0.1, 0.5, 0.62, 1.25])

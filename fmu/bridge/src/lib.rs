@@ -1,3 +1,7 @@
-//! The bridge FMU: exports one subsystem through the generic FMI 2.0 layer.
-//!
-//! (Skeleton: the implementation lands with the FMU work.)
+//! The bridge FMU (`bridge.fmu`): the track–bridge subsystem of `curvebridge-dynamics`,
+//! exported through the generic FMI 2.0 layer. See [`model`] for its resources and
+//! `docs/fmu.md` for its interface.
+
+pub mod model;
+
+curvebridge_fmi2::export_fmu!(model::build);

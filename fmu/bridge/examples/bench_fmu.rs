@@ -1,0 +1,189 @@
+//! The standard case (bridge B10, default train, 60 km/h, no irregularity, dt = 1 ms)
+//! three ways, timed and compared:
+//!
+//! 1. `curvebridge_dynamics::simulate_with` — the in-process run of `curvebridge simulate`;
+//! 2. `curvebridge_cosim::System` over the in-process `BridgeSubsystem` + `TrainSubsystem`
+//!    (generic iterative master, the same algorithm as 3.);
+//! 3. the same `System` over `bridge.fmu` + `train.fmu` loaded through their C ABI
+//!    (`curvebridge_master::FmuSubsystem`, i.e. dlopen + the 34 exported functions).
+//!
+//! `cargo run --release -p curvebridge-fmu-bridge --example bench_fmu`
+//! (needs `cargo build --release -p curvebridge-fmu-bridge -p curvebridge-fmu-train`).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use curvebridge_cosim::{Algorithm, Subsystem, System};
+use curvebridge_dynamics::{RunOptions, SimulationCase};
+
+#[path = "../../train/src/model.rs"]
+#[allow(dead_code)]
+mod train_model;
+use curvebridge_fmu_bridge::model as bridge_model;
+
+const BRIDGE: &str = "B10";
+const SPEED_KMH: f64 = 60.0;
+const DT: f64 = 1e-3;
+
+fn set(s: &mut dyn Subsystem, name: &str, x: f64) {
+    let vr = s
+        .variables()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference;
+    s.set_real(&[vr], &[x]).unwrap();
+}
+
+/// Run `System` over (bridge, train) with the iterative algorithm; peaks of the span and
+/// pier displacements.
+fn run_system(mut parts: Vec<Box<dyn Subsystem>>, s0: f64, steps: usize) -> Vec<(String, f64)> {
+    for (k, p) in parts.iter_mut().enumerate() {
+        set(p.as_mut(), "speed_kmh", SPEED_KMH);
+        if k == 0 {
+            set(p.as_mut(), "irregularity_fade_start_m", s0);
+            set(p.as_mut(), "irregularity_fade_m", 20.0);
+        } else {
+            set(p.as_mut(), "start_chainage_m", s0);
+        }
+    }
+    let conns = System::connections_by_name(&parts);
+    let mut sys = System::new(parts, conns).unwrap();
+    sys.initialize(0.0, Some(steps as f64 * DT)).unwrap();
+    let names: Vec<(String, u32)> = sys.components[0]
+        .variables()
+        .iter()
+        .filter(|v| {
+            v.name.ends_with("_disp") && (v.name.starts_with("span") || v.name.starts_with("pier"))
+        })
+        .map(|v| (v.name.clone(), v.value_reference))
+        .collect();
+    let vrs: Vec<u32> = names.iter().map(|n| n.1).collect();
+    let mut peak = vec![0.0f64; vrs.len()];
+    let mut y = vec![0.0; vrs.len()];
+    for n in 0..steps {
+        sys.step(
+            n as f64 * DT,
+            DT,
+            Algorithm::Iterative {
+                tolerance: 1e-5,
+                max_iterations: 20,
+            },
+        )
+        .unwrap();
+        sys.components[0].get_real(&vrs, &mut y).unwrap();
+        for (p, v) in peak.iter_mut().zip(&y) {
+            *p = p.max(v.abs());
+        }
+    }
+    names.into_iter().map(|n| n.0).zip(peak).collect()
+}
+
+fn pack(out: &Path, lib_dir: &Path) -> (PathBuf, PathBuf) {
+    let train = train_model::default_train_toml();
+    let n = train_model::wheelsets(train, "default train", None).unwrap();
+    let bridges: Vec<_> = curvebridge_study::Inventory::embedded_default()
+        .rows()
+        .iter()
+        .map(|r| r.to_spec())
+        .collect();
+    let b = curvebridge_fmi2::package::build_fmu(
+        out,
+        bridge_model::build,
+        bridge_model::resources(
+            bridge_model::default_route_toml(),
+            "default route",
+            &bridges,
+            BRIDGE,
+            n,
+        )
+        .unwrap(),
+        &lib_dir.join("libcurvebridge_fmu_bridge.so"),
+        "",
+    )
+    .unwrap();
+    let t = curvebridge_fmi2::package::build_fmu(
+        out,
+        train_model::build,
+        train_model::resources(train, "default train", None).unwrap(),
+        &lib_dir.join("libcurvebridge_fmu_train.so"),
+        "",
+    )
+    .unwrap();
+    (b.path, t.path)
+}
+
+fn main() {
+    let lib_dir = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_path_buf();
+    let inv = curvebridge_study::Inventory::embedded_default();
+    let spec = inv
+        .rows()
+        .iter()
+        .find(|r| r.id == BRIDGE)
+        .unwrap()
+        .to_spec();
+    let opts = RunOptions::default();
+    let s0 = spec.start_chainage_m - opts.settings.approach_m;
+
+    let mut case = SimulationCase::new(spec.clone(), SPEED_KMH);
+    case.dt = DT;
+    let t0 = Instant::now();
+    let out = curvebridge_dynamics::simulate_with(&case, &opts, &mut |_, _| {}).unwrap();
+    let t_simulate = t0.elapsed().as_secs_f64();
+    let steps = out.result.steps;
+
+    let route = curvebridge_track::Route::embedded_default();
+    let bridges: Vec<_> = std::iter::once(spec.clone()).collect();
+    let consist = curvebridge_dynamics::Consist::default_train();
+    let n_ws = consist.n_wheelsets();
+    let t0 = Instant::now();
+    let inproc = run_system(
+        vec![
+            Box::new(curvebridge_dynamics::BridgeSubsystem::new(
+                route, bridges, n_ws,
+            )) as Box<dyn Subsystem>,
+            Box::new(curvebridge_dynamics::TrainSubsystem::new(consist)),
+        ],
+        s0,
+        steps,
+    );
+    let t_system = t0.elapsed().as_secs_f64();
+
+    let dir = tempfile::tempdir().unwrap();
+    let (bf, tf) = pack(dir.path(), &lib_dir);
+    let t0 = Instant::now();
+    let opts_load = curvebridge_master::LoadOptions::default();
+    let fmus = run_system(
+        vec![
+            Box::new(curvebridge_master::FmuSubsystem::load(&bf, "bridge", &opts_load).unwrap())
+                as Box<dyn Subsystem>,
+            Box::new(curvebridge_master::FmuSubsystem::load(&tf, "train", &opts_load).unwrap()),
+        ],
+        s0,
+        steps,
+    );
+    let t_fmu = t0.elapsed().as_secs_f64();
+
+    let mut worst: f64 = 0.0;
+    for ((n, a), (_, b)) in inproc.iter().zip(&fmus) {
+        let rel = (a - b).abs() / a.abs().max(1e-12);
+        worst = worst.max(rel);
+        println!("{n:40} in-process {a:.6e}  FMU {b:.6e}");
+    }
+    println!("steps {steps}");
+    println!("simulate (in-process, specialised loop): {t_simulate:.2} s");
+    println!("System over in-process subsystems:       {t_system:.2} s");
+    println!("System over the FMUs (C ABI):            {t_fmu:.2} s");
+    println!(
+        "FMU / simulate = {:.2}x, FMU / in-process System = {:.3}x; largest peak difference FMU vs in-process System {:.2e}",
+        t_fmu / t_simulate,
+        t_fmu / t_system,
+        worst
+    );
+}
