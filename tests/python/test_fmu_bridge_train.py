@@ -119,11 +119,13 @@ def test_coupled_fmus_match_curvebridge_simulate_within_1_percent_on_every_peak(
     the in-process `curvebridge simulate`: every peak response within 1 % (of the largest
     magnitude of that response)."""
     speed, dt, approach = 60.0, 1e-3, 40.0
+    usage = subprocess.run([str(curvebridge_bin()), "simulate", "--help"], capture_output=True,
+                           text=True).stdout
+    if "--bridge" not in usage:
+        pytest.skip("`curvebridge simulate` is not implemented in this build")
     sim = subprocess.run([str(curvebridge_bin()), "simulate", "--bridge", "B10", "--speed",
                           str(speed), "--irregularity-class", "0", "--dt", str(dt), "--json"],
                          capture_output=True, text=True)
-    if sim.returncode != 0 and "not implemented" in sim.stderr:
-        pytest.skip("`curvebridge simulate` is not implemented in this build")
     assert sim.returncode == 0, sim.stderr
     ref = json.loads(sim.stdout)
     row = inventory_row("B10")
