@@ -287,3 +287,13 @@ def test_set_overrides_ssd_parameters(tmp_path, fmus):
                         ("a.nope=1", "no variable 'nope'"), ("a.x=1", "causality mismatch")]:
         r = cosim(system, "--set", bad, check=False)
         assert r.returncode == 1 and needle in r.stderr, (bad, r.stderr)
+
+
+def test_output_patterns(tmp_path, fmus):
+    """--outputs with * selects every matching Real variable, in system order."""
+    system = oscillator(tmp_path / "sys", fmus)
+    out = tmp_path / "r.csv"
+    cosim(system, "--outputs", "*.x,a.k", "--output-interval", "0.5", "--out", str(out))
+    assert list(read_csv(out)) == ["time_s", "a.x", "b.x", "a.k"]
+    r = cosim(system, "--outputs", "*.nothing", check=False)
+    assert r.returncode == 1 and "matches no Real variable" in r.stderr
