@@ -27,8 +27,13 @@ pub fn ensure_libpython() -> Result<(), String> {
 
 fn find_libpython() -> Result<PathBuf, String> {
     let python = std::env::var("CURVEBRIDGE_PYTHON").unwrap_or_else(|_| "python3".to_string());
-    let script = "import os, sysconfig as s; print(os.path.join(s.get_config_var('LIBDIR') or '', \
-                  s.get_config_var('LDLIBRARY') or ''))";
+    // The shared library of the interpreter: LDLIBRARY (may be a static .a when Python
+    // was built without --enable-shared), else INSTSONAME, in LIBDIR.
+    let script = "import os, sysconfig as s\n\
+                  d = s.get_config_var('LIBDIR') or ''\n\
+                  c = [s.get_config_var(k) or '' for k in ('LDLIBRARY', 'INSTSONAME')]\n\
+                  c = [os.path.join(d, n) for n in c if '.so' in n]\n\
+                  print(next((p for p in c if os.path.isfile(p)), ''))";
     let out = std::process::Command::new(&python)
         .args(["-c", script])
         .output()
