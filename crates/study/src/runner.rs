@@ -119,9 +119,17 @@ impl SolverRunner {
             )
         });
         sim.dt = case.dt_s;
-        sim.route = self.route.clone();
-        sim.consist = self.consist.clone();
         sim
+    }
+
+    /// The solver options of every case: this runner's route and train.
+    pub fn run_options(&self, history: bool) -> curvebridge_dynamics::RunOptions {
+        curvebridge_dynamics::RunOptions {
+            route: self.route.clone(),
+            consist: self.consist.clone(),
+            record_history: history,
+            ..Default::default()
+        }
     }
 
     /// The 22 design features of the case's bridge at the case's speed.
@@ -151,10 +159,10 @@ impl SolverRunner {
     /// Run one case.
     pub fn run(&self, case: &Case) -> Result<CaseOutput> {
         let features = self.features(case)?;
-        let sim = self.simulate(case, false)?;
+        let out = self.simulate(case, false)?;
         Ok(CaseOutput {
             features,
-            responses: responses_of(&sim),
+            responses: responses_of(&out.result),
         })
     }
 
@@ -163,11 +171,13 @@ impl SolverRunner {
         &self,
         case: &Case,
         history: bool,
-    ) -> Result<curvebridge_dynamics::SimulationResult> {
-        let mut sim_case = self.simulation_case(case);
-        sim_case.record_history = history;
-        curvebridge_dynamics::simulate(&sim_case)
-            .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
+    ) -> Result<curvebridge_dynamics::SimulationOutput> {
+        curvebridge_dynamics::simulate_with(
+            &self.simulation_case(case),
+            &self.run_options(history),
+            &mut |_, _| {},
+        )
+        .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
     }
 }
 
@@ -194,7 +204,7 @@ pub fn responses_of(sim: &curvebridge_dynamics::SimulationResult) -> Responses {
 }
 
 /// The time histories of a simulation result (needs `record_history`).
-pub fn history_of(sim: &curvebridge_dynamics::SimulationResult) -> Result<crate::history::History> {
+pub fn history_of(sim: &curvebridge_dynamics::SimulationOutput) -> Result<crate::history::History> {
     crate::history::History::from_channels(
         sim.time_s.clone(),
         sim.history
