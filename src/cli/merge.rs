@@ -16,11 +16,16 @@ pub struct Args {
     /// Target folder (may be one of the inputs).
     #[arg(long)]
     pub out: PathBuf,
+    /// Do not run the learning stage on the merged dataset.
+    #[arg(long)]
+    pub no_learn: bool,
 }
 
 /// Run `curvebridge merge`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let (results, outputs) = curvebridge_study::merge::merge(&args.dirs, &args.out, "")?;
+    let (results, _) = curvebridge_study::merge::merge(&args.dirs, &args.out, "")?;
+    let extra = super::study::learning_stage(&results, &args.out, !args.no_learn);
+    let outputs = results.write_outputs(&args.out, &extra)?;
     println!(
         "{} of {} cases{}; dataset: {}; report: {}",
         results.records.len(),

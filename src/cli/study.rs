@@ -46,6 +46,9 @@ pub struct Args {
     /// Stop after this many new cases (a time-boxed run; continue with --resume).
     #[arg(long, value_name = "N")]
     pub max_cases: Option<usize>,
+    /// Do not run the learning stage on the finished dataset.
+    #[arg(long)]
+    pub no_learn: bool,
     /// Use the synthetic closed-form runner instead of the solver (pipeline tests only:
     /// its numbers are not physics).
     #[arg(long, hide = true)]
@@ -146,7 +149,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             String::new()
         }
     );
-    extra.push_str(&learning_stage(&results, &args.out));
+    extra.push_str(&learning_stage(&results, &args.out, !args.no_learn));
     let outputs = results.write_outputs(&args.out, &extra)?;
     println!(
         "{} of {} cases stored ({} run now in {:.1} s); dataset: {}; report: {}",
@@ -170,10 +173,34 @@ fn rayon_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
-/// The learning stage on a complete dataset (hook: `curvebridge_learn` is not on main yet).
-fn learning_stage(results: &StudyResults, _out: &Path) -> String {
-    if !results.is_complete() {
+/// The learning stage (`curvebridge_learn::run_learning`) on a complete campaign's
+/// `dataset.csv`, into `OUT/learn/`; returns the report's section. A partial campaign (or
+/// `--no-learn`) skips it with a note.
+pub fn learning_stage(results: &StudyResults, out: &Path, enabled: bool) -> String {
+    if !enabled {
         return String::new();
     }
-    "\n## Learning stage\n\nNot run: the learning stage (`curvebridge_learn::run_learning`) is not available in this build; run `curvebridge learn --dataset dataset.csv`.\n".into()
+    if !results.is_complete() {
+        return format!(
+            "\n## Learning stage\n\nNot run: {} of {} cases are missing (the learning stage needs the whole campaign).\n",
+            results.missing.len(),
+            results.meta.total_cases
+        );
+    }
+    let dataset = out.join("dataset.csv");
+    let written = std::fs::write(&dataset, results.dataset_csv());
+    let learn_dir = out.join("learn");
+    let cfg = curvebridge_learn::LearnConfig::new(&curvebridge_bridge::FEATURE_NAMES);
+    match written.map_err(|e| e.to_string()).and_then(|_| {
+        curvebridge_learn::run_learning(&dataset, &learn_dir, &cfg).map_err(|e| e.to_string())
+    }) {
+        Ok(summary) => format!(
+            "\n{}\nSeed (Fig. 16): best accuracies 76.3, 79.2, 80.6, 81.1, 75.0 and 86.9 % for tasks 1–6. Outputs in `learn/`.\n",
+            summary.to_markdown()
+        ),
+        Err(e) => {
+            eprintln!("learning stage failed: {e}");
+            format!("\n## Learning stage\n\nFailed: {e}\n")
+        }
+    }
 }
