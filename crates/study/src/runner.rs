@@ -122,9 +122,9 @@ impl SolverRunner {
         sim
     }
 
-    /// The run options of this runner (route and train), with or without histories.
-    fn run_options(&self, history: bool) -> curvebridge_dynamics::coupled::RunOptions {
-        curvebridge_dynamics::coupled::RunOptions {
+    /// The solver options of every case: this runner's route and train.
+    pub fn run_options(&self, history: bool) -> curvebridge_dynamics::RunOptions {
+        curvebridge_dynamics::RunOptions {
             route: self.route.clone(),
             consist: self.consist.clone(),
             record_history: history,
@@ -159,10 +159,10 @@ impl SolverRunner {
     /// Run one case.
     pub fn run(&self, case: &Case) -> Result<CaseOutput> {
         let features = self.features(case)?;
-        let sim = self.simulate(case, false)?;
+        let out = self.simulate(case, false)?;
         Ok(CaseOutput {
             features,
-            responses: responses_of(&sim),
+            responses: responses_of(&out.result),
         })
     }
 
@@ -171,10 +171,9 @@ impl SolverRunner {
         &self,
         case: &Case,
         history: bool,
-    ) -> Result<curvebridge_dynamics::coupled::SimulationOutput> {
-        let sim_case = self.simulation_case(case);
-        curvebridge_dynamics::coupled::simulate_with(
-            &sim_case,
+    ) -> Result<curvebridge_dynamics::SimulationOutput> {
+        curvebridge_dynamics::simulate_with(
+            &self.simulation_case(case),
             &self.run_options(history),
             &mut |_, _| {},
         )
@@ -183,8 +182,7 @@ impl SolverRunner {
 }
 
 /// The checked responses of a simulation result.
-pub fn responses_of(out: &curvebridge_dynamics::coupled::SimulationOutput) -> Responses {
-    let sim = &out.result;
+pub fn responses_of(sim: &curvebridge_dynamics::SimulationResult) -> Responses {
     let peaks = |list: &[curvebridge_dynamics::MonitorPeak]| -> Vec<Peak> {
         list.iter()
             .map(|p| Peak {
@@ -206,9 +204,7 @@ pub fn responses_of(out: &curvebridge_dynamics::coupled::SimulationOutput) -> Re
 }
 
 /// The time histories of a simulation result (needs `record_history`).
-pub fn history_of(
-    sim: &curvebridge_dynamics::coupled::SimulationOutput,
-) -> Result<crate::history::History> {
+pub fn history_of(sim: &curvebridge_dynamics::SimulationOutput) -> Result<crate::history::History> {
     crate::history::History::from_channels(
         sim.time_s.clone(),
         sim.history
