@@ -15,6 +15,7 @@ pub mod cv;
 pub mod dataset;
 pub mod error;
 pub mod fisher;
+pub mod input;
 pub mod kernel;
 pub mod model;
 pub mod ovr;
