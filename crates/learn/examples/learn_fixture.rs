@@ -9,7 +9,21 @@ fn main() {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/study_like_400.csv");
     let ds = Dataset::from_csv_path(&path, &names).unwrap();
-    let cfg = LearnConfig::new(&FEATURE_NAMES);
+    let mut cfg = LearnConfig::new(&FEATURE_NAMES);
+    let grid = |v: &str| -> Option<Vec<f64>> {
+        std::env::var(v)
+            .ok()
+            .map(|s| s.split(',').map(|x| x.parse().unwrap()).collect())
+    };
+    if let Some(g) = grid("CB_C") {
+        cfg.cv.c_grid = g;
+    }
+    if let Some(g) = grid("CB_G") {
+        cfg.cv.gamma_grid = g;
+    }
+    if let Ok(t) = std::env::var("CB_THREADS") {
+        cfg.threads = t.parse().unwrap();
+    }
     let t = Instant::now();
     let l = learn_dataset(&ds, &cfg).unwrap();
     println!("learning: {:.2} s", t.elapsed().as_secs_f64());

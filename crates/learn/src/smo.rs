@@ -5,7 +5,10 @@
 //! min ½ αᵀQα − eᵀα,  0 ≤ α_i ≤ C,  yᵀα = 0,  Q_ij = y_i y_j K_ij,
 //!
 //! stopped when the maximal KKT violation m(α) − M(α) < tol (libsvm's `eps`). The decision
-//! value is f(x) = Σ_i y_i α_i K(x_i, x) − ρ.
+//! value is f(x) = Σ_i y_i α_i K(x_i, x) − ρ. Bounded variables that cannot re-enter a
+//! working set are shrunk from the active set every min(n, 1000) iterations, and the full
+//! gradient is rebuilt before the final optimality check (libsvm's shrinking heuristic,
+//! Joachims 1999; it changes the path, not the optimum).
 //!
 //! Why not linfa-svm's SMO for training: it recomputes the kernel matrix for every fit and
 //! has no way to share it, while the grid search fits 5 one-vs-rest classifiers × 5 folds ×
@@ -67,114 +70,83 @@ pub fn solve_from(
             }
         }
     }
+    // Ḡ_t = Σ_{s: α_s = C} C Q_ts, to rebuild the gradient of shrunk variables.
+    let mut gbar = vec![0.0; n];
+    for s in 0..n {
+        if alpha[s] >= c {
+            let ks = &k[s * n..(s + 1) * n];
+            for t in 0..n {
+                gbar[t] += ys[t] * ys[s] * c * ks[t];
+            }
+        }
+    }
     let max_iter = (100 * n).max(10_000_000);
     let mut iterations = 0;
-    let up = |a: f64, yi: f64| (yi > 0.0 && a < c) || (yi < 0.0 && a > 0.0);
-    let low = |a: f64, yi: f64| (yi > 0.0 && a > 0.0) || (yi < 0.0 && a < c);
+    let mut active: Vec<usize> = (0..n).collect();
+    let mut unshrunk = false;
+    let mut counter = n.min(1000) + 1;
     while iterations < max_iter {
-        // Select i: maximal −y_t ∇_t over I_up.
-        let mut gmax = f64::NEG_INFINITY;
-        let mut i = usize::MAX;
-        for t in 0..n {
-            if up(alpha[t], ys[t]) {
-                let v = -ys[t] * grad[t];
-                if v >= gmax {
-                    gmax = v;
-                    i = t;
+        counter -= 1;
+        if counter == 0 {
+            counter = n.min(1000);
+            let (g1, g2) = max_violations(&active, &alpha, &grad, &ys, c);
+            if !unshrunk && g1 + g2 <= 10.0 * tol {
+                unshrunk = true;
+                reconstruct_gradient(k, &ys, &alpha, &gbar, &mut grad, &active, c);
+                active = (0..n).collect();
+            }
+            active.retain(|&t| !shrinkable(alpha[t], ys[t], grad[t], g1, g2, c));
+        }
+        let (i, j) = match select_pair(k, n, &active, &alpha, &grad, &ys, c, tol) {
+            Some(p) => p,
+            None if active.len() < n => {
+                // Optimal on the active set: check on all variables.
+                reconstruct_gradient(k, &ys, &alpha, &gbar, &mut grad, &active, c);
+                active = (0..n).collect();
+                match select_pair(k, n, &active, &alpha, &grad, &ys, c, tol) {
+                    Some(p) => {
+                        counter = 1;
+                        p
+                    }
+                    None => break,
                 }
             }
-        }
-        if i == usize::MAX {
-            break;
-        }
-        // Select j in I_low by the largest decrease of the objective.
-        let ki = &k[i * n..(i + 1) * n];
-        let mut gmax2 = f64::NEG_INFINITY;
-        let mut j = usize::MAX;
-        let mut best = f64::INFINITY;
-        for t in 0..n {
-            if low(alpha[t], ys[t]) {
-                let v = ys[t] * grad[t];
-                if v >= gmax2 {
-                    gmax2 = v;
-                }
-                let b = gmax + v;
-                if b > 0.0 {
-                    let mut a = ki[i] + k[t * n + t] - 2.0 * ki[t];
-                    if a <= 0.0 {
-                        a = TAU;
-                    }
-                    let obj = -(b * b) / a;
-                    if obj <= best {
-                        best = obj;
-                        j = t;
-                    }
-                }
-            }
-        }
-        if gmax + gmax2 < tol || j == usize::MAX {
-            break;
-        }
+            None => break,
+        };
         iterations += 1;
+        let ki = &k[i * n..(i + 1) * n];
         let kj = &k[j * n..(j + 1) * n];
         let (ai_old, aj_old) = (alpha[i], alpha[j]);
-        let quad = (ki[i] + kj[j] - 2.0 * ki[j]).max(TAU);
-        let (mut ai, mut aj);
-        if ys[i] != ys[j] {
-            let delta = (-grad[i] - grad[j]) / quad;
-            let diff = ai_old - aj_old;
-            ai = ai_old + delta;
-            aj = aj_old + delta;
-            if diff > 0.0 {
-                if aj < 0.0 {
-                    aj = 0.0;
-                    ai = diff;
-                }
-            } else if ai < 0.0 {
-                ai = 0.0;
-                aj = -diff;
-            }
-            if diff > 0.0 {
-                if ai > c {
-                    ai = c;
-                    aj = c - diff;
-                }
-            } else if aj > c {
-                aj = c;
-                ai = c + diff;
-            }
-        } else {
-            let delta = (grad[i] - grad[j]) / quad;
-            let sum = ai_old + aj_old;
-            ai = ai_old - delta;
-            aj = aj_old + delta;
-            if sum > c {
-                if ai > c {
-                    ai = c;
-                    aj = sum - c;
-                }
-            } else if aj < 0.0 {
-                aj = 0.0;
-                ai = sum;
-            }
-            if sum > c {
-                if aj > c {
-                    aj = c;
-                    ai = sum - c;
-                }
-            } else if ai < 0.0 {
-                ai = 0.0;
-                aj = sum;
-            }
-        }
+        let (ai, aj) = pair_update(
+            ai_old,
+            aj_old,
+            ys[i] != ys[j],
+            grad[i],
+            grad[j],
+            ki[i] + kj[j] - 2.0 * ki[j],
+            c,
+        );
         alpha[i] = ai;
         alpha[j] = aj;
-        // ∇_t += Q_ti Δα_i + Q_tj Δα_j with Q_ti = y_t y_i K_ti.
+        // ∇_t += Q_ti Δα_i + Q_tj Δα_j with Q_ti = y_t y_i K_ti, on the active set.
         let di = ys[i] * (ai - ai_old);
         let dj = ys[j] * (aj - aj_old);
-        for t in 0..n {
+        for &t in &active {
             grad[t] += ys[t] * (ki[t] * di + kj[t] * dj);
         }
+        // Ḡ follows the changes of upper-bound membership.
+        for (idx, old, new, row) in [(i, ai_old, ai, ki), (j, aj_old, aj, kj)] {
+            let (was, is) = (old >= c, new >= c);
+            if was != is {
+                let w = if is { c } else { -c } * ys[idx];
+                for t in 0..n {
+                    gbar[t] += ys[t] * w * row[t];
+                }
+            }
+        }
+    }
+    if active.len() < n {
+        reconstruct_gradient(k, &ys, &alpha, &gbar, &mut grad, &active, c);
     }
     // ρ: mean of y∇ over free vectors, else the middle of the feasible interval.
     let (mut ub, mut lb) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -208,6 +180,185 @@ pub fn solve_from(
         rho,
         iterations,
     }
+}
+
+/// The new (α_i, α_j) of the analytic two-variable step (libsvm's update, clipped to the
+/// box); `opposite` when y_i ≠ y_j, `quad` = K_ii + K_jj − 2K_ij.
+fn pair_update(
+    ai_old: f64,
+    aj_old: f64,
+    opposite: bool,
+    gi: f64,
+    gj: f64,
+    quad: f64,
+    c: f64,
+) -> (f64, f64) {
+    let quad = quad.max(TAU);
+    let (mut ai, mut aj);
+    if opposite {
+        let delta = (-gi - gj) / quad;
+        let diff = ai_old - aj_old;
+        ai = ai_old + delta;
+        aj = aj_old + delta;
+        if diff > 0.0 {
+            if aj < 0.0 {
+                aj = 0.0;
+                ai = diff;
+            }
+        } else if ai < 0.0 {
+            ai = 0.0;
+            aj = -diff;
+        }
+        if diff > 0.0 {
+            if ai > c {
+                ai = c;
+                aj = c - diff;
+            }
+        } else if aj > c {
+            aj = c;
+            ai = c + diff;
+        }
+    } else {
+        let delta = (gi - gj) / quad;
+        let sum = ai_old + aj_old;
+        ai = ai_old - delta;
+        aj = aj_old + delta;
+        if sum > c {
+            if ai > c {
+                ai = c;
+                aj = sum - c;
+            }
+        } else if aj < 0.0 {
+            aj = 0.0;
+            ai = sum;
+        }
+        if sum > c {
+            if aj > c {
+                aj = c;
+                ai = sum - c;
+            }
+        } else if ai < 0.0 {
+            ai = 0.0;
+            aj = sum;
+        }
+    }
+    (ai, aj)
+}
+
+/// (max over I_up of −y∇, max over I_low of y∇) on the active set.
+fn max_violations(active: &[usize], alpha: &[f64], grad: &[f64], ys: &[f64], c: f64) -> (f64, f64) {
+    let (mut g1, mut g2) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for &t in active {
+        let v = ys[t] * grad[t];
+        if (ys[t] > 0.0 && alpha[t] < c) || (ys[t] < 0.0 && alpha[t] > 0.0) {
+            g1 = g1.max(-v);
+        }
+        if (ys[t] > 0.0 && alpha[t] > 0.0) || (ys[t] < 0.0 && alpha[t] < c) {
+            g2 = g2.max(v);
+        }
+    }
+    (g1, g2)
+}
+
+/// libsvm's `be_shrunk`: a bounded variable that cannot enter the next working set.
+fn shrinkable(a: f64, y: f64, g: f64, g1: f64, g2: f64, c: f64) -> bool {
+    if a >= c {
+        if y > 0.0 { -g > g1 } else { -g > g2 }
+    } else if a <= 0.0 {
+        if y > 0.0 { g > g2 } else { g > g1 }
+    } else {
+        false
+    }
+}
+
+/// Rebuild ∇ of the variables outside `active` (all at a bound): Ḡ − 1 + Σ_free α_s Q_s·.
+fn reconstruct_gradient(
+    k: &[f64],
+    ys: &[f64],
+    alpha: &[f64],
+    gbar: &[f64],
+    grad: &mut [f64],
+    active: &[usize],
+    c: f64,
+) {
+    let n = ys.len();
+    if active.len() == n {
+        return;
+    }
+    let mut is_active = vec![false; n];
+    for &t in active {
+        is_active[t] = true;
+    }
+    let inactive: Vec<usize> = (0..n).filter(|&t| !is_active[t]).collect();
+    for &t in &inactive {
+        grad[t] = gbar[t] - 1.0;
+    }
+    for &s in active {
+        if alpha[s] > 0.0 && alpha[s] < c {
+            let ks = &k[s * n..(s + 1) * n];
+            let w = ys[s] * alpha[s];
+            for &t in &inactive {
+                grad[t] += ys[t] * w * ks[t];
+            }
+        }
+    }
+}
+
+/// Working-set selection (Fan et al. 2005, WSS 2) on the active set; `None` when the
+/// maximal violation is below `tol`.
+#[allow(clippy::too_many_arguments)]
+fn select_pair(
+    k: &[f64],
+    n: usize,
+    active: &[usize],
+    alpha: &[f64],
+    grad: &[f64],
+    ys: &[f64],
+    c: f64,
+    tol: f64,
+) -> Option<(usize, usize)> {
+    let mut gmax = f64::NEG_INFINITY;
+    let mut i = usize::MAX;
+    for &t in active {
+        if (ys[t] > 0.0 && alpha[t] < c) || (ys[t] < 0.0 && alpha[t] > 0.0) {
+            let v = -ys[t] * grad[t];
+            if v >= gmax {
+                gmax = v;
+                i = t;
+            }
+        }
+    }
+    if i == usize::MAX {
+        return None;
+    }
+    let ki = &k[i * n..(i + 1) * n];
+    let mut gmax2 = f64::NEG_INFINITY;
+    let mut j = usize::MAX;
+    let mut best = f64::INFINITY;
+    for &t in active {
+        if (ys[t] > 0.0 && alpha[t] > 0.0) || (ys[t] < 0.0 && alpha[t] < c) {
+            let v = ys[t] * grad[t];
+            if v >= gmax2 {
+                gmax2 = v;
+            }
+            let b = gmax + v;
+            if b > 0.0 {
+                let mut a = ki[i] + k[t * n + t] - 2.0 * ki[t];
+                if a <= 0.0 {
+                    a = TAU;
+                }
+                let obj = -(b * b) / a;
+                if obj <= best {
+                    best = obj;
+                    j = t;
+                }
+            }
+        }
+    }
+    if gmax + gmax2 < tol || j == usize::MAX {
+        return None;
+    }
+    Some((i, j))
 }
 
 #[cfg(test)]
