@@ -1,10 +1,64 @@
-//! `curvebridge learn` (not yet implemented).
+//! `curvebridge learn`: Fisher ranking, RBF SVM one-vs-rest with 5-fold CV on the six
+//! tasks of seed Table 2, and the predictor model file (see `curvebridge_learn::run`).
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use curvebridge_bridge::FEATURE_NAMES;
+use curvebridge_learn::run::{LearnConfig, run_learning};
 
 /// Arguments of `curvebridge learn`.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+#[command(
+    after_help = "Writes fisher.csv, tasks.csv, splits.csv, confusion_task_N.csv, fisher/accuracy/confusion \
+figures (SVG and PNG), model.json and summary.{json,md} into --out.\n\nExample:\n  curvebridge learn --dataset study/dataset.csv --out study/learn"
+)]
+pub struct Args {
+    /// The study's dataset.csv (bridge_id, the 22 features, ..., level).
+    #[arg(long)]
+    pub dataset: PathBuf,
+    /// Output directory.
+    #[arg(long, default_value = "learn")]
+    pub out: PathBuf,
+    /// Print the summary as JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Candidate C values of the cross-validation grid (comma-separated).
+    #[arg(long, value_delimiter = ',', default_values_t = vec![0.1, 1.0, 10.0, 100.0, 1000.0])]
+    pub c_grid: Vec<f64>,
+    /// Candidate RBF γ values (standardised features), comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = vec![0.001, 0.01, 0.1, 1.0, 10.0])]
+    pub gamma_grid: Vec<f64>,
+    /// Number of cross-validation folds.
+    #[arg(long, default_value_t = 5)]
+    pub folds: usize,
+    /// Seed of the fold shuffling and of task 6's split.
+    #[arg(long, default_value_t = 2024)]
+    pub seed: u64,
+    /// Worker threads (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Skip the figures.
+    #[arg(long)]
+    pub no_figures: bool,
+}
 
 /// Run `curvebridge learn`.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("`curvebridge learn` is not implemented yet")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let mut cfg = LearnConfig::new(&FEATURE_NAMES);
+    cfg.cv.c_grid = args.c_grid;
+    cfg.cv.gamma_grid = args.gamma_grid;
+    cfg.cv.folds = args.folds;
+    cfg.cv.seed = args.seed;
+    cfg.split_seed = args.seed;
+    cfg.threads = args.threads;
+    cfg.figures = !args.no_figures;
+    let summary = run_learning(&args.dataset, &args.out, &cfg).context("learn")?;
+    if args.json {
+        crate::cli::print_json(&summary)?;
+    } else {
+        print!("{}", summary.to_markdown());
+        println!("\nOutputs in {}", args.out.display());
+    }
+    Ok(())
 }
