@@ -1,0 +1,118 @@
+"""`curvebridge learn` / `predict` against scikit-learn on the committed synthetic fixture
+(crates/learn/tests/fixtures/study_like_400.csv: 400 rows, 22 features, 5 levels).
+
+Reference: for every task and k, scikit-learn's
+`OneVsRestClassifier(SVC(kernel="rbf", C=C, gamma=gamma, tol=1e-3))` trained on the same
+split (splits.csv), the same top-k features (tasks.csv) standardised by `StandardScaler`
+on the training set, with the C and gamma chosen by curvebridge's cross-validation.
+Tolerance: every test accuracy within 2 percentage points (both solve the same dual to
+tol 1e-3; the predictions may differ only where two decision values nearly tie). Where
+scikit-learn's own top two decision values tie within 5e-3 on a share s of the test
+samples, the allowance is 2 pp + s (with k = 1 only the speed is known, every test sample
+of a held-out speed is the same point, and the classes that see no positive there all
+score -1 to solver precision).
+"""
+
+import csv
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from sklearn.multiclass import OneVsRestClassifier
+from sklearn.preprocessing import StandardScaler
+from sklearn.svm import SVC
+
+ROOT = Path(__file__).resolve().parents[2]
+BIN = os.environ.get("CURVEBRIDGE_BIN", str(ROOT / "target" / "release" / "curvebridge"))
+FIXTURE = ROOT / "crates" / "learn" / "tests" / "fixtures" / "study_like_400.csv"
+# A 3 x 3 grid keeps the test to a few seconds; the default 5 x 5 grid runs in the bench.
+GRID = ["--c-grid", "1,10,100", "--gamma-grid", "0.01,0.1,1"]
+
+
+def run(*args, check=True):
+    return subprocess.run([BIN, *args], capture_output=True, text=True, check=check)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def learned(tmp_path_factory):
+    out = tmp_path_factory.mktemp("learn")
+    r = run("learn", "--dataset", str(FIXTURE), "--out", str(out), "--json", *GRID)
+    return out, json.loads(r.stdout)
+
+
+def test_accuracies_match_scikit_learn(learned):
+    out, summary = learned
+    data = read_csv(FIXTURE)
+    splits = read_csv(out / "splits.csv")
+    assert len(splits) == len(data) == 400
+    y = np.array([int(r["level"]) for r in data])
+    worst = 0.0
+    diffs = []
+    ties = []
+    for row in read_csv(out / "tasks.csv"):
+        t = row["task"]
+        feats = row["features"].split(";")
+        x = np.array([[float(r[f]) for f in feats] for r in data])
+        train = np.array([s[f"task_{t}"] == "train" for s in splits])
+        scaler = StandardScaler().fit(x[train])
+        clf = OneVsRestClassifier(SVC(kernel="rbf", C=float(row["c"]), gamma=float(row["gamma"]), tol=1e-3))
+        clf.fit(scaler.transform(x[train]), y[train])
+        zt = scaler.transform(x[~train])
+        acc = float(np.mean(clf.predict(zt) == y[~train]))
+        top2 = np.sort(clf.decision_function(zt), axis=1)[:, -2:]
+        tied = float(np.mean(top2[:, 1] - top2[:, 0] < 5e-3))
+        diff = abs(acc - float(row["test_accuracy"]))
+        if tied > 0:
+            ties.append((int(t), int(row["k"]), round(tied, 3)))
+        else:
+            diffs.append(diff)
+            worst = max(worst, diff)
+        assert diff <= 0.02 + tied + 1e-9, (
+            f"task {t}, k = {row['k']}: curvebridge {row['test_accuracy']}, sklearn {acc:.4f}, tied {tied}")
+    assert len(diffs) + len(ties) == 6 * 22
+    assert len(diffs) >= 100, f"too many cases with ties: {ties}"
+    print(f"{len(diffs)} cases without ties; with ties (task, k, tied share) {ties}; max |accuracy difference| = "
+          f"{100 * worst:.2f} pp, mean = {100 * np.mean(diffs):.3f} pp")
+    assert [t["task"] for t in summary["tasks"]] == [1, 2, 3, 4, 5, 6]
+
+
+def test_predict_reproduces_the_model_on_its_training_rows(learned, tmp_path):
+    out, summary = learned
+    model = json.loads((out / "model.json").read_text())
+    assert model["schema"] == "curvebridge-learn-model" and model["schema_version"] == 1
+    r = run("predict", "--model", str(out / "model.json"), "--features", str(FIXTURE), "--json")
+    pred = json.loads(r.stdout)
+    assert len(pred["predictions"]) == 400
+    assert pred["time_per_prediction_us"] < 1000
+    # The same model evaluated by scikit-learn's kernel formula from the file's numbers.
+    data = read_csv(FIXTURE)
+    x = np.array([[float(r[f]) for f in model["features"]] for r in data])
+    z = (x - np.array(model["scaler"]["mean"])) / np.array(model["scaler"]["std"])
+    sv = np.array(model["svm"]["support_vectors"])
+    k = np.exp(-model["svm"]["gamma"] * ((z[:, None, :] - sv[None, :, :]) ** 2).sum(-1))
+    f = k @ np.array(model["svm"]["dual_coef"]).T - np.array(model["svm"]["rho"])
+    levels = np.array(model["svm"]["classes"])[np.argmax(f, axis=1)]
+    assert [p["level"] for p in pred["predictions"]] == levels.tolist()
+
+
+def test_errors_name_the_file_and_field(tmp_path, learned):
+    out, _ = learned
+    bad = tmp_path / "bad.csv"
+    bad.write_text(FIXTURE.read_text().replace("span_m", "span", 1))
+    r = run("learn", "--dataset", str(bad), "--out", str(tmp_path / "o"), check=False)
+    assert r.returncode != 0 and "bad.csv: missing column `span_m`" in r.stderr
+    m = json.loads((out / "model.json").read_text())
+    m["schema_version"] = 99
+    (tmp_path / "m.json").write_text(json.dumps(m))
+    r = run("predict", "--model", str(tmp_path / "m.json"), "--features", str(FIXTURE), check=False)
+    assert r.returncode != 0 and "schema version 99" in r.stderr
+    r = run("predict", "--model", str(out / "model.json"), check=False)
+    assert r.returncode != 0 and r.stderr.startswith("error: ")
