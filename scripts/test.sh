@@ -13,7 +13,7 @@ fi
 export CURVEBRIDGE_PYTHON="$root/.venv/bin/python"
 
 echo "== cargo build --release"
-cargo build --release --workspace --all-targets
+cargo build --release --workspace
 export CURVEBRIDGE_BIN="$root/target/release/curvebridge"
 
 echo "== cargo test --release"
