@@ -37,10 +37,16 @@ fn set(s: &mut dyn Subsystem, name: &str, x: f64) {
 
 /// Run `System` over (bridge, train) with the iterative algorithm; peaks of the span and
 /// pier displacements.
-fn run_system(mut parts: Vec<Box<dyn Subsystem>>, s0: f64, steps: usize) -> Vec<(String, f64)> {
+fn run_system(
+    mut parts: Vec<Box<dyn Subsystem>>,
+    s0: f64,
+    steps: usize,
+    algorithm: Algorithm,
+) -> Vec<(String, f64)> {
+    // parts[0] is the train, parts[1] the bridge (Gauss–Seidel steps them in this order).
     for (k, p) in parts.iter_mut().enumerate() {
         set(p.as_mut(), "speed_kmh", SPEED_KMH);
-        if k == 0 {
+        if k == 1 {
             set(p.as_mut(), "irregularity_fade_start_m", s0);
             set(p.as_mut(), "irregularity_fade_m", 20.0);
         } else {
@@ -50,7 +56,7 @@ fn run_system(mut parts: Vec<Box<dyn Subsystem>>, s0: f64, steps: usize) -> Vec<
     let conns = System::connections_by_name(&parts);
     let mut sys = System::new(parts, conns).unwrap();
     sys.initialize(0.0, Some(steps as f64 * DT)).unwrap();
-    let names: Vec<(String, u32)> = sys.components[0]
+    let names: Vec<(String, u32)> = sys.components[1]
         .variables()
         .iter()
         .filter(|v| {
@@ -62,16 +68,8 @@ fn run_system(mut parts: Vec<Box<dyn Subsystem>>, s0: f64, steps: usize) -> Vec<
     let mut peak = vec![0.0f64; vrs.len()];
     let mut y = vec![0.0; vrs.len()];
     for n in 0..steps {
-        sys.step(
-            n as f64 * DT,
-            DT,
-            Algorithm::Iterative {
-                tolerance: 1e-5,
-                max_iterations: 20,
-            },
-        )
-        .unwrap();
-        sys.components[0].get_real(&vrs, &mut y).unwrap();
+        sys.step(n as f64 * DT, DT, algorithm).unwrap();
+        sys.components[1].get_real(&vrs, &mut y).unwrap();
         for (p, v) in peak.iter_mut().zip(&y) {
             *p = p.max(v.abs());
         }
@@ -138,52 +136,81 @@ fn main() {
     let t_simulate = t0.elapsed().as_secs_f64();
     let steps = out.result.steps;
 
-    let route = curvebridge_track::Route::embedded_default();
-    let bridges: Vec<_> = std::iter::once(spec.clone()).collect();
-    let consist = curvebridge_dynamics::Consist::default_train();
-    let n_ws = consist.n_wheelsets();
-    let t0 = Instant::now();
-    let inproc = run_system(
-        vec![
-            Box::new(curvebridge_dynamics::BridgeSubsystem::new(
-                route, bridges, n_ws,
-            )) as Box<dyn Subsystem>,
-            Box::new(curvebridge_dynamics::TrainSubsystem::new(consist)),
-        ],
-        s0,
-        steps,
-    );
-    let t_system = t0.elapsed().as_secs_f64();
+    let mut reference = std::collections::HashMap::new();
+    for p in out
+        .result
+        .midspan_lateral_disp
+        .iter()
+        .chain(&out.result.pier_top_lateral_disp)
+        .chain(&out.midspan_vertical_disp)
+    {
+        reference.insert(p.name.clone(), p.max.abs().max(p.min.abs()));
+    }
+    println!("steps {steps}; simulate (in-process, specialised iterative loop): {t_simulate:.2} s");
 
     let dir = tempfile::tempdir().unwrap();
     let (bf, tf) = pack(dir.path(), &lib_dir);
-    let t0 = Instant::now();
-    let opts_load = curvebridge_master::LoadOptions::default();
-    let fmus = run_system(
-        vec![
-            Box::new(curvebridge_master::FmuSubsystem::load(&bf, "bridge", &opts_load).unwrap())
-                as Box<dyn Subsystem>,
-            Box::new(curvebridge_master::FmuSubsystem::load(&tf, "train", &opts_load).unwrap()),
-        ],
-        s0,
-        steps,
-    );
-    let t_fmu = t0.elapsed().as_secs_f64();
-
-    let mut worst: f64 = 0.0;
-    for ((n, a), (_, b)) in inproc.iter().zip(&fmus) {
-        let rel = (a - b).abs() / a.abs().max(1e-12);
-        worst = worst.max(rel);
-        println!("{n:40} in-process {a:.6e}  FMU {b:.6e}");
+    let mut algorithms = vec![("Gauss-Seidel", Algorithm::GaussSeidel)];
+    if std::env::args().any(|a| a == "--iterative") {
+        algorithms.push((
+            "iterative",
+            Algorithm::Iterative {
+                tolerance: 1e-5,
+                max_iterations: 20,
+            },
+        ));
     }
-    println!("steps {steps}");
-    println!("simulate (in-process, specialised loop): {t_simulate:.2} s");
-    println!("System over in-process subsystems:       {t_system:.2} s");
-    println!("System over the FMUs (C ABI):            {t_fmu:.2} s");
-    println!(
-        "FMU / simulate = {:.2}x, FMU / in-process System = {:.3}x; largest peak difference FMU vs in-process System {:.2e}",
-        t_fmu / t_simulate,
-        t_fmu / t_system,
-        worst
-    );
+    for (label, algorithm) in algorithms {
+        let route = curvebridge_track::Route::embedded_default();
+        let consist = curvebridge_dynamics::Consist::default_train();
+        let n_ws = consist.n_wheelsets();
+        let t0 = Instant::now();
+        let inproc: std::collections::HashMap<String, f64> = run_system(
+            vec![
+                Box::new(curvebridge_dynamics::TrainSubsystem::new(consist)) as Box<dyn Subsystem>,
+                Box::new(curvebridge_dynamics::BridgeSubsystem::new(
+                    route,
+                    vec![spec.clone()],
+                    n_ws,
+                )),
+            ],
+            s0,
+            steps,
+            algorithm,
+        )
+        .into_iter()
+        .collect();
+        let t_system = t0.elapsed().as_secs_f64();
+        let t0 = Instant::now();
+        let load = curvebridge_master::LoadOptions::default();
+        let fmus = run_system(
+            vec![
+                Box::new(curvebridge_master::FmuSubsystem::load(&tf, "train", &load).unwrap())
+                    as Box<dyn Subsystem>,
+                Box::new(curvebridge_master::FmuSubsystem::load(&bf, "bridge", &load).unwrap()),
+            ],
+            s0,
+            steps,
+            algorithm,
+        );
+        let t_fmu = t0.elapsed().as_secs_f64();
+        let (mut worst_sys, mut worst_sim) = (0.0f64, 0.0f64);
+        for (n, b) in &fmus {
+            let (Some(&a), Some(&r)) = (inproc.get(n), reference.get(n)) else {
+                continue;
+            };
+            worst_sys = worst_sys.max((a - b).abs() / a.abs().max(1e-300));
+            // Relative to the largest response of that kind (lateral ones are ~0 here).
+            worst_sim = worst_sim.max((b - r).abs() / r.abs().max(1e-6));
+            println!("{label:12} {n:32} simulate {r:.6e}  System {a:.6e}  FMU {b:.6e}");
+        }
+        println!(
+            "{label}: System over in-process subsystems {t_system:.2} s, over the FMUs (C ABI) {t_fmu:.2} s; \
+             FMU / simulate = {:.2}x, FMU / in-process System = {:.3}x; peaks FMU vs System {worst_sys:.1e} (relative), \
+             FMU vs simulate {:.3} % (of max(|peak|, 1 µm))",
+            t_fmu / t_simulate,
+            t_fmu / t_system,
+            100.0 * worst_sim
+        );
+    }
 }
