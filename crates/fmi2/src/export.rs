@@ -174,6 +174,12 @@ pub unsafe fn instantiate(
             ));
         }
         let index = Instance::build_index(model.subsystem.variables());
+        let settable = model
+            .subsystem
+            .variables()
+            .iter()
+            .map(crate::instance::settable_states)
+            .collect();
         let mut inst = Box::new(Instance {
             name: std::ffi::CString::new(name).map_err(|_| "bad instance name")?,
             guid: md.guid,
@@ -182,6 +188,7 @@ pub unsafe fn instantiate(
             state: MachineState::Instantiated,
             model: model.subsystem,
             index,
+            settable,
             setup_done: false,
             initialized: false,
             start_time: 0.0,

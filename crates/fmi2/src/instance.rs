@@ -136,6 +136,8 @@ pub struct Instance {
     pub model: Box<dyn Subsystem>,
     /// (type, value reference) → index into `model.variables()`.
     pub index: VarIndex,
+    /// Per variable (same index): [`settable_states`].
+    pub settable: Vec<Mask>,
     pub setup_done: bool,
     /// `Subsystem::initialize` has run with the current inputs: it runs lazily in
     /// initialization mode, at the first output read after a set (so a master may iterate
@@ -222,30 +224,9 @@ impl Instance {
         self.index.get(t, vr).map(|i| &self.model.variables()[i])
     }
 
-    /// Why a variable cannot be set in the current state, if it cannot (FMI 2.0.5 §4.2.4:
-    /// instantiated: non-constant with initial exact/approx or inputs; initialization mode:
-    /// initial=exact or inputs; stepComplete: inputs and tunable parameters).
+    /// Why a variable cannot be set in the current state, if it cannot.
     pub fn set_refusal(&self, v: &Variable) -> Option<String> {
-        let initial = v.initial.or(match v.causality {
-            Causality::Parameter => Some(Initial::Exact),
-            Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
-            _ => None,
-        });
-        let input = v.causality == Causality::Input;
-        let ok = match self.state {
-            MachineState::Instantiated => {
-                v.variability != Variability::Constant
-                    && (input || matches!(initial, Some(Initial::Exact | Initial::Approx)))
-            }
-            MachineState::InitializationMode => input || initial == Some(Initial::Exact),
-            MachineState::StepComplete => {
-                input
-                    || (v.causality == Causality::Parameter
-                        && v.variability == Variability::Tunable)
-            }
-            _ => false,
-        };
-        (!ok).then(|| {
+        (settable_states(v) & self.state as u8 == 0).then(|| {
             format!(
                 "variable '{}' ({:?}, {:?}) cannot be set in state {:?}",
                 v.name, v.causality, v.variability, self.state
@@ -257,6 +238,31 @@ impl Instance {
     pub fn register_state(&mut self, s: fmi2FMUstate) {
         self.states.insert(s as usize);
     }
+}
+
+/// The states in which a variable may be set (FMI 2.0.5 §4.2.4): instantiated: non-constant
+/// with initial exact/approx, or inputs; initialization mode: initial=exact or inputs;
+/// stepComplete: inputs and tunable parameters.
+pub fn settable_states(v: &Variable) -> Mask {
+    let initial = v.initial.or(match v.causality {
+        Causality::Parameter => Some(Initial::Exact),
+        Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
+        _ => None,
+    });
+    let input = v.causality == Causality::Input;
+    let mut m = 0;
+    if v.variability != Variability::Constant
+        && (input || matches!(initial, Some(Initial::Exact | Initial::Approx)))
+    {
+        m |= MachineState::Instantiated as u8;
+    }
+    if input || initial == Some(Initial::Exact) {
+        m |= MachineState::InitializationMode as u8;
+    }
+    if input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable) {
+        m |= MachineState::StepComplete as u8;
+    }
+    m
 }
 
 /// (type, value reference) → variable index: a direct table per type when the value

@@ -40,9 +40,16 @@ unsafe fn refs<'a>(
 
 /// Check that every referenced variable may be set in the current state.
 fn settable(inst: &mut Instance, f: &str, t: VarType, vrs: &[u32]) -> Result<(), fmi2Status> {
+    let state = inst.state as u8;
     for &r in vrs {
-        let why = inst.variable(t, r).and_then(|v| inst.set_refusal(v));
-        if let Some(why) = why {
+        // `refs` checked that the reference exists.
+        let Some(i) = inst.index.get(t, r) else {
+            continue;
+        };
+        if inst.settable[i] & state == 0 {
+            let why = inst
+                .set_refusal(&inst.model.variables()[i])
+                .unwrap_or_default();
             return Err(inst.error(f, &why));
         }
     }
