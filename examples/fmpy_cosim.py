@@ -13,8 +13,9 @@ same names can replace either side.
 
 Algorithms: `jacobi` (both step with the inputs of the last communication point),
 `gauss-seidel` (the first FMU steps, then the second with the first one's new outputs),
-`iterative` (Gauss–Seidel repeated from saved FMU states until the exchanged values change
-by less than --tolerance, relative to their running scale).
+`iterative` (bridge-then-train Gauss–Seidel repeated from saved FMU states until the
+train's forces differ from those the bridge stepped with by less than --tolerance times the
+largest force exchanged so far; the scheme of `curvebridge simulate`).
 """
 
 import argparse
@@ -71,7 +72,7 @@ def connections(src, dst):
 
 
 def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-seidel",
-        tolerance=1e-6, max_iterations=20, record=None):
+        tolerance=1e-4, max_iterations=20, record=None):
     """Run the coupled case; returns {output name: (max, min)} of the bridge FMU's outputs,
     statistics (steps, unconverged steps, mean passes per step) and the time histories
     ({name: array}, one value per step) of the variables named in `record`."""
@@ -102,7 +103,10 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
     peaks_max = np.full(len(outs), -np.inf)
     peaks_min = np.full(len(outs), np.inf)
     history = {n: [] for n in (record or [])}
-    scale = np.full(len(t2b), 1e-30)
+    # Iterative: convergence on the forces (not the chainages) the bridge receives.
+    is_force = np.array([not n.endswith(".s") for n in t2b])
+    used = train.get(t2b)
+    scale = 1e-30
     unconverged, passes = 0, 0
     n_steps = int(round(stop_time / step))
     for k in range(n_steps):
@@ -124,29 +128,31 @@ def run(bridge_path, train_path, stop_time, step, settings, algorithm="gauss-sei
             y = bridge.get(outs)
             train.set(b2t, bridge.get(b2t))
         else:
-            # Repeat the step from saved states until two passes give the same forces
-            # (relative to the largest magnitude each connection has carried).
+            # Block Gauss–Seidel repeated from saved states (as `curvebridge simulate`):
+            # the bridge steps with the forces it has, the train with the new rails; when
+            # the train's new forces differ from those the bridge used by more than
+            # `tolerance` × the largest force exchanged so far, both restart from the
+            # saved states with the new forces.
             sb, st = bridge.slave.getFMUstate(), train.slave.getFMUstate()
-            prev = None
             for it in range(max_iterations):
-                train.slave.doStep(t, h)
-                forces = train.get(t2b)
-                bridge.set(t2b, forces)
                 bridge.slave.doStep(t, h)
                 y = bridge.get(outs)
-                rails = bridge.get(b2t)
-                scale = np.maximum(scale, np.abs(forces))
-                if prev is not None and np.max(np.abs(forces - prev) / scale) <= tolerance:
+                train.set(b2t, bridge.get(b2t))
+                train.slave.doStep(t, h)
+                new = train.get(t2b)
+                scale = max(scale, np.abs(new[is_force]).max(initial=0.0))
+                if np.abs(new - used)[is_force].max(initial=0.0) <= tolerance * scale:
                     break
                 if it == max_iterations - 1:
                     unconverged += 1
                     break
-                prev = forces
                 bridge.slave.setFMUstate(sb)
                 train.slave.setFMUstate(st)
-                train.set(b2t, rails)
+                bridge.set(t2b, new)
+                used = new
             passes += it + 1
-            train.set(b2t, rails)
+            bridge.set(t2b, new)
+            used = new
             bridge.slave.freeFMUstate(sb)
             train.slave.freeFMUstate(st)
         # (outputs read right after the bridge's step, before any new input is set)
@@ -173,7 +179,7 @@ def main(argv=None):
                    help="parameter start value, e.g. bridge.speed_kmh=60")
     p.add_argument("--algorithm", choices=["jacobi", "gauss-seidel", "iterative"],
                    default="gauss-seidel")
-    p.add_argument("--tolerance", type=float, default=1e-6)
+    p.add_argument("--tolerance", type=float, default=1e-4)
     p.add_argument("--json", help="write the peaks to this file")
     a = p.parse_args(argv)
     settings = []

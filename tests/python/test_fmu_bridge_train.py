@@ -115,9 +115,10 @@ def butter_filtfilt(x, fc, fs):
 
 def test_coupled_fmus_match_curvebridge_simulate_within_1_percent_on_every_peak(fmus):
     """The default case (bridge B10, 60 km/h, no irregularity, dt = 1 ms) through
-    examples/fmpy_cosim.py (FMU2Slave, iterative coupling with FMU-state rollback) against
-    the in-process `curvebridge simulate`: every peak response within 1 % (of the largest
-    magnitude of that response)."""
+    examples/fmpy_cosim.py (FMU2Slave, iterative coupling with FMU-state rollback, the
+    scheme and tolerance of `simulate`) against the in-process `curvebridge simulate`: every peak response within 1 %
+    (of the largest magnitude of that response, at least 1 µm and 1 mm/s²: the lateral
+    responses of this case are of order 1e-10 m, numerical zeros)."""
     speed, dt, approach = 60.0, 1e-3, 40.0
     usage = subprocess.run([str(curvebridge_bin()), "simulate", "--help"], capture_output=True,
                            text=True).stdout
@@ -138,7 +139,7 @@ def test_coupled_fmus_match_curvebridge_simulate_within_1_percent_on_every_peak(
     cosim = load_example()
     peaks, stats, hist = cosim.run(str(fmus["bridge"]), str(fmus["train"]), ref["steps"] * dt,
                                    dt, [(k, str(v)) for k, v in settings],
-                                   algorithm="iterative", tolerance=1e-5, record=acc)
+                                   algorithm="iterative", tolerance=1e-4, record=acc)
     assert stats["unconverged_steps"] == 0
 
     def close(got, want, scale, what):
@@ -147,7 +148,8 @@ def test_coupled_fmus_match_curvebridge_simulate_within_1_percent_on_every_peak(
     for span in ref["spans"]:
         i = span["index"]
         mx, mn = peaks[f"span[{i}].midspan_lateral_disp"]
-        scale = max(abs(span["midspan_lateral_disp_max_mm"]), abs(span["midspan_lateral_disp_min_mm"]))
+        scale = max(abs(span["midspan_lateral_disp_max_mm"]), abs(span["midspan_lateral_disp_min_mm"]),
+                    1e-3)
         close(1e3 * mx, span["midspan_lateral_disp_max_mm"], scale, f"span {i} lateral max")
         close(1e3 * mn, span["midspan_lateral_disp_min_mm"], scale, f"span {i} lateral min")
         vmx, vmn = peaks[f"span[{i}].midspan_vertical_disp"]
@@ -156,11 +158,12 @@ def test_coupled_fmus_match_curvebridge_simulate_within_1_percent_on_every_peak(
         for d in ("lateral", "vertical"):
             a = butter_filtfilt(hist[f"span[{i}].midspan_{d}_acc"], 20.0, 1.0 / dt)
             want = span[f"midspan_{d}_acc_max_abs_m_per_s2"]
-            close(np.abs(a).max(), want, want, f"span {i} {d} acceleration")
+            close(np.abs(a).max(), want, max(want, 1e-3), f"span {i} {d} acceleration")
     for pier in ref["piers"]:
         i = pier["index"]
         mx, mn = peaks[f"pier[{i}].top_lateral_disp"]
-        scale = max(abs(pier["top_lateral_disp_max_mm"]), abs(pier["top_lateral_disp_min_mm"]))
+        scale = max(abs(pier["top_lateral_disp_max_mm"]), abs(pier["top_lateral_disp_min_mm"]),
+                    1e-3)
         close(1e3 * mx, pier["top_lateral_disp_max_mm"], scale, f"pier {i} max")
         close(1e3 * mn, pier["top_lateral_disp_min_mm"], scale, f"pier {i} min")
 
