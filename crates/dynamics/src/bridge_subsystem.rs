@@ -158,6 +158,7 @@ pub struct BridgeSubsystem {
     /// Per wheelset: chainage of the cached track values, and irregularity (6) + geometry (2).
     track_cache: Vec<(f64, [f64; 8])>,
     shapes: Vec<[f64; 3]>,
+    slopes: Vec<[f64; 3]>,
     modal_force: Vec<f64>,
 }
 
@@ -421,6 +422,7 @@ impl BridgeSubsystem {
             mon_filter: vec![[0.0; 4]; n_mon],
             track_cache: vec![(f64::NAN, [0.0; 8]); n_ws],
             shapes: Vec::new(),
+            slopes: Vec::new(),
             modal_force: Vec::new(),
         }
     }
@@ -646,7 +648,8 @@ impl BridgeSubsystem {
         self.q = vec![0.0; n];
         self.qd = vec![0.0; n];
         self.qdd = vec![0.0; n];
-        self.shapes = vec![[0.0; 3]; n * (self.n_ws + 2)];
+        self.shapes = vec![[0.0; 3]; n * self.n_ws];
+        self.slopes = vec![[0.0; 3]; n * self.n_ws];
         self.modal_force = vec![0.0; n];
         self.built = Some(Built {
             modes,
@@ -669,7 +672,6 @@ impl BridgeSubsystem {
         let n = self.q.len();
         let v = self.speed_kmh / 3.6;
         let mut geo = [0.0; 2];
-        let ds = 1e-3;
         self.track_cache
             .iter_mut()
             .for_each(|c| c.0 = if b.h == 0.0 { f64::NAN } else { c.0 });
@@ -721,37 +723,17 @@ impl BridgeSubsystem {
             out[6] = geo[0];
             out[7] = geo[1];
             if s > b.range.0 && s < b.range.1 && n > 0 {
-                let (row, ahead) = self.shapes.split_at_mut(n * (j + 1));
-                let row = &mut row[n * j..];
+                let row = &mut self.shapes[n * j..n * (j + 1)];
+                let drow = &mut self.slopes[n * j..n * (j + 1)];
                 if fresh_shapes {
-                    b.modes.track_shapes(s, row);
+                    b.modes.track_shapes_and_slopes(s, row, drow);
                 }
-                let len = ahead.len();
-                let (ahead, behind) = ahead[len - 2 * n..].split_at_mut(n);
-                b.modes.track_shapes(s + ds, ahead);
-                b.modes.track_shapes(s - ds, behind);
-                // Convective slope ∂w/∂s: the smaller one-sided difference (minmod), so a
-                // step of the shapes at a span joint or abutment gives no velocity spike.
-                let mut wf = [0.0; 3];
-                let mut wb = [0.0; 3];
                 for k in 0..n {
-                    let (p, pa, pb) = (row[k], ahead[k], behind[k]);
+                    let (p, d) = (row[k], drow[k]);
                     for c in 0..3 {
                         out[c] += p[c] * self.q[k];
-                        out[3 + c] += p[c] * self.qd[k];
-                        wf[c] += (pa[c] - p[c]) * self.q[k];
-                        wb[c] += (p[c] - pb[c]) * self.q[k];
+                        out[3 + c] += p[c] * self.qd[k] + v * d[c] * self.q[k];
                     }
-                }
-                for c in 0..3 {
-                    let slope = if wf[c] * wb[c] <= 0.0 {
-                        0.0
-                    } else if wf[c].abs() < wb[c].abs() {
-                        wf[c]
-                    } else {
-                        wb[c]
-                    };
-                    out[3 + c] += v * slope / ds;
                 }
             }
         }
@@ -801,7 +783,8 @@ impl BridgeSubsystem {
                 self.inputs[4 * j + 3],
             ];
             let row = &mut self.shapes[n * j..n * (j + 1)];
-            b.modes.track_shapes(s, row);
+            let drow = &mut self.slopes[n * j..n * (j + 1)];
+            b.modes.track_shapes_and_slopes(s, row, drow);
             for (q, p) in self.modal_force.iter_mut().zip(row.iter()) {
                 *q += p[0] * f[0] + p[1] * f[1] + p[2] * f[2];
             }

@@ -221,6 +221,60 @@ impl BridgeModes {
     }
 }
 
+impl BridgeModes {
+    /// Mode shapes and their slopes d/ds at chainage `s` (per mode, [vertical, lateral,
+    /// roll] and per metre); zero off the bridge. The slope is taken inside the span that
+    /// carries `s` (one-sided at a span joint).
+    pub fn track_shapes_and_slopes(&self, s: f64, out: &mut [[f64; 3]], slope: &mut [[f64; 3]]) {
+        match self {
+            BridgeModes::Fe(b) => {
+                let t = &b.shapes;
+                let local = s - t.start;
+                if !(local >= 0.0 && s <= t.end()) || t.intervals == 0 {
+                    out.fill([0.0; 3]);
+                    slope.fill([0.0; 3]);
+                    return;
+                }
+                let sp = ((local / t.span) as usize).min(t.n_spans - 1);
+                let in_span = local - sp as f64 * t.span;
+                let h = t.span / t.intervals as f64;
+                let k = ((in_span / h) as usize).min(t.intervals - 1);
+                let x = in_span - k as f64 * h;
+                let base = (sp * t.intervals + k) * t.n_modes * 3;
+                let n = out.len().min(t.n_modes);
+                let c = &t.coeffs[base..base + 3 * n];
+                for ((o, d), cm) in out.iter_mut().zip(slope.iter_mut()).zip(c.chunks_exact(3)) {
+                    for ch in 0..3 {
+                        let [a0, a1, a2, a3] = cm[ch];
+                        o[ch] = a0 + x * (a1 + x * (a2 + x * a3));
+                        d[ch] = a1 + x * (2.0 * a2 + 3.0 * x * a3);
+                    }
+                }
+                out[n..].fill([0.0; 3]);
+                slope[n..].fill([0.0; 3]);
+            }
+            BridgeModes::Analytic { beam, list, .. } => {
+                out.fill([0.0; 3]);
+                slope.fill([0.0; 3]);
+                let x = s - beam.start_chainage_m;
+                if x <= 0.0 || x >= beam.n_spans as f64 * beam.span_m {
+                    return;
+                }
+                let sp = ((x / beam.span_m) as usize).min(beam.n_spans - 1);
+                let xl = x - sp as f64 * beam.span_m;
+                for ((o, d), &(s2, dir, n)) in out.iter_mut().zip(slope.iter_mut()).zip(list) {
+                    if s2 == sp {
+                        let k = n as f64 * PI / beam.span_m;
+                        let (sn, cs) = (k * xl).sin_cos();
+                        o[dir] = beam.amplitude(dir) * sn;
+                        d[dir] = beam.amplitude(dir) * k * cs;
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -252,6 +306,25 @@ mod tests {
             assert!((a - e).abs() < 1e-6, "mode {k}: {a}");
         }
         let f1 = PI / (2.0 * 32.0 * 32.0) * (b.ei_vertical / b.mass_per_m).sqrt();
+        // Slopes equal central differences of the shapes (1e-6 relative).
+        let (mut a, mut d, mut p, mut q) = (
+            vec![[0.0; 3]; n],
+            vec![[0.0; 3]; n],
+            vec![[0.0; 3]; n],
+            vec![[0.0; 3]; n],
+        );
+        m.track_shapes_and_slopes(141.3, &mut a, &mut d);
+        m.track_shapes(141.3 + 1e-5, &mut p);
+        m.track_shapes(141.3 - 1e-5, &mut q);
+        for k in 0..n {
+            for c in 0..3 {
+                let fd = (p[k][c] - q[k][c]) / 2e-5;
+                assert!(
+                    (fd - d[k][c]).abs() <= 1e-6 * d[k][c].abs().max(1e-6),
+                    "{k} {c}"
+                );
+            }
+        }
         assert!((m.modes()[0].frequency_hz - f1).abs() < 1e-12);
     }
 }
