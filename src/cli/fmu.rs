@@ -165,14 +165,23 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             model_identifier: krate.trim_start_matches("curvebridge-fmu-").to_string(),
         });
     }
-    // SSP: the master engineer adds `system.ssp` (both FMUs, connected by name) here,
-    // from `written`.
+    // system.ssp: both FMUs, every output connected to the input of the same name, every
+    // parameter at its default (curvebridge-master).
+    let ssp = args.out.join("system.ssp");
+    let fmus: Vec<(&str, &Path)> = written
+        .iter()
+        .map(|w| (w.model_identifier.as_str(), w.path.as_path()))
+        .collect();
+    curvebridge_master::ssp::write_coupled_ssp(&ssp, "curvebridge", &fmus)
+        .map_err(anyhow::Error::msg)
+        .with_context(|| format!("writing {}", ssp.display()))?;
     if args.json {
         crate::cli::print_json(&written)?;
     } else {
         for w in &written {
             println!("{}  {}", w.path.display(), w.guid);
         }
+        println!("{}", ssp.display());
     }
     Ok(())
 }
