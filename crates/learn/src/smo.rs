@@ -81,6 +81,7 @@ pub fn solve_from(
         }
     }
     let max_iter = (100 * n).max(10_000_000);
+    let diag: Vec<f64> = (0..n).map(|t| k[t * n + t]).collect();
     let mut iterations = 0;
     let mut active: Vec<usize> = (0..n).collect();
     let mut unshrunk = false;
@@ -97,13 +98,13 @@ pub fn solve_from(
             }
             active.retain(|&t| !shrinkable(alpha[t], ys[t], grad[t], g1, g2, c));
         }
-        let (i, j) = match select_pair(k, n, &active, &alpha, &grad, &ys, c, tol) {
+        let (i, j) = match select_pair(k, &diag, &active, &alpha, &grad, &ys, c, tol) {
             Some(p) => p,
             None if active.len() < n => {
                 // Optimal on the active set: check on all variables.
                 reconstruct_gradient(k, &ys, &alpha, &gbar, &mut grad, &active, c);
                 active = (0..n).collect();
-                match select_pair(k, n, &active, &alpha, &grad, &ys, c, tol) {
+                match select_pair(k, &diag, &active, &alpha, &grad, &ys, c, tol) {
                     Some(p) => {
                         counter = 1;
                         p
@@ -309,7 +310,7 @@ fn reconstruct_gradient(
 #[allow(clippy::too_many_arguments)]
 fn select_pair(
     k: &[f64],
-    n: usize,
+    diag: &[f64],
     active: &[usize],
     alpha: &[f64],
     grad: &[f64],
@@ -331,6 +332,7 @@ fn select_pair(
     if i == usize::MAX {
         return None;
     }
+    let n = diag.len();
     let ki = &k[i * n..(i + 1) * n];
     let mut gmax2 = f64::NEG_INFINITY;
     let mut j = usize::MAX;
@@ -343,7 +345,7 @@ fn select_pair(
             }
             let b = gmax + v;
             if b > 0.0 {
-                let mut a = ki[i] + k[t * n + t] - 2.0 * ki[t];
+                let mut a = ki[i] + diag[t] - 2.0 * ki[t];
                 if a <= 0.0 {
                     a = TAU;
                 }
