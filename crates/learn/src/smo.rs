@@ -336,7 +336,8 @@ fn select_pair(
     let ki = &k[i * n..(i + 1) * n];
     let mut gmax2 = f64::NEG_INFINITY;
     let mut j = usize::MAX;
-    let mut best = f64::INFINITY;
+    // Maximise b²/a (the objective decrease) without dividing: b²·a_best ≥ b_best²·a.
+    let (mut bb_best, mut a_best) = (0.0f64, 1.0f64);
     for &t in active {
         if (ys[t] > 0.0 && alpha[t] > 0.0) || (ys[t] < 0.0 && alpha[t] < c) {
             let v = ys[t] * grad[t];
@@ -349,9 +350,10 @@ fn select_pair(
                 if a <= 0.0 {
                     a = TAU;
                 }
-                let obj = -(b * b) / a;
-                if obj <= best {
-                    best = obj;
+                let bb = b * b;
+                if bb * a_best >= bb_best * a {
+                    bb_best = bb;
+                    a_best = a;
                     j = t;
                 }
             }
