@@ -9,6 +9,7 @@ use curvebridge_bridge::{
 };
 use curvebridge_study::inventory::Inventory;
 use curvebridge_track::Route;
+use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `curvebridge modal`.
@@ -121,12 +122,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .with_context(|| format!("writing {}", path.display()))?;
     }
     let report = ModalReport::new(&analysis, &spec, &settings, feats, args.speed);
+    // Write through a locked handle so a closed pipe (`| head`) is an error, not a panic.
+    let mut out = std::io::stdout().lock();
     if args.json {
-        crate::cli::print_json(&report)
+        serde_json::to_writer_pretty(&mut out, &report)?;
+        writeln!(out)?;
     } else {
-        print!("{}", report.to_text());
-        Ok(())
+        write!(out, "{}", report.to_text())?;
     }
+    Ok(())
 }
 
 fn bridge_and_route(args: &Args) -> anyhow::Result<(BridgeSpec, Route)> {
