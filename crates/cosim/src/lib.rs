@@ -128,6 +128,19 @@ pub trait Subsystem: Send {
     fn reset(&mut self) -> Result<()>;
 }
 
+/// Reject a non-finite Real value for the variable `name` (NaN or ±inf inputs are an
+/// error, never silently integrated).
+pub fn check_finite(name: &str, value: f64) -> Result<()> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(SubsystemError::InvalidValue {
+            name: name.into(),
+            reason: format!("{value} is not finite"),
+        })
+    }
+}
+
 /// Check that value-reference and value slices have the same length.
 pub fn check_len(what: &'static str, refs: usize, values: usize) -> Result<()> {
     if refs == values {

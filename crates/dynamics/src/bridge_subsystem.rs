@@ -815,17 +815,6 @@ fn smooth_ramp_slope(x: f64) -> f64 {
     }
 }
 
-fn finite(name: &str, v: f64) -> Result<()> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(SubsystemError::InvalidValue {
-            name: name.into(),
-            reason: format!("{v} is not finite"),
-        })
-    }
-}
-
 impl Subsystem for BridgeSubsystem {
     fn model_name(&self) -> &str {
         "curvebridge_bridge"
@@ -842,7 +831,7 @@ impl Subsystem for BridgeSubsystem {
                 .roles
                 .get(r as usize)
                 .ok_or(SubsystemError::UnknownValueReference(r))?;
-            finite(&self.vars[r as usize].name, x)?;
+            curvebridge_cosim::check_finite(&self.vars[r as usize].name, x)?;
             let param = |b: &Self| -> Result<()> {
                 if b.built.is_some() {
                     Err(SubsystemError::NotSettable {

@@ -272,12 +272,7 @@ impl Subsystem for TrainSubsystem {
                 .roles
                 .get(r as usize)
                 .ok_or(SubsystemError::UnknownValueReference(r))?;
-            if !x.is_finite() {
-                return Err(SubsystemError::InvalidValue {
-                    name: self.vars[r as usize].name.clone(),
-                    reason: format!("{x} is not finite"),
-                });
-            }
+            curvebridge_cosim::check_finite(&self.vars[r as usize].name, x)?;
             match role {
                 Role::Speed | Role::Start if !self.vehicles.is_empty() => {
                     return Err(SubsystemError::NotSettable {
