@@ -52,6 +52,9 @@ const SPAN_OUT: [(&str, &str); 4] = [
     ("midspan_vertical_disp", "m"),
     ("midspan_vertical_acc", "m/s2"),
 ];
+/// A monitored output: name and unit.
+type Named = (&'static str, &'static str);
+
 const PIER_OUT: [(&str, &str); 2] = [("top_lateral_disp", "m"), ("top_lateral_acc", "m/s2")];
 
 /// Where the track geometry comes from.
@@ -313,45 +316,32 @@ impl BridgeSubsystem {
                 vr += 1;
             }
         }
+        // Monitored responses: every span's, then every pier's, each with its running peak.
         let mut slot = 0;
-        for i in 0..max_spans {
-            for (name, unit) in SPAN_OUT {
-                for peak in [false, true] {
-                    let suffix = if peak { "_peak" } else { "" };
-                    push(
-                        real(
-                            format!("span[{i}].{name}{suffix}"),
-                            vr,
-                            Causality::Output,
-                            unit,
-                            "monitored response",
-                        ),
-                        RealRole::Monitor(slot, peak),
-                        &mut vars,
-                    );
-                    vr += 1;
+        let families: [(&str, &[Named], usize); 2] = [
+            ("span", &SPAN_OUT, max_spans),
+            ("pier", &PIER_OUT, max_spans.saturating_sub(1)),
+        ];
+        for (family, outputs, count) in families {
+            for i in 0..count {
+                for &(name, unit) in outputs {
+                    for peak in [false, true] {
+                        let suffix = if peak { "_peak" } else { "" };
+                        push(
+                            real(
+                                format!("{family}[{i}].{name}{suffix}"),
+                                vr,
+                                Causality::Output,
+                                unit,
+                                "monitored response",
+                            ),
+                            RealRole::Monitor(slot, peak),
+                            &mut vars,
+                        );
+                        vr += 1;
+                    }
+                    slot += 1;
                 }
-                slot += 1;
-            }
-        }
-        for i in 0..max_spans.saturating_sub(1) {
-            for (name, unit) in PIER_OUT {
-                for peak in [false, true] {
-                    let suffix = if peak { "_peak" } else { "" };
-                    push(
-                        real(
-                            format!("pier[{i}].{name}{suffix}"),
-                            vr,
-                            Causality::Output,
-                            unit,
-                            "monitored response",
-                        ),
-                        RealRole::Monitor(slot, peak),
-                        &mut vars,
-                    );
-                    vr += 1;
-                }
-                slot += 1;
             }
         }
         let int = |name: &str, vr: u32, start: i32, desc: &str| Variable {
