@@ -35,7 +35,7 @@ use crate::classify::{EnergySplit, ModeClass};
 use crate::eigen::frequency_hz;
 use crate::geometry::Centreline;
 use crate::modal::Analysis;
-use crate::model::{ModelOptions, validate};
+use crate::model::ModelOptions;
 use crate::{BridgeError, BridgeSpec, ModalSettings};
 use curvebridge_track::Route;
 
@@ -156,8 +156,7 @@ pub fn design_features(
     settings: &ModalSettings,
     speed_kmh: f64,
 ) -> Result<DesignFeatures, BridgeError> {
-    validate(spec, route.length())?;
-    design_features_with(spec, route, settings, &ModelOptions::default(), speed_kmh)
+    features_of(&crate::analyse(spec, route, settings)?, spec, speed_kmh)
 }
 
 /// [`design_features`] with explicit modelling options, on any centreline.

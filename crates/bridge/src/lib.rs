@@ -72,6 +72,25 @@ pub struct ModalSettings {
     pub damping_ratio: f64,
 }
 
+impl ModalSettings {
+    /// Check ranges: a positive cut-off, a damping ratio in [0, 1).
+    pub fn validate(&self) -> Result<(), BridgeError> {
+        if !(self.cutoff_hz.is_finite() && self.cutoff_hz > 0.0) {
+            return Err(BridgeError::Invalid(format!(
+                "modal settings: cutoff_hz = {} must be positive",
+                self.cutoff_hz
+            )));
+        }
+        if !(self.damping_ratio.is_finite() && (0.0..1.0).contains(&self.damping_ratio)) {
+            return Err(BridgeError::Invalid(format!(
+                "modal settings: damping_ratio = {} must be in [0, 1)",
+                self.damping_ratio
+            )));
+        }
+        Ok(())
+    }
+}
+
 impl Default for ModalSettings {
     fn default() -> Self {
         ModalSettings {
@@ -183,6 +202,19 @@ impl ModalBasis {
     }
 }
 
+/// Check `spec` against `route`, build its FE model and solve it (default
+/// [`ModelOptions`]: sequential solver, standard mesh): the one solved bridge from which
+/// both the modal basis ([`Analysis::basis`]) and the design features
+/// ([`features::features_of`]) are taken.
+pub fn analyse(
+    spec: &BridgeSpec,
+    route: &Route,
+    settings: &ModalSettings,
+) -> Result<Analysis, BridgeError> {
+    model::validate(spec, route.length())?;
+    Analysis::new(spec, route, settings, &ModelOptions::default())
+}
+
 /// Build the FE model of `spec` on `route` and solve its modes (default
 /// [`ModelOptions`]: sequential solver, standard mesh).
 pub fn modal_basis(
@@ -190,16 +222,5 @@ pub fn modal_basis(
     route: &Route,
     settings: &ModalSettings,
 ) -> Result<ModalBasis, BridgeError> {
-    modal_basis_with(spec, route, settings, &ModelOptions::default())
-}
-
-/// [`modal_basis`] with explicit modelling options (mesh, foundation, threads).
-pub fn modal_basis_with(
-    spec: &BridgeSpec,
-    route: &Route,
-    settings: &ModalSettings,
-    options: &ModelOptions,
-) -> Result<ModalBasis, BridgeError> {
-    model::validate(spec, route.length())?;
-    Ok(Analysis::new(spec, route, settings, options)?.basis)
+    Ok(analyse(spec, route, settings)?.basis)
 }

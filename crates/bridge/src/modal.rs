@@ -48,7 +48,7 @@ impl Analysis {
         settings: &ModalSettings,
         opts: &ModelOptions,
     ) -> Result<Analysis, BridgeError> {
-        check_settings(settings)?;
+        settings.validate()?;
         crate::model::validate(spec, f64::INFINITY)?;
         let model = BridgeModel::build(spec, line, opts)?;
         let asm = model.frame.assemble();
@@ -230,22 +230,6 @@ impl Analysis {
         }
         TrackShapes::from_knots(spec.start_chainage_m, spec.span_m, n, &values)
     }
-}
-
-fn check_settings(s: &ModalSettings) -> Result<(), BridgeError> {
-    if !(s.cutoff_hz.is_finite() && s.cutoff_hz > 0.0) {
-        return Err(BridgeError::Invalid(format!(
-            "modal settings: cutoff_hz = {} must be positive",
-            s.cutoff_hz
-        )));
-    }
-    if !(s.damping_ratio.is_finite() && (0.0..1.0).contains(&s.damping_ratio)) {
-        return Err(BridgeError::Invalid(format!(
-            "modal settings: damping_ratio = {} must be in [0, 1)",
-            s.damping_ratio
-        )));
-    }
-    Ok(())
 }
 
 fn pier_axes(model: &BridgeModel) -> Vec<[[f64; 3]; 3]> {
