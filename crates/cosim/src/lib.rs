@@ -12,9 +12,11 @@
 
 pub mod master;
 pub mod state;
+pub mod table;
 pub mod variable;
 
 pub use master::{Algorithm, Connection, StepReport, System};
+pub use table::VarTable;
 pub use variable::{Causality, Initial, Start, VarType, Variability, Variable};
 
 /// Why a subsystem call failed. Every variant names what was wrong.
