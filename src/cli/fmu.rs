@@ -224,7 +224,8 @@ fn standard_case(
         spec.start_chainage_m,
         spec.start_chainage_m + spec.n_spans as f64 * spec.span_m,
     );
-    let plan = settings.run_plan(range, last, 60.0);
+    let speed = curvebridge_dynamics::Speed::from_kmh(60.0).expect("60 km/h is in range");
+    let plan = settings.run_plan(range, last, speed);
     let stop = plan.steps as f64 * settings.dt;
     let params = [("train", &plan.train), ("bridge", &plan.bridge)]
         .into_iter()

@@ -6,7 +6,9 @@
 
 use anyhow::Context;
 use curvebridge_bridge::BridgeSpec;
-use curvebridge_dynamics::{Consist, MonitorPeak, RunOptions, SimulationCase, SimulationOutput};
+use curvebridge_dynamics::{
+    Consist, MonitorPeak, RunOptions, SimulationCase, SimulationOutput, Speed,
+};
 use curvebridge_track::{IrregularityParams, Route};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -189,9 +191,7 @@ fn write_history(path: &PathBuf, o: &SimulationOutput) -> anyhow::Result<()> {
 
 /// Run `curvebridge simulate`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    if !(args.speed.is_finite() && args.speed > 0.0 && args.speed <= 400.0) {
-        anyhow::bail!("--speed {} km/h is not in (0, 400]", args.speed);
-    }
+    let speed = Speed::from_kmh(args.speed).map_err(|e| anyhow::anyhow!("--speed: {e}"))?;
     if args.irregularity_class > 6 {
         anyhow::bail!(
             "--irregularity-class {} is not 0 (none) or an FRA class 1–6",
@@ -241,8 +241,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         opts.consist = Consist::from_file(p)?;
     }
     opts.record_history = args.out.is_some();
-    let mut case = SimulationCase::new(spec.clone(), args.speed);
-    case.dt = args.dt;
+    opts.settings.dt = args.dt;
+    let mut case = SimulationCase::new(spec.clone(), speed);
     if args.irregularity_class > 0 {
         // The whole route, as the study and the bridge FMU generate it (the bridge
         // subsystem extends the sample if the run reaches beyond).

@@ -4,7 +4,7 @@
 //! time of 3 runs, the steps, and the cost per step and per wheelset-step.
 
 use curvebridge_bridge::BridgeSpec;
-use curvebridge_dynamics::{RunOptions, SimulationCase, simulate_with};
+use curvebridge_dynamics::{RunOptions, SimulationCase, Speed, simulate_with};
 use curvebridge_track::{IrregularityParams, Route};
 
 /// CPU time of this process (s) from /proc (Linux; 0 elsewhere): on a shared machine the
@@ -33,15 +33,15 @@ fn main() {
         pier_b2_m: 1.8,
         delta_h_m: 0.0,
     };
-    let mut case = SimulationCase::new(spec, 40.0);
+    let mut case = SimulationCase::new(spec, Speed::from_kmh(40.0).expect("speed"));
     case.irregularity = Some(IrregularityParams::fra(5, route.length(), 1));
     let mut opts = RunOptions {
         route,
         ..RunOptions::default()
     };
     // Modal analysis once, outside the timed loop (the study reuses it too).
-    let ms = curvebridge_bridge::ModalSettings::default();
-    let basis = curvebridge_bridge::modal_basis(&case.bridge, &opts.route, &ms).expect("modes");
+    let basis = curvebridge_bridge::modal_basis(&case.bridge, &opts.route, &opts.settings.modal)
+        .expect("modes");
     opts.modes = Some(curvebridge_dynamics::BridgeModes::Fe(basis));
     let n_ws = opts.consist.n_wheelsets();
     let mut best = f64::INFINITY;

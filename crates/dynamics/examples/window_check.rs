@@ -3,7 +3,7 @@
 //! `cargo run --release -p curvebridge-dynamics --example window_check`
 
 use curvebridge_bridge::BridgeSpec;
-use curvebridge_dynamics::{RunOptions, SimulationCase, SimulationOutput, simulate_with};
+use curvebridge_dynamics::{RunOptions, SimulationCase, SimulationOutput, Speed, simulate_with};
 use curvebridge_track::{IrregularityParams, Route};
 
 fn peaks(o: &SimulationOutput) -> Vec<(String, f64)> {
@@ -36,7 +36,7 @@ fn main() {
             pier_b2_m: 1.8,
             delta_h_m: 1.0,
         };
-        let mut case = SimulationCase::new(spec, kmh);
+        let mut case = SimulationCase::new(spec, Speed::from_kmh(kmh).expect("speed"));
         case.irregularity = Some(IrregularityParams::fra(5, route.length(), seed));
         let mut out = Vec::new();
         for window in [false, true] {

@@ -38,7 +38,7 @@ pub use coupled::{
 };
 pub use irregularity_cache::IrregularityCache;
 pub use modes::{AnalyticBeam, BridgeModes};
-pub use settings::{RunPlan, SolverSettings};
+pub use settings::{RunPlan, SolverSettings, Speed};
 pub use train_subsystem::TrainSubsystem;
 pub use vehicle::{Consist, SafetyPeaks, VehicleParams};
 

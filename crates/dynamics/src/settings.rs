@@ -1,6 +1,61 @@
-//! Numerical knobs of a run, in one documented struct (passed down, never global).
+//! Numerical knobs of a run, in one documented struct (passed down, never global), and
+//! the train speed as the solver holds it (m/s, validated once where it enters).
 
+use curvebridge_bridge::ModalSettings;
 use serde::{Deserialize, Serialize};
+
+/// km/h per m/s.
+pub const KMH_PER_M_S: f64 = 3.6;
+
+/// A train speed, checked once where it enters (CLI, study case, FMU parameter): in
+/// (0, 400] km/h. The solver reads it in m/s ([`Speed::m_s`]); [`Speed::kmh`] is the
+/// value as given, for reports and the subsystems' `speed_kmh` parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Speed {
+    kmh: f64,
+    m_s: f64,
+}
+
+impl Speed {
+    /// Highest speed accepted (km/h).
+    pub const MAX_KMH: f64 = 400.0;
+
+    /// The speed `kmh` (km/h); an error names the value unless it is in (0, 400].
+    pub fn from_kmh(kmh: f64) -> Result<Speed, crate::DynamicsError> {
+        if !(kmh.is_finite() && kmh > 0.0 && kmh <= Self::MAX_KMH) {
+            return Err(crate::DynamicsError::Invalid(format!(
+                "speed {kmh} km/h is not in (0, {}]",
+                Self::MAX_KMH
+            )));
+        }
+        Ok(Speed {
+            kmh,
+            m_s: kmh / KMH_PER_M_S,
+        })
+    }
+
+    /// Any finite speed `kmh`, unchecked against the train's range: the bridge's
+    /// convective speed (v ∂/∂s of the rails), which a moving-load check may set to any
+    /// value. Non-finite values are rejected where the parameter enters.
+    pub fn any_kmh(kmh: f64) -> Speed {
+        Speed {
+            kmh,
+            m_s: kmh / KMH_PER_M_S,
+        }
+    }
+
+    /// The speed in m/s.
+    #[inline]
+    pub fn m_s(self) -> f64 {
+        self.m_s
+    }
+
+    /// The speed in km/h, as it was given.
+    #[inline]
+    pub fn kmh(self) -> f64 {
+        self.kmh
+    }
+}
 
 /// Solver settings. Every field has a documented unit and default.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -14,12 +69,10 @@ pub struct SolverSettings {
     pub coupling_tolerance: f64,
     /// Maximum coupling passes per step (–). Default 20.
     pub max_iterations: usize,
-    /// Keep bridge modes below this frequency (Hz). Default 30.
-    pub mode_cutoff_hz: f64,
-    /// Keep at least this many modes (–). Default 20.
-    pub min_modes: usize,
-    /// Modal damping ratio of the bridge (–). Default 0.02 (physics.md §5.2).
-    pub damping_ratio: f64,
+    /// The bridge's modal basis: cut-off frequency, minimum number of modes, modal
+    /// damping ratio (defaults: [`ModalSettings::default`], written once there).
+    #[serde(default)]
+    pub modal: ModalSettings,
     /// Low-pass corner for deck accelerations before taking peaks (Hz). Default 20.
     pub acceleration_filter_hz: f64,
     /// Distance the leading wheelset runs before it reaches the bridge (m). Default 40.
@@ -58,9 +111,7 @@ impl Default for SolverSettings {
             dt: 1e-3,
             coupling_tolerance: 1e-4,
             max_iterations: 20,
-            mode_cutoff_hz: 30.0,
-            min_modes: 20,
-            damping_ratio: 0.02,
+            modal: ModalSettings::default(),
             acceleration_filter_hz: 20.0,
             approach_m: 40.0,
             free_vibration_s: 2.0,
@@ -87,7 +138,7 @@ pub struct RunPlan {
 
 impl SolverSettings {
     /// The run of a train whose last wheelset is `last_wheelset_offset_m` behind the first
-    /// over a bridge on chainages `bridge_m` (start, end) at `speed_kmh`: the leading
+    /// over a bridge on chainages `bridge_m` (start, end) at `speed`: the leading
     /// wheelset `approach_m` before the bridge, the irregularity fading in from there,
     /// the dynamic window when `vehicle_window` is set, and `free_vibration_s` after the
     /// last axle has left.
@@ -95,13 +146,12 @@ impl SolverSettings {
         &self,
         bridge_m: (f64, f64),
         last_wheelset_offset_m: f64,
-        speed_kmh: f64,
+        speed: Speed,
     ) -> RunPlan {
         let (lo, hi) = bridge_m;
         let s0 = lo - self.approach_m;
-        let t_end_s =
-            (hi - (s0 - last_wheelset_offset_m)) / (speed_kmh / 3.6) + self.free_vibration_s;
-        let mut train = vec![("speed_kmh", speed_kmh), ("start_chainage_m", s0)];
+        let t_end_s = (hi - (s0 - last_wheelset_offset_m)) / speed.m_s() + self.free_vibration_s;
+        let mut train = vec![("speed_kmh", speed.kmh()), ("start_chainage_m", s0)];
         if self.vehicle_window {
             train.push(("dynamic_from_m", lo - self.vehicle_settle_m));
             train.push(("dynamic_to_m", hi));
@@ -112,7 +162,7 @@ impl SolverSettings {
             steps: (t_end_s / self.dt).ceil() as usize,
             train,
             bridge: vec![
-                ("speed_kmh", speed_kmh),
+                ("speed_kmh", speed.kmh()),
                 ("irregularity_fade_start_m", s0),
                 ("irregularity_fade_m", self.irregularity_fade_m),
             ],
@@ -135,11 +185,12 @@ impl SolverSettings {
         if self.max_iterations == 0 {
             return bad("max_iterations", 0.0);
         }
-        if !(self.damping_ratio.is_finite() && (0.0..1.0).contains(&self.damping_ratio)) {
-            return bad("damping_ratio", self.damping_ratio);
+        let m = &self.modal;
+        if !(m.damping_ratio.is_finite() && (0.0..1.0).contains(&m.damping_ratio)) {
+            return bad("modal.damping_ratio", m.damping_ratio);
         }
-        if !(self.mode_cutoff_hz.is_finite() && self.mode_cutoff_hz > 0.0) {
-            return bad("mode_cutoff_hz", self.mode_cutoff_hz);
+        if !(m.cutoff_hz.is_finite() && m.cutoff_hz > 0.0) {
+            return bad("modal.cutoff_hz", m.cutoff_hz);
         }
         if !(self.acceleration_filter_hz.is_finite() && self.acceleration_filter_hz > 0.0) {
             return bad("acceleration_filter_hz", self.acceleration_filter_hz);

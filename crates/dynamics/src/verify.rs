@@ -16,6 +16,7 @@ use crate::DynamicsError;
 use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry};
 use crate::coupled::{RunOptions, SimulationCase, SimulationOutput, simulate_with};
 use crate::modes::{AnalyticBeam, BridgeModes};
+use crate::settings::Speed;
 use crate::train_subsystem::TrainSubsystem;
 use crate::vehicle::model::G;
 use crate::vehicle::{Consist, VehicleParams};
@@ -325,7 +326,10 @@ fn small_case(
         pier_b2_m: 1.8,
         delta_h_m: 0.0,
     };
-    let mut c = SimulationCase::new(spec, kmh);
+    let mut c = SimulationCase::new(
+        spec,
+        Speed::from_kmh(kmh).expect("verification speeds are in range"),
+    );
     let mut consist = Consist::single(VehicleParams::embedded("df4").expect("embedded"));
     consist
         .vehicles
@@ -336,14 +340,14 @@ fn small_case(
     consist
         .vehicles
         .push(VehicleParams::embedded("c62-empty").expect("embedded"));
-    let opts = RunOptions {
+    let mut opts = RunOptions {
         geometry: Some(geometry),
         modes: Some(BridgeModes::analytic(beam)),
         consist,
         ..RunOptions::default()
     };
     c.irregularity = class.map(|cl| curvebridge_track::IrregularityParams::fra(cl, 1000.0, 7));
-    c.dt = dt;
+    opts.settings.dt = dt;
     (c, opts)
 }
 

@@ -1,7 +1,6 @@
 //! Case runners: [`synthetic`], a cheap closed-form stand-in for exercising the sweep
 //! machinery (resume, shards, merge, outputs) — not physics — and the solver runner.
 
-use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use crate::case::{Case, CaseOutput, Peak, Responses, fnv1a};
@@ -67,27 +66,32 @@ pub fn synthetic(case: &Case) -> Result<CaseOutput> {
     })
 }
 
-/// A bridge's features, computed once by whichever worker needs them first.
-type FeatureCell = OnceLock<Result<[f64; 22], String>>;
+/// A bridge solved once for all its speeds: the design features (feature 0, the speed,
+/// is the case's) and the modes the simulation runs on, both from one modal analysis.
+#[derive(Debug)]
+struct SolvedBridge {
+    features: [f64; 22],
+    modes: curvebridge_dynamics::BridgeModes,
+}
 
-/// The solver runner: design features from the bridge's modal analysis (computed once per
-/// bridge and shared across its speeds — only `speed_kmh` differs) and the coupled
-/// simulation (`curvebridge_dynamics::simulate`) of the train over the bridge.
+/// A bridge's solution, computed once by whichever worker needs it first.
+type SolvedCell = OnceLock<Result<Arc<SolvedBridge>, String>>;
+
+/// The solver runner: the coupled simulation (`curvebridge_dynamics::simulate_with`) of
+/// the train over the bridge, on modes and with design features from one modal analysis
+/// per bridge, shared across its speeds.
 pub struct SolverRunner {
     route: curvebridge_track::Route,
     consist: curvebridge_dynamics::Consist,
-    features: Mutex<HashMap<String, Arc<FeatureCell>>>,
-    /// The bridge modes of the last few bridges run (cases are bridge-major, so a
-    /// bridge's five speeds share one modal analysis); bounded to keep memory flat.
-    modes: Mutex<Vec<(String, Arc<ModesCell>)>>,
+    settings: curvebridge_dynamics::SolverSettings,
+    /// The solved bridges of the last few bridges run (cases are bridge-major, so a
+    /// bridge's five speeds share one analysis); bounded to keep memory flat.
+    solved: Mutex<Vec<(String, Arc<SolvedCell>)>>,
     /// Irregularity samples shared by the speeds of one bridge.
     irregularity: Arc<curvebridge_dynamics::IrregularityCache>,
 }
 
-/// A bridge's modes for the simulation, computed once by whichever worker needs them first.
-type ModesCell = OnceLock<Result<curvebridge_dynamics::BridgeModes, String>>;
-
-/// Bridges whose modes and irregularity are kept at once (a few per worker thread).
+/// Bridges whose solution and irregularity are kept at once (a few per worker thread).
 const CACHED_BRIDGES: usize = 8;
 
 impl SolverRunner {
@@ -99,8 +103,8 @@ impl SolverRunner {
         SolverRunner {
             route,
             consist: consist.unwrap_or_else(curvebridge_dynamics::Consist::default_train),
-            features: Default::default(),
-            modes: Default::default(),
+            settings: Default::default(),
+            solved: Default::default(),
             irregularity: Arc::new(curvebridge_dynamics::IrregularityCache::new(CACHED_BRIDGES)),
         }
     }
@@ -121,9 +125,11 @@ impl SolverRunner {
         Ok(SolverRunner::new(study.route.clone(), consist))
     }
 
-    /// The simulation case of a study case.
-    pub fn simulation_case(&self, case: &Case) -> curvebridge_dynamics::SimulationCase {
-        let mut sim = curvebridge_dynamics::SimulationCase::new(case.row.to_spec(), case.speed_kmh);
+    /// The simulation case of a study case (its speed checked here, where it enters).
+    pub fn simulation_case(&self, case: &Case) -> Result<curvebridge_dynamics::SimulationCase> {
+        let speed = curvebridge_dynamics::Speed::from_kmh(case.speed_kmh)
+            .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))?;
+        let mut sim = curvebridge_dynamics::SimulationCase::new(case.row.to_spec(), speed);
         sim.irregularity = (case.irregularity_class > 0).then(|| {
             curvebridge_track::IrregularityParams::fra(
                 case.irregularity_class,
@@ -131,52 +137,52 @@ impl SolverRunner {
                 case.irregularity_seed,
             )
         });
-        sim.dt = case.dt_s;
-        sim
+        Ok(sim)
     }
 
-    /// The solver options of every case: this runner's route and train.
-    pub fn run_options(&self, history: bool) -> curvebridge_dynamics::RunOptions {
+    /// The solver options of a case: this runner's route, train and settings at the
+    /// case's time step.
+    pub fn run_options(&self, case: &Case, history: bool) -> curvebridge_dynamics::RunOptions {
+        let mut settings = self.settings.clone();
+        settings.dt = case.dt_s;
         curvebridge_dynamics::RunOptions {
             route: self.route.clone(),
             consist: self.consist.clone(),
+            settings,
             record_history: history,
             irregularity_cache: Some(self.irregularity.clone()),
             ..Default::default()
         }
     }
 
-    /// The bridge modes of a case, as `simulate` would compute them from `opts`, shared
-    /// by the cases of one bridge.
-    fn modes(
-        &self,
-        case: &Case,
-        opts: &curvebridge_dynamics::RunOptions,
-    ) -> Result<curvebridge_dynamics::BridgeModes> {
+    /// The case's bridge solved once: one modal analysis gives the design features and
+    /// the modes `simulate` would compute, shared by the cases of one bridge.
+    fn solved(&self, case: &Case) -> Result<Arc<SolvedBridge>> {
         let cell = {
-            let mut held = self.modes.lock().unwrap_or_else(|e| e.into_inner());
+            // A panic elsewhere cannot leave the list half-updated: take it as it is.
+            let mut held = self.solved.lock().unwrap_or_else(|e| e.into_inner());
             match held.iter().find(|(id, _)| *id == case.row.id) {
                 Some((_, c)) => c.clone(),
                 None => {
                     if held.len() >= CACHED_BRIDGES {
                         held.remove(0);
                     }
-                    let c = Arc::new(ModesCell::new());
+                    let c = Arc::new(SolvedCell::new());
                     held.push((case.row.id.clone(), c.clone()));
                     c
                 }
             }
         };
-        let s = &opts.settings;
-        let ms = curvebridge_bridge::ModalSettings {
-            cutoff_hz: s.mode_cutoff_hz,
-            min_modes: s.min_modes,
-            damping_ratio: s.damping_ratio,
-        };
         cell.get_or_init(|| {
-            curvebridge_bridge::modal_basis(&case.row.to_spec(), &self.route, &ms)
-                .map(curvebridge_dynamics::BridgeModes::Fe)
-                .map_err(|e| format!("bridge '{}': {e}", case.row.id))
+            let spec = case.row.to_spec();
+            let analysis = curvebridge_bridge::analyse(&spec, &self.route, &self.settings.modal)
+                .map_err(|e| format!("bridge {}: modal analysis: {e}", case.row.id))?;
+            let features = curvebridge_bridge::features::features_of(&analysis, &spec, 0.0)
+                .map_err(|e| format!("bridge {}: modal analysis: {e}", case.row.id))?;
+            Ok(Arc::new(SolvedBridge {
+                features: features.0,
+                modes: curvebridge_dynamics::BridgeModes::Fe(analysis.basis),
+            }))
         })
         .clone()
         .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
@@ -184,24 +190,7 @@ impl SolverRunner {
 
     /// The 22 design features of the case's bridge at the case's speed.
     pub fn features(&self, case: &Case) -> Result<[f64; 22]> {
-        let cell = self
-            .features
-            .lock()
-            .expect("no panics hold this lock")
-            .entry(case.row.id.clone())
-            .or_default()
-            .clone();
-        let at_any_speed = cell.get_or_init(|| {
-            curvebridge_bridge::design_features(
-                &case.row.to_spec(),
-                &self.route,
-                &curvebridge_bridge::ModalSettings::default(),
-                case.speed_kmh,
-            )
-            .map(|f| f.0)
-            .map_err(|e| format!("bridge {}: modal analysis: {e}", case.row.id))
-        });
-        let mut features = at_any_speed.clone().map_err(StudyError::Run)?;
+        let mut features = self.solved(case)?.features;
         features[0] = case.speed_kmh;
         Ok(features)
     }
@@ -222,9 +211,9 @@ impl SolverRunner {
         case: &Case,
         history: bool,
     ) -> Result<curvebridge_dynamics::SimulationOutput> {
-        let mut opts = self.run_options(history);
-        opts.modes = Some(self.modes(case, &opts)?);
-        curvebridge_dynamics::simulate_with(&self.simulation_case(case), &opts, &mut |_, _| {})
+        let mut opts = self.run_options(case, history);
+        opts.modes = Some(self.solved(case)?.modes.clone());
+        curvebridge_dynamics::simulate_with(&self.simulation_case(case)?, &opts, &mut |_, _| {})
             .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
     }
 }

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use curvebridge_cosim::{Algorithm, Subsystem, System};
-use curvebridge_dynamics::{RunOptions, RunPlan, SimulationCase};
+use curvebridge_dynamics::{RunOptions, RunPlan, SimulationCase, Speed};
 
 #[path = "../../train/src/model.rs"]
 #[allow(dead_code)]
@@ -114,10 +114,10 @@ fn main() {
         .find(|r| r.id == BRIDGE)
         .unwrap()
         .to_spec();
-    let opts = RunOptions::default();
-
-    let mut case = SimulationCase::new(spec.clone(), SPEED_KMH);
-    case.dt = DT;
+    let mut opts = RunOptions::default();
+    opts.settings.dt = DT;
+    let speed = Speed::from_kmh(SPEED_KMH).unwrap();
+    let case = SimulationCase::new(spec.clone(), speed);
     // Every figure is the best of 3 runs (wall time), as in the simulate benchmark.
     let best_of_3 = |f: &mut dyn FnMut()| {
         (0..3)
@@ -144,9 +144,7 @@ fn main() {
         spec.start_chainage_m,
         spec.start_chainage_m + spec.n_spans as f64 * spec.span_m,
     );
-    let mut settings = opts.settings.clone();
-    settings.dt = DT;
-    let plan = settings.run_plan(range, last, SPEED_KMH);
+    let plan = opts.settings.run_plan(range, last, speed);
     assert_eq!(plan.steps, steps);
 
     let mut reference = std::collections::HashMap::new();

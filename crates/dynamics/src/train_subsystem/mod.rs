@@ -25,35 +25,25 @@
 //! all the time. `simulate` sets the window to [bridge start − approach, bridge end], so
 //! every vehicle, not only the first, runs the same approach onto the bridge and no time
 //! is spent on vehicles that can no longer load it.
+//!
+//! | file | concern |
+//! |---|---|
+//! | `variables` | the variable table and the `Subsystem` interface |
+//! | `window` | building the vehicles, equilibrium, stepping a vehicle through the dynamic window |
+//! | `state` | FMU state save/restore |
+
+mod state;
+mod variables;
+mod window;
 
 use crate::bridge_subsystem::{WHEELSET_INPUTS, WHEELSET_OUTPUTS};
+use crate::settings::Speed;
 use crate::vehicle::{Consist, RailInput, SafetyPeaks, Vehicle, VehicleState, WheelsetLoad};
-use curvebridge_cosim::state::{StateReader, StateWriter};
-use curvebridge_cosim::{
-    Causality, Result, Start, Subsystem, SubsystemError, VarBlockExt, Variability, Variable,
-    VrBlock, all_finite, check_len,
-};
+use curvebridge_cosim::{VarTable, VrBlock};
+use variables::Role;
 
 const TAG: [u8; 4] = *b"CBTR";
 const VERSION: u32 = 2;
-const PEAK_NAMES: [(&str, &str); 5] = [
-    ("train.derailment_coefficient_peak", "1"),
-    ("train.wheel_unloading_peak", "1"),
-    ("train.wheelset_lateral_force_peak", "N"),
-    ("train.carbody_lateral_acc_peak", "m/s2"),
-    ("train.carbody_vertical_acc_peak", "m/s2"),
-];
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Role {
-    Speed,
-    Start,
-    DynamicFrom,
-    DynamicTo,
-    Input(usize, usize),
-    Output(usize, usize),
-    Peak(usize),
-}
 
 /// Where a vehicle is relative to the dynamic window (module doc).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,13 +78,12 @@ pub const DYNAMIC_WINDOW_DEFAULT_M: (f64, f64) = (-1.0e9, 1.0e9);
 #[derive(Debug, Clone)]
 pub struct TrainSubsystem {
     consist: Consist,
-    vars: Vec<Variable>,
-    roles: Vec<Role>,
+    table: VarTable<Role>,
     /// Wheelset distance behind wheelset 0 (m).
     offsets: Vec<f64>,
     /// First wheelset of each vehicle.
     first_ws: Vec<usize>,
-    speed_kmh: f64,
+    speed: Speed,
     start_s: f64,
     dyn_from: f64,
     dyn_to: f64,
@@ -128,94 +117,16 @@ impl TrainSubsystem {
             k += v.n_wheelsets();
         }
         let n = offsets.len();
-        let mut vars = Vec::new();
-        let mut roles = Vec::new();
-        let mut p = Variable::real("speed_kmh", 0, Causality::Parameter)
-            .with_unit("km/h")
-            .with_start(Start::Real(60.0))
-            .with_description("train speed");
-        p.variability = Variability::Fixed;
-        vars.push(p);
-        roles.push(Role::Speed);
-        let p = Variable::real("start_chainage_m", 1, Causality::Parameter)
-            .with_unit("m")
-            .with_start(Start::Real(0.0))
-            .with_description("chainage of wheelset 0 at the start time");
-        vars.push(p);
-        roles.push(Role::Start);
-        for (name, vr, role, x, what) in [
-            (
-                "dynamic_from_m",
-                2,
-                Role::DynamicFrom,
-                DYNAMIC_WINDOW_DEFAULT_M.0,
-                "a vehicle is integrated once its leading wheelset has reached this chainage",
-            ),
-            (
-                "dynamic_to_m",
-                3,
-                Role::DynamicTo,
-                DYNAMIC_WINDOW_DEFAULT_M.1,
-                "a vehicle is frozen once its trailing wheelset has passed this chainage",
-            ),
-        ] {
-            let mut p = Variable::real(name, vr, Causality::Parameter)
-                .with_unit("m")
-                .with_start(Start::Real(x))
-                .with_description(what);
-            p.variability = Variability::Fixed;
-            vars.push(p);
-            roles.push(role);
-        }
-        let units_in = ["m", "m", "rad", "m/s", "m/s", "rad/s", "1/m", "rad"];
-        let units_out = ["m", "N", "N", "N.m"];
-        let mut vr = 4u32;
-        for j in 0..n {
-            for (k, (name, u)) in WHEELSET_OUTPUTS.iter().zip(units_in).enumerate() {
-                vars.push(
-                    Variable::real(format!("wheelset[{j}].{name}"), vr, Causality::Input)
-                        .with_unit(u)
-                        .with_description("rail under the wheelset / track geometry"),
-                );
-                roles.push(Role::Input(j, k));
-                vr += 1;
-            }
-        }
-        for j in 0..n {
-            for (k, (name, u)) in WHEELSET_INPUTS.iter().zip(units_out).enumerate() {
-                vars.push(
-                    Variable::real(format!("wheelset[{j}].{name}"), vr, Causality::Output)
-                        .with_unit(u)
-                        .with_description(if k == 0 {
-                            "chainage of the wheelset"
-                        } else {
-                            "load of the wheelset on the rails, moving track frame"
-                        }),
-                );
-                roles.push(Role::Output(j, k));
-                vr += 1;
-            }
-        }
-        for (i, (name, u)) in PEAK_NAMES.iter().enumerate() {
-            vars.push(
-                Variable::real(*name, vr, Causality::Output)
-                    .with_unit(u)
-                    .with_description("running maximum over the train"),
-            );
-            roles.push(Role::Peak(i));
-            vr += 1;
-        }
+        let table = variables::table(n);
         let first = |names: &[&str]| format!("wheelset[0].{}", names[0]);
-        let (fi, fo) = (first(&WHEELSET_OUTPUTS), first(&WHEELSET_INPUTS));
-        let input_block = vars.block_of(|v| v.name == fi, WHEELSET_OUTPUTS.len() * n);
-        let output_block = vars.block_of(|v| v.name == fo, WHEELSET_INPUTS.len() * n);
+        let input_block = table.block(&first(&WHEELSET_OUTPUTS), WHEELSET_OUTPUTS.len() * n);
+        let output_block = table.block(&first(&WHEELSET_INPUTS), WHEELSET_INPUTS.len() * n);
         TrainSubsystem {
             consist,
-            vars,
-            roles,
+            table,
             offsets,
             first_ws,
-            speed_kmh: 60.0,
+            speed: variables::default_speed(),
             start_s: 0.0,
             dyn_from: DYNAMIC_WINDOW_DEFAULT_M.0,
             dyn_to: DYNAMIC_WINDOW_DEFAULT_M.1,
@@ -253,7 +164,7 @@ impl TrainSubsystem {
     /// Chainage of wheelset j at time t (m).
     #[inline]
     pub fn chainage(&self, j: usize, t: f64) -> f64 {
-        self.start_s + self.speed_kmh / 3.6 * (t - self.t0) - self.offsets[j]
+        self.start_s + self.speed.m_s() * (t - self.t0) - self.offsets[j]
     }
 
     /// Set the rail input of wheelset j.
@@ -290,91 +201,18 @@ impl TrainSubsystem {
             .fold(SafetyPeaks::default(), |a, v| a.max(v.state.peaks))
     }
 
-    fn build(&mut self, h: f64) -> Result<()> {
-        let v = self.speed_kmh / 3.6;
-        let mut vehicles = Vec::with_capacity(self.consist.vehicles.len());
-        for (i, p) in self.consist.vehicles.iter().enumerate() {
-            let mut veh = Vehicle::new(p, v, h)
-                .map_err(|e| SubsystemError::Initialization(format!("vehicle {i}: {e}")))?;
-            if let Some(old) = self.vehicles.get(i) {
-                veh.state = old.state.clone();
-            }
-            vehicles.push(veh);
-        }
-        self.checkpoint = vehicles.iter().map(|v| v.state.clone()).collect();
-        if self.phase.len() != vehicles.len() {
-            self.phase = vec![Phase::Waiting; vehicles.len()];
-        }
-        self.checkpoint_phase = self.phase.clone();
-        self.vehicles = vehicles;
-        self.h = h;
-        Ok(())
-    }
-
-    fn equilibrate(&mut self) -> Result<()> {
-        for (i, veh) in self.vehicles.iter_mut().enumerate() {
-            let f = self.first_ws[i];
-            let rails = &self.rails[f..f + veh.n_wheelsets()];
-            veh.equilibrate(rails)
-                .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
-            self.loads[f..f + veh.n_wheelsets()].copy_from_slice(veh.loads());
-        }
-        Ok(())
-    }
-
-    /// Advance vehicle `i` to the end of the current step (time `self.t_end`), as its
-    /// phase in the dynamic window says.
-    fn step_vehicle(&mut self, i: usize) -> Result<()> {
-        let f = self.first_ws[i];
-        let n = self.vehicles[i].n_wheelsets();
-        let t1 = self.t_end;
-        let (lead, trail) = (self.chainage(f, t1), self.chainage(f + n - 1, t1));
-        let rails = &self.rails[f..f + n];
-        let veh = &mut self.vehicles[i];
-        match self.phase[i] {
-            Phase::Waiting if lead >= self.dyn_from => {
-                veh.equilibrate(rails).map_err(|e| SubsystemError::Step {
-                    t: self.t,
-                    reason: format!("vehicle {i} entering the dynamic window: {e}"),
-                })?;
-                veh.adopt_rail_velocities(rails);
-                self.phase[i] = Phase::Dynamic;
-            }
-            Phase::Dynamic if trail > self.dyn_to => {
-                self.phase[i] = Phase::Done;
-            }
-            Phase::Dynamic => veh.step(rails),
-            Phase::Waiting | Phase::Done => return Ok(()),
-        }
-        self.loads[f..f + n].copy_from_slice(self.vehicles[i].loads());
-        Ok(())
-    }
-
-    /// In-process coupling iteration: restore vehicle `i` to its state at the start of the
-    /// current step and step it again with the current inputs (same code as `do_step`).
-    pub fn restep_vehicle(&mut self, i: usize) -> Result<()> {
-        match self.checkpoint_phase[i] {
-            Phase::Dynamic => self.vehicles[i].state.clone_from(&self.checkpoint[i]),
-            // Entering the window re-equilibrates from scratch: nothing to restore.
-            Phase::Waiting => {}
-            Phase::Done => return Ok(()),
-        }
-        self.phase[i] = self.checkpoint_phase[i];
-        self.step_vehicle(i)
-    }
-
     /// The rail inputs as one flat array in value-reference order (8 per wheelset, the
     /// field order of [`RailInput`]).
-    fn rail_values(&self) -> &[f64] {
+    pub(super) fn rail_values(&self) -> &[f64] {
         bytemuck::cast_slice(&self.rails)
     }
 
-    fn rail_values_mut(&mut self) -> &mut [f64] {
+    pub(super) fn rail_values_mut(&mut self) -> &mut [f64] {
         bytemuck::cast_slice_mut(&mut self.rails)
     }
 
     /// Output k of wheelset j: chainage, then the loads Fy, Fz, Mx.
-    fn output(&self, j: usize, k: usize) -> f64 {
+    pub(super) fn output(&self, j: usize, k: usize) -> f64 {
         let l = &self.loads[j];
         match k {
             0 => self.chainage(j, self.t),
@@ -401,443 +239,5 @@ impl TrainSubsystem {
     }
 }
 
-impl Subsystem for TrainSubsystem {
-    fn model_name(&self) -> &str {
-        "curvebridge_train"
-    }
-
-    fn variables(&self) -> &[Variable] {
-        &self.vars
-    }
-
-    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
-        check_len("set_real", vr.len(), values.len())?;
-        if let Some(o) = self.input_block.offset(vr)
-            && all_finite(values)
-        {
-            self.rail_values_mut()[o..o + vr.len()].copy_from_slice(values);
-            return Ok(());
-        }
-        for (&r, &x) in vr.iter().zip(values) {
-            let role = *self
-                .roles
-                .get(r as usize)
-                .ok_or(SubsystemError::UnknownValueReference(r))?;
-            curvebridge_cosim::check_finite(&self.vars, r, x)?;
-            match role {
-                Role::Speed | Role::Start | Role::DynamicFrom | Role::DynamicTo
-                    if !self.vehicles.is_empty() =>
-                {
-                    return Err(SubsystemError::NotSettable {
-                        name: self.vars[r as usize].name.clone(),
-                        when: "after initialisation".into(),
-                    });
-                }
-                Role::Speed if !(x > 0.0 && x <= 400.0) => {
-                    return Err(SubsystemError::InvalidValue {
-                        name: "speed_kmh".into(),
-                        reason: format!("{x} is not in (0, 400] km/h"),
-                    });
-                }
-                Role::Speed => self.speed_kmh = x,
-                Role::Start => self.start_s = x,
-                Role::DynamicFrom => self.dyn_from = x,
-                Role::DynamicTo => self.dyn_to = x,
-                Role::Input(j, k) => self.rail_values_mut()[8 * j + k] = x,
-                _ => {
-                    return Err(SubsystemError::NotSettable {
-                        name: self.vars[r as usize].name.clone(),
-                        when: "(it is an output)".into(),
-                    });
-                }
-            }
-        }
-        Ok(())
-    }
-
-    fn get_real(&self, vr: &[u32], values: &mut [f64]) -> Result<()> {
-        check_len("get_real", vr.len(), values.len())?;
-        if let Some(o) = self.output_block.offset(vr) {
-            for (i, out) in (o..).zip(values.iter_mut()) {
-                *out = self.output(i / 4, i % 4);
-            }
-            return Ok(());
-        }
-        if let Some(o) = self.input_block.offset(vr) {
-            values.copy_from_slice(&self.rail_values()[o..o + vr.len()]);
-            return Ok(());
-        }
-        let peaks = self.safety_peaks();
-        for (&r, o) in vr.iter().zip(values.iter_mut()) {
-            let role = *self
-                .roles
-                .get(r as usize)
-                .ok_or(SubsystemError::UnknownValueReference(r))?;
-            *o = match role {
-                Role::Speed => self.speed_kmh,
-                Role::Start => self.start_s,
-                Role::DynamicFrom => self.dyn_from,
-                Role::DynamicTo => self.dyn_to,
-                Role::Input(j, k) => self.rail_values()[8 * j + k],
-                Role::Output(j, k) => self.output(j, k),
-                Role::Peak(i) => [
-                    peaks.derailment_coefficient,
-                    peaks.wheel_unloading,
-                    peaks.wheelset_lateral_force_n,
-                    peaks.carbody_lateral_acc,
-                    peaks.carbody_vertical_acc,
-                ][i],
-            };
-        }
-        Ok(())
-    }
-
-    fn setup(&mut self, start_time: f64, _stop_time: Option<f64>) -> Result<()> {
-        self.t0 = start_time;
-        self.t = start_time;
-        Ok(())
-    }
-
-    fn initialize(&mut self) -> Result<()> {
-        self.phase = vec![Phase::Waiting; self.consist.vehicles.len()];
-        self.build(self.h)?;
-        self.equilibrate()?;
-        self.equilibrated = false;
-        Ok(())
-    }
-
-    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
-        curvebridge_cosim::check_step(!self.vehicles.is_empty(), t, h)?;
-        if h != self.h {
-            self.build(h)?;
-        }
-        if !self.equilibrated {
-            self.equilibrate()?;
-            self.equilibrated = true;
-            // Vehicles already inside the window start from this equilibrium now.
-            for i in 0..self.vehicles.len() {
-                if self.phase[i] == Phase::Waiting
-                    && self.chainage(self.first_ws[i], t) >= self.dyn_from
-                {
-                    self.phase[i] = Phase::Dynamic;
-                }
-            }
-        }
-        // Only an integrated vehicle needs its state kept for `restep_vehicle`.
-        for ((c, v), p) in self
-            .checkpoint
-            .iter_mut()
-            .zip(&self.vehicles)
-            .zip(&self.phase)
-        {
-            if *p == Phase::Dynamic {
-                c.clone_from(&v.state);
-            }
-        }
-        self.checkpoint_phase.clone_from(&self.phase);
-        self.t_end = t + h;
-        for i in 0..self.vehicles.len() {
-            self.step_vehicle(i)?;
-        }
-        self.t = t + h;
-        if self
-            .loads
-            .iter()
-            .any(|l| !(l.fy.is_finite() && l.fz.is_finite()))
-        {
-            return Err(SubsystemError::Step {
-                t,
-                reason: "wheel–rail forces are not finite".into(),
-            });
-        }
-        Ok(())
-    }
-
-    fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
-        let mut w = StateWriter::new(out, TAG, VERSION);
-        w.f64(self.speed_kmh)
-            .f64(self.start_s)
-            .f64(self.dyn_from)
-            .f64(self.dyn_to)
-            .f64(self.t0)
-            .f64(self.t)
-            .f64(self.h);
-        w.bool(!self.vehicles.is_empty()).bool(self.equilibrated);
-        let mut flat = Vec::new();
-        for v in &self.vehicles {
-            v.state.flatten(&mut flat);
-        }
-        w.f64s(&flat);
-        let phases: Vec<f64> = self.phase.iter().map(|p| p.code()).collect();
-        w.f64s(&phases);
-        let mut io = Vec::with_capacity(13 * self.rails.len());
-        for (r, l) in self.rails.iter().zip(&self.loads) {
-            io.extend_from_slice(&[
-                r.y,
-                r.z,
-                r.roll,
-                r.vy,
-                r.vz,
-                r.vroll,
-                r.curvature,
-                r.cant,
-                l.fy,
-                l.fz,
-                l.mx,
-                l.q_over_p,
-                l.unloading,
-            ]);
-        }
-        w.f64s(&io);
-        Ok(())
-    }
-
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
-        let mut r = StateReader::new(bytes, TAG, VERSION)?;
-        let (speed, start) = (r.f64()?, r.f64()?);
-        let (dyn_from, dyn_to) = (r.f64()?, r.f64()?);
-        let (t0, t, h) = (r.f64()?, r.f64()?, r.f64()?);
-        let (built, eq) = (r.bool()?, r.bool()?);
-        let flat = r.f64s()?;
-        let phases = r.f64s()?;
-        let io = r.f64s()?;
-        r.finish()?;
-        if io.len() != 13 * self.rails.len() {
-            return Err(SubsystemError::State("state is for another consist".into()));
-        }
-        if built && (self.vehicles.is_empty() || speed != self.speed_kmh) {
-            return Err(SubsystemError::State(
-                "initialise with the same parameters before restoring".into(),
-            ));
-        }
-        let need: usize = self.vehicles.iter().map(|v| v.state.flat_len()).sum();
-        if built && need != flat.len() {
-            return Err(SubsystemError::State(format!(
-                "state holds {} values, model has {need}",
-                flat.len()
-            )));
-        }
-        let phase: Option<Vec<Phase>> = phases.iter().map(|&x| Phase::from_code(x)).collect();
-        let phase = phase.ok_or_else(|| SubsystemError::State("bad vehicle phase".into()))?;
-        if built && phase.len() != self.vehicles.len() {
-            return Err(SubsystemError::State(format!(
-                "state holds {} vehicle phases, model has {} vehicles",
-                phase.len(),
-                self.vehicles.len()
-            )));
-        }
-        if built && h != self.h {
-            self.build(h)?;
-        }
-        self.phase = phase;
-        self.dyn_from = dyn_from;
-        self.dyn_to = dyn_to;
-        self.start_s = start;
-        self.t0 = t0;
-        self.t = t;
-        self.equilibrated = eq;
-        let mut pos = 0;
-        for v in self.vehicles.iter_mut() {
-            let n = v.state.flat_len();
-            v.state.unflatten(&flat[pos..pos + n]);
-            pos += n;
-        }
-        for (k, (r, l)) in self.rails.iter_mut().zip(self.loads.iter_mut()).enumerate() {
-            let x = &io[13 * k..13 * k + 13];
-            *r = RailInput {
-                y: x[0],
-                z: x[1],
-                roll: x[2],
-                vy: x[3],
-                vz: x[4],
-                vroll: x[5],
-                curvature: x[6],
-                cant: x[7],
-            };
-            *l = WheelsetLoad {
-                fy: x[8],
-                fz: x[9],
-                mx: x[10],
-                q_over_p: x[11],
-                unloading: x[12],
-            };
-        }
-        // Vehicle-internal load caches follow from the state at the next step.
-        Ok(())
-    }
-
-    fn reset(&mut self) -> Result<()> {
-        *self = TrainSubsystem::new(self.consist.clone());
-        Ok(())
-    }
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry};
-    use crate::modes::{AnalyticBeam, BridgeModes};
-    use crate::vehicle::VehicleParams;
-
-    fn pair() -> (TrainSubsystem, BridgeSubsystem) {
-        pair_with_window(DYNAMIC_WINDOW_DEFAULT_M)
-    }
-
-    fn pair_with_window(window: (f64, f64)) -> (TrainSubsystem, BridgeSubsystem) {
-        let mut c = Consist::single(VehicleParams::embedded("c62-loaded").unwrap());
-        c.vehicles
-            .push(VehicleParams::embedded("c62-empty").unwrap());
-        let mut t = TrainSubsystem::new(c);
-        let n = t.n_wheelsets();
-        let mut b = BridgeSubsystem::with_modes(
-            TrackGeometry::Uniform {
-                curvature: 1.0 / 400.0,
-                cant: 0.05,
-            },
-            BridgeModes::analytic(AnalyticBeam::typical(16.0, 2, 10.0)),
-            n,
-        );
-        t.set_real(&[1, 2, 3], &[12.0, window.0, window.1]).unwrap();
-        b.set_integer(&[0, 1], &[5, 9]).unwrap();
-        t.setup(0.0, None).unwrap();
-        b.setup(0.0, Some(3.0)).unwrap();
-        t.initialize().unwrap();
-        b.initialize().unwrap();
-        (t, b)
-    }
-
-    fn exchange(t: &mut TrainSubsystem, b: &mut BridgeSubsystem, h: f64, k: usize) {
-        let n = t.n_wheelsets();
-        for j in 0..n {
-            let l = *t.load(j);
-            b.set_wheelset(j, t.chainage(j, (k + 1) as f64 * h), l.fy, l.fz, l.mx);
-        }
-        b.do_step(k as f64 * h, h).unwrap();
-        for j in 0..n {
-            let o = b.wheelset_outputs(j);
-            t.set_rail(j, RailInput::from_outputs(o));
-        }
-        t.do_step(k as f64 * h, h).unwrap();
-    }
-
-    /// Exchange and step steps `ks` (h = 1 ms); then the saved states of the train and
-    /// the bridge.
-    fn advance_and_save(
-        t: &mut TrainSubsystem,
-        b: &mut BridgeSubsystem,
-        ks: std::ops::Range<usize>,
-    ) -> (Vec<u8>, Vec<u8>) {
-        for k in ks {
-            exchange(t, b, 1e-3, k);
-        }
-        let (mut st, mut sb) = (Vec::new(), Vec::new());
-        t.save_state(&mut st).unwrap();
-        b.save_state(&mut sb).unwrap();
-        (st, sb)
-    }
-
-    /// Restore both subsystems.
-    fn restore(t: &mut TrainSubsystem, b: &mut BridgeSubsystem, (st, sb): &(Vec<u8>, Vec<u8>)) {
-        t.restore_state(st).unwrap();
-        b.restore_state(sb).unwrap();
-    }
-
-    #[test]
-    fn save_restore_and_redo_is_bit_identical_for_both_subsystems() {
-        let (mut t, mut b) = pair();
-        let saved = advance_and_save(&mut t, &mut b, 0..1500);
-        let first = advance_and_save(&mut t, &mut b, 1500..1800);
-        restore(&mut t, &mut b, &saved);
-        assert_eq!(first, advance_and_save(&mut t, &mut b, 1500..1800));
-        // Restoring into a fresh, initialised pair works too.
-        let (mut t2, mut b2) = pair();
-        restore(&mut t2, &mut b2, &saved);
-        assert_eq!(first, advance_and_save(&mut t2, &mut b2, 1500..1800));
-    }
-
-    #[test]
-    fn dynamic_window_phases_survive_save_restore_bit_identically() {
-        // Vehicle 1 enters the window and vehicle 0 leaves it within steps 1500–1800
-        // (lead of vehicle 0 at 37 m at t = 1.5 s, 16.7 m/s); a restore in between redoes
-        // both transitions exactly.
-        let (mut t, mut b) = pair_with_window((26.0, 30.0));
-        let saved = advance_and_save(&mut t, &mut b, 0..1500);
-        assert!(t.is_dynamic(0) && !t.is_dynamic(1));
-        let first = advance_and_save(&mut t, &mut b, 1500..1800);
-        assert!(!t.is_dynamic(0) && t.is_dynamic(1));
-        restore(&mut t, &mut b, &saved);
-        assert_eq!(first, advance_and_save(&mut t, &mut b, 1500..1800));
-        // A vehicle that entered the window starts from equilibrium: its wheel loads sum
-        // to its weight reduced by the cant (seed eq. 9–10), within 2 % one step later.
-        let n1 = t.vehicle_wheelsets(1);
-        let p = &t.consist().vehicles[1];
-        let w = p.total_mass_kg() * crate::vehicle::model::G * 0.05f64.cos();
-        let fy: f64 = n1.map(|j| t.load(j).fy).sum();
-        assert!((fy + w).abs() / w < 0.02, "{fy} vs {w}");
-    }
-
-    #[test]
-    fn variables_are_consistent_and_bad_inputs_rejected() {
-        let (mut t, mut b) = pair();
-        let n = t.n_wheelsets();
-        // Every train input has a bridge output of the same name and vice versa.
-        for v in t
-            .variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Input)
-        {
-            assert!(
-                b.variables()
-                    .iter()
-                    .any(|w| w.name == v.name && w.causality == Causality::Output),
-                "{}",
-                v.name
-            );
-        }
-        for v in b
-            .variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Input)
-        {
-            assert!(
-                t.variables()
-                    .iter()
-                    .any(|w| w.name == v.name && w.causality == Causality::Output),
-                "{}",
-                v.name
-            );
-        }
-        assert_eq!(
-            t.variables()
-                .iter()
-                .filter(|v| v.causality == Causality::Output)
-                .count(),
-            4 * n + 5
-        );
-        let fy = t
-            .variables()
-            .iter()
-            .find(|v| v.name == "wheelset[0].rail_y")
-            .unwrap()
-            .value_reference;
-        assert!(matches!(
-            t.set_real(&[fy], &[f64::NAN]),
-            Err(SubsystemError::InvalidValue { .. })
-        ));
-        let s = b
-            .variables()
-            .iter()
-            .find(|v| v.name == "wheelset[0].Fy")
-            .unwrap()
-            .value_reference;
-        assert!(matches!(
-            b.set_real(&[s], &[f64::INFINITY]),
-            Err(SubsystemError::InvalidValue { .. })
-        ));
-        assert!(matches!(
-            t.set_real(&[0], &[50.0]),
-            Err(SubsystemError::NotSettable { .. })
-        ));
-        assert!(b.restore_state(b"nonsense").is_err());
-    }
-}
+mod tests;

@@ -1,0 +1,396 @@
+//! The variable table of the track–bridge subsystem (names, units, value references
+//! in declaration order: the parameters, the wheelset inputs and outputs as two
+//! consecutive blocks, the monitors with their running peaks) and its
+//! `curvebridge_cosim::Subsystem` interface.
+
+use super::{
+    BridgeSubsystem, INPUT_UNITS, OUTPUT_UNITS, PIER_OUT, SPAN_OUT, WHEELSET_INPUTS,
+    WHEELSET_OUTPUTS,
+};
+use crate::settings::Speed;
+use curvebridge_bridge::ModalSettings;
+use curvebridge_cosim::{
+    Causality, Result, Start, Subsystem, SubsystemError, VarTable, Variable, all_finite, check_len,
+};
+
+/// The value references of the subsystem's Integer and String parameters.
+pub mod vr {
+    /// Integer `irregularity_class`: FRA class 1–6, 0 = none.
+    pub const IRREGULARITY_CLASS: u32 = 0;
+    /// Integer `irregularity_seed`.
+    pub const IRREGULARITY_SEED: u32 = 1;
+    /// Integer `min_modes`.
+    pub const MIN_MODES: u32 = 2;
+    /// String `bridge_id`.
+    pub const BRIDGE_ID: u32 = 0;
+}
+
+/// Start value of `speed_kmh` (km/h).
+const DEFAULT_SPEED_KMH: f64 = 60.0;
+/// Start value of `irregularity_fade_m` (m).
+pub(super) const DEFAULT_FADE_M: f64 = 20.0;
+/// Start chainage of a wheelset input: far off the bridge, so "not on the track" (m).
+pub(super) const OFF_TRACK_S: f64 = -1.0e9;
+
+/// What a Real value reference stands for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum RealRole {
+    Speed,
+    Damping,
+    Cutoff,
+    FadeStart,
+    FadeLen,
+    Input(usize, usize),
+    Output(usize, usize),
+    /// (slot, peak?) into the monitor value arrays.
+    Monitor(usize, bool),
+}
+
+pub(super) fn default_speed() -> Speed {
+    Speed::from_kmh(DEFAULT_SPEED_KMH).expect("the default speed is in range")
+}
+
+
+/// Monitor slots of `max_spans` spans: 4 per span, 2 per pier.
+pub(super) fn monitor_count(max_spans: usize) -> usize {
+    SPAN_OUT.len() * max_spans + PIER_OUT.len() * max_spans.saturating_sub(1)
+}
+
+/// The variables of a bridge of up to `max_spans` spans under `n_ws` wheelsets.
+pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<RealRole> {
+    let mut t = VarTable::new();
+    let d = ModalSettings::default();
+    for (name, unit, start, desc, role) in [
+        (
+            "speed_kmh",
+            "km/h",
+            DEFAULT_SPEED_KMH,
+            "train speed (convective rail velocity v ∂/∂s)",
+            RealRole::Speed,
+        ),
+        (
+            "damping_ratio",
+            "1",
+            d.damping_ratio,
+            "modal damping ratio of every mode",
+            RealRole::Damping,
+        ),
+        (
+            "mode_cutoff_hz",
+            "Hz",
+            d.cutoff_hz,
+            "keep modes below this frequency",
+            RealRole::Cutoff,
+        ),
+        (
+            "irregularity_fade_start_m",
+            "m",
+            0.0,
+            "chainage where the irregularity starts fading in",
+            RealRole::FadeStart,
+        ),
+        (
+            "irregularity_fade_m",
+            "m",
+            DEFAULT_FADE_M,
+            "fade-in length of the irregularity",
+            RealRole::FadeLen,
+        ),
+    ] {
+        t.parameter(name, unit, start, desc, role);
+    }
+    for j in 0..n_ws {
+        for (k, (name, unit)) in WHEELSET_INPUTS.iter().zip(INPUT_UNITS).enumerate() {
+            let (desc, start) = if k == 0 {
+                ("chainage of the wheelset", OFF_TRACK_S)
+            } else {
+                (
+                    "force/moment of the wheelset on the rails, moving track frame",
+                    0.0,
+                )
+            };
+            let name = format!("wheelset[{j}].{name}");
+            t.real(name, Causality::Input, unit, desc, RealRole::Input(j, k))
+                .start = Some(Start::Real(start));
+        }
+    }
+    for j in 0..n_ws {
+        for (k, (name, unit)) in WHEELSET_OUTPUTS.iter().zip(OUTPUT_UNITS).enumerate() {
+            t.real(
+                format!("wheelset[{j}].{name}"),
+                Causality::Output,
+                unit,
+                "rail under the wheelset (bridge + irregularity) / track geometry",
+                RealRole::Output(j, k),
+            );
+        }
+    }
+    // Monitored responses: every span's, then every pier's, each with its running peak.
+    let mut slot = 0;
+    let families: [(&str, &[(&str, &str)], usize); 2] = [
+        ("span", &SPAN_OUT, max_spans),
+        ("pier", &PIER_OUT, max_spans.saturating_sub(1)),
+    ];
+    for (family, outputs, count) in families {
+        for i in 0..count {
+            for &(name, unit) in outputs {
+                for peak in [false, true] {
+                    let suffix = if peak { "_peak" } else { "" };
+                    t.real(
+                        format!("{family}[{i}].{name}{suffix}"),
+                        Causality::Output,
+                        unit,
+                        "monitored response",
+                        RealRole::Monitor(slot, peak),
+                    );
+                }
+                slot += 1;
+            }
+        }
+    }
+    for (name, start, desc) in [
+        (
+            "irregularity_class",
+            Start::Integer(0),
+            "FRA class 1–6, 0 = no irregularity",
+        ),
+        (
+            "irregularity_seed",
+            Start::Integer(1),
+            "seed of the irregularity phases",
+        ),
+        (
+            "min_modes",
+            Start::Integer(d.min_modes as i32),
+            "keep at least this many modes",
+        ),
+        (
+            "bridge_id",
+            Start::String(bridge_id.to_string()),
+            "which bridge of the inventory",
+        ),
+    ] {
+        t.other_parameter(name, start, desc);
+    }
+    t
+}
+
+impl Subsystem for BridgeSubsystem {
+    fn model_name(&self) -> &str {
+        "curvebridge_bridge"
+    }
+
+    fn variables(&self) -> &[Variable] {
+        self.table.variables()
+    }
+
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
+        check_len("set_real", vr.len(), values.len())?;
+        if let Some(o) = self.input_block.offset(vr)
+            && all_finite(values)
+        {
+            self.inputs[o..o + vr.len()].copy_from_slice(values);
+            return Ok(());
+        }
+        for (&r, &x) in vr.iter().zip(values) {
+            let role = self.table.role(r)?;
+            self.table.check_finite(r, x)?;
+            let param = |b: &Self| -> Result<()> {
+                if b.built.is_some() {
+                    Err(b.table.not_settable(r, "after initialisation"))
+                } else {
+                    Ok(())
+                }
+            };
+            match role {
+                RealRole::Speed => {
+                    param(self)?;
+                    self.speed = Speed::any_kmh(x)
+                }
+                RealRole::Damping => {
+                    param(self)?;
+                    if !(0.0..1.0).contains(&x) {
+                        return Err(SubsystemError::InvalidValue {
+                            name: "damping_ratio".into(),
+                            reason: format!("{x} is not in [0, 1)"),
+                        });
+                    }
+                    self.modal.damping_ratio = x
+                }
+                RealRole::Cutoff => {
+                    param(self)?;
+                    self.modal.cutoff_hz = x
+                }
+                RealRole::FadeStart => {
+                    param(self)?;
+                    self.fade_start_m = x
+                }
+                RealRole::FadeLen => {
+                    param(self)?;
+                    self.fade_m = x.max(0.0)
+                }
+                RealRole::Input(j, k) => self.inputs[4 * j + k] = x,
+                _ => return Err(self.table.not_settable(r, "(it is an output)")),
+            }
+        }
+        Ok(())
+    }
+
+    fn get_real(&self, vr: &[u32], values: &mut [f64]) -> Result<()> {
+        check_len("get_real", vr.len(), values.len())?;
+        for (block, array) in [
+            (&self.output_block, &self.outputs),
+            (&self.input_block, &self.inputs),
+        ] {
+            if let Some(o) = block.offset(vr) {
+                values.copy_from_slice(&array[o..o + vr.len()]);
+                return Ok(());
+            }
+        }
+        for (&r, o) in vr.iter().zip(values.iter_mut()) {
+            *o = match self.table.role(r)? {
+                RealRole::Speed => self.speed.kmh(),
+                RealRole::Damping => self.modal.damping_ratio,
+                RealRole::Cutoff => self.modal.cutoff_hz,
+                RealRole::FadeStart => self.fade_start_m,
+                RealRole::FadeLen => self.fade_m,
+                RealRole::Input(j, k) => self.inputs[4 * j + k],
+                RealRole::Output(j, k) => self.outputs[8 * j + k],
+                RealRole::Monitor(s, false) => self.mon[s],
+                RealRole::Monitor(s, true) => self.mon_peak[s],
+            };
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
+        check_len("set_integer", vr.len(), values.len())?;
+        for (&r, &x) in vr.iter().zip(values) {
+            if self.built.is_some() {
+                return Err(SubsystemError::NotSettable {
+                    name: format!("integer {r}"),
+                    when: "after initialisation".into(),
+                });
+            }
+            match r {
+                vr::IRREGULARITY_CLASS if (0..=6).contains(&x) => self.irr_class = x,
+                vr::IRREGULARITY_CLASS => {
+                    return Err(SubsystemError::InvalidValue {
+                        name: "irregularity_class".into(),
+                        reason: format!("{x} is not 0 (none) or an FRA class 1–6"),
+                    });
+                }
+                vr::IRREGULARITY_SEED => self.irr_seed = x,
+                vr::MIN_MODES if x >= 1 => self.modal.min_modes = x as usize,
+                vr::MIN_MODES => {
+                    return Err(SubsystemError::InvalidValue {
+                        name: "min_modes".into(),
+                        reason: format!("{x} < 1"),
+                    });
+                }
+                _ => return Err(SubsystemError::UnknownValueReference(r)),
+            }
+        }
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: &[u32], values: &mut [i32]) -> Result<()> {
+        check_len("get_integer", vr.len(), values.len())?;
+        for (&r, o) in vr.iter().zip(values.iter_mut()) {
+            *o = match r {
+                vr::IRREGULARITY_CLASS => self.irr_class,
+                vr::IRREGULARITY_SEED => self.irr_seed,
+                vr::MIN_MODES => self.modal.min_modes as i32,
+                _ => return Err(SubsystemError::UnknownValueReference(r)),
+            };
+        }
+        Ok(())
+    }
+
+    fn set_string(&mut self, vr: &[u32], values: &[&str]) -> Result<()> {
+        check_len("set_string", vr.len(), values.len())?;
+        for (&r, &x) in vr.iter().zip(values) {
+            if r != vr::BRIDGE_ID {
+                return Err(SubsystemError::UnknownValueReference(r));
+            }
+            if self.built.is_some() {
+                return Err(SubsystemError::NotSettable {
+                    name: "bridge_id".into(),
+                    when: "after initialisation".into(),
+                });
+            }
+            self.bridge_id = x.to_string();
+        }
+        Ok(())
+    }
+
+    fn get_string(&self, vr: &[u32], values: &mut [String]) -> Result<()> {
+        check_len("get_string", vr.len(), values.len())?;
+        for (&r, o) in vr.iter().zip(values.iter_mut()) {
+            if r != vr::BRIDGE_ID {
+                return Err(SubsystemError::UnknownValueReference(r));
+            }
+            *o = self.bridge_id.clone();
+        }
+        Ok(())
+    }
+
+    fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
+        self.t = start_time;
+        self.stop_time_hint = stop_time;
+        Ok(())
+    }
+
+    fn initialize(&mut self) -> Result<()> {
+        self.build_model(self.stop_time_hint)?;
+        self.mon.fill(0.0);
+        self.mon_peak.fill(0.0);
+        self.mon_filter.fill([0.0; 4]);
+        self.compute_outputs();
+        self.update_monitors(0.0);
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        curvebridge_cosim::check_step(self.built.is_some(), t, h)?;
+        self.advance(h);
+        self.compute_outputs();
+        self.update_monitors(h);
+        self.t = t + h;
+        if self.q.iter().any(|x| !x.is_finite()) {
+            return Err(SubsystemError::Step {
+                t,
+                reason: "bridge response is not finite".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        self.write_state(out);
+        Ok(())
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.read_state(bytes)
+    }
+
+    fn reset(&mut self) -> Result<()> {
+        let fresh = Self::build(
+            self.geometry.clone(),
+            std::mem::take(&mut self.specs),
+            self.fixed_modes.take(),
+            self.n_ws,
+            self.max_spans,
+            String::new(),
+        );
+        let id = if fresh.specs.is_empty() {
+            String::new()
+        } else {
+            fresh.specs[0].id.clone()
+        };
+        *self = fresh;
+        self.bridge_id = id;
+        Ok(())
+    }
+}

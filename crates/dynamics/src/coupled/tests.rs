@@ -1,0 +1,162 @@
+use super::*;
+use crate::modes::AnalyticBeam;
+use crate::vehicle::VehicleParams;
+use curvebridge_cosim::{Algorithm, System};
+
+fn small(kmh: f64, class: Option<u8>) -> (SimulationCase, RunOptions) {
+    let spec = BridgeSpec {
+        id: "t".into(),
+        start_chainage_m: 200.0,
+        n_spans: 1,
+        span_m: 24.0,
+        pier_heights_m: vec![],
+        girder_b2_m: 1.8,
+        pier_b2_m: 1.8,
+        delta_h_m: 0.0,
+    };
+    let mut c = SimulationCase::new(spec, Speed::from_kmh(kmh).unwrap());
+    c.irregularity = class.map(|k| IrregularityParams::fra(k, 1000.0, 3));
+    let mut consist = Consist::single(VehicleParams::embedded("df4").unwrap());
+    consist
+        .vehicles
+        .push(VehicleParams::embedded("c62-empty").unwrap());
+    let o = RunOptions {
+        geometry: Some(TrackGeometry::Uniform {
+            curvature: 1.0 / 400.0,
+            cant: (0.1f64 / 1.5).asin(),
+        }),
+        modes: Some(BridgeModes::analytic(AnalyticBeam::typical(24.0, 1, 200.0))),
+        consist,
+        ..RunOptions::default()
+    };
+    (c, o)
+}
+
+#[test]
+fn same_seed_same_result_bitwise_and_other_seed_differs() {
+    let (c, o) = small(60.0, Some(5));
+    let a = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
+    let b = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
+    assert_eq!(a.result.midspan_lateral_disp, b.result.midspan_lateral_disp);
+    assert_eq!(a.result.midspan_vertical_acc, b.result.midspan_vertical_acc);
+    let mut c2 = c.clone();
+    c2.irregularity.as_mut().unwrap().seed = 4;
+    let d = simulate_with(&c2, &o, &mut |_, _| {}).unwrap();
+    assert_ne!(a.result.midspan_lateral_acc, d.result.midspan_lateral_acc);
+}
+
+#[test]
+fn vehicle_window_matches_integrating_every_vehicle_0p1pct() {
+    // Reference: the same run with every vehicle integrated over the whole run. No
+    // bridge response depends on a vehicle after it has left; 100 m of settling before
+    // the bridge must leave every peak bridge response within 0.1 % (a tenth of the
+    // 1 % step-halving criterion of `verify`). Default 21-vehicle train, so that most
+    // vehicles enter the window during the run.
+    let (mut c, mut o) = small(60.0, Some(5));
+    c.irregularity = Some(IrregularityParams::fra(5, 2000.0, 3));
+    o.consist = Consist::default_train();
+    let window = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
+    o.settings.vehicle_window = false;
+    let full = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
+    let all = |r: &SimulationOutput| -> Vec<f64> {
+        let s = &r.result;
+        s.midspan_lateral_disp
+            .iter()
+            .chain(&s.midspan_lateral_acc)
+            .chain(&s.midspan_vertical_acc)
+            .chain(&r.midspan_vertical_disp)
+            .map(|p| p.abs_max())
+            .collect()
+    };
+    for (a, b) in all(&window).iter().zip(all(&full)) {
+        assert!((a - b).abs() <= 1e-3 * b, "{a} vs {b}");
+    }
+}
+
+#[test]
+fn stable_at_80_kmh_class_5_with_converged_coupling() {
+    // Acceptance: no instability at 80 km/h with class-5 irregularity; every step's
+    // coupling converged; responses of physical size (< 10 mm lateral, < 5 m/s²).
+    let (c, o) = small(80.0, Some(5));
+    let r = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
+    assert_eq!(r.unconverged_steps, 0);
+    let lat = r.result.midspan_lateral_disp[0].abs_max();
+    let acc = r.result.midspan_vertical_acc[0].abs_max();
+    assert!(lat.is_finite() && lat < 0.01 && lat > 0.0, "{lat}");
+    assert!(acc.is_finite() && acc < 5.0, "{acc}");
+    assert!(r.safety.carbody_lateral_acc < 5.0);
+}
+
+#[test]
+fn generic_iterative_master_matches_in_process_loop_1pct() {
+    // The same two subsystems through curvebridge_cosim::System (save/restore, every
+    // output connected by name): peak midspan responses agree with simulate's loop.
+    let (c, o) = small(60.0, None);
+    let inproc = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
+    let mut train = TrainSubsystem::new(o.consist.clone());
+    let n = train.n_wheelsets();
+    let mut bridge =
+        BridgeSubsystem::with_modes(o.geometry.clone().unwrap(), o.modes.clone().unwrap(), n);
+    let s0 = 200.0 - o.settings.approach_m;
+    let setp = |s: &mut dyn Subsystem, name: &str, x: f64| {
+        curvebridge_cosim::set_real_by_name(s, name, x).unwrap();
+    };
+    setp(&mut train, "speed_kmh", 60.0);
+    setp(&mut train, "start_chainage_m", s0);
+    setp(&mut bridge, "speed_kmh", 60.0);
+    setp(&mut bridge, "irregularity_fade_start_m", s0);
+    let comps: Vec<Box<dyn Subsystem>> = vec![Box::new(train), Box::new(bridge)];
+    let conns = coupling_connections(&comps);
+    assert_eq!(conns.len(), 12 * n);
+    let mut sys = System::new(comps, conns).unwrap();
+    let h = 1e-3;
+    sys.initialize(0.0, Some(inproc.result.steps as f64 * h))
+        .unwrap();
+    let vd = sys.components[1]
+        .variables()
+        .iter()
+        .find(|v| v.name == "span[0].midspan_vertical_disp_peak")
+        .unwrap()
+        .value_reference;
+    let vl = sys.components[1]
+        .variables()
+        .iter()
+        .find(|v| v.name == "span[0].midspan_lateral_disp")
+        .unwrap()
+        .value_reference;
+    let (mut lmax, mut lmin) = (f64::MIN, f64::MAX);
+    for k in 0..inproc.result.steps {
+        sys.step(
+            k as f64 * h,
+            h,
+            Algorithm::Iterative {
+                tolerance: 1e-6,
+                max_iterations: 20,
+            },
+        )
+        .unwrap();
+        let mut x = [0.0];
+        sys.components[1].get_real(&[vl], &mut x).unwrap();
+        lmax = lmax.max(x[0]);
+        lmin = lmin.min(x[0]);
+    }
+    let mut peak = [0.0];
+    sys.components[1].get_real(&[vd], &mut peak).unwrap();
+    let want_v = inproc.midspan_vertical_disp[0].abs_max();
+    assert!(
+        (peak[0] - want_v).abs() / want_v < 0.01,
+        "{} vs {want_v}",
+        peak[0]
+    );
+    let want_l = &inproc.result.midspan_lateral_disp[0];
+    assert!(
+        (lmax - want_l.max).abs() / want_l.abs_max() < 0.01,
+        "{lmax} vs {}",
+        want_l.max
+    );
+    assert!(
+        (lmin - want_l.min).abs() / want_l.abs_max() < 0.01,
+        "{lmin} vs {}",
+        want_l.min
+    );
+}

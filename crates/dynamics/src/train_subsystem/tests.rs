@@ -1,0 +1,174 @@
+use super::*;
+use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry, vr};
+use crate::modes::{AnalyticBeam, BridgeModes};
+use crate::vehicle::VehicleParams;
+use curvebridge_cosim::{Causality, Subsystem, SubsystemError};
+
+fn pair() -> (TrainSubsystem, BridgeSubsystem) {
+    pair_with_window(DYNAMIC_WINDOW_DEFAULT_M)
+}
+
+fn pair_with_window(window: (f64, f64)) -> (TrainSubsystem, BridgeSubsystem) {
+    let mut c = Consist::single(VehicleParams::embedded("c62-loaded").unwrap());
+    c.vehicles
+        .push(VehicleParams::embedded("c62-empty").unwrap());
+    let mut t = TrainSubsystem::new(c);
+    let n = t.n_wheelsets();
+    let mut b = BridgeSubsystem::with_modes(
+        TrackGeometry::Uniform {
+            curvature: 1.0 / 400.0,
+            cant: 0.05,
+        },
+        BridgeModes::analytic(AnalyticBeam::typical(16.0, 2, 10.0)),
+        n,
+    );
+    for (name, x) in [
+        ("start_chainage_m", 12.0),
+        ("dynamic_from_m", window.0),
+        ("dynamic_to_m", window.1),
+    ] {
+        curvebridge_cosim::set_real_by_name(&mut t, name, x).unwrap();
+    }
+    b.set_integer(&[vr::IRREGULARITY_CLASS, vr::IRREGULARITY_SEED], &[5, 9])
+        .unwrap();
+    t.setup(0.0, None).unwrap();
+    b.setup(0.0, Some(3.0)).unwrap();
+    t.initialize().unwrap();
+    b.initialize().unwrap();
+    (t, b)
+}
+
+fn exchange(t: &mut TrainSubsystem, b: &mut BridgeSubsystem, h: f64, k: usize) {
+    let n = t.n_wheelsets();
+    for j in 0..n {
+        let l = *t.load(j);
+        b.set_wheelset(j, t.chainage(j, (k + 1) as f64 * h), l.fy, l.fz, l.mx);
+    }
+    b.do_step(k as f64 * h, h).unwrap();
+    for j in 0..n {
+        let o = b.wheelset_outputs(j);
+        t.set_rail(j, RailInput::from_outputs(o));
+    }
+    t.do_step(k as f64 * h, h).unwrap();
+}
+
+/// Exchange and step steps `ks` (h = 1 ms); then the saved states of the train and
+/// the bridge.
+fn advance_and_save(
+    t: &mut TrainSubsystem,
+    b: &mut BridgeSubsystem,
+    ks: std::ops::Range<usize>,
+) -> (Vec<u8>, Vec<u8>) {
+    for k in ks {
+        exchange(t, b, 1e-3, k);
+    }
+    let (mut st, mut sb) = (Vec::new(), Vec::new());
+    t.save_state(&mut st).unwrap();
+    b.save_state(&mut sb).unwrap();
+    (st, sb)
+}
+
+/// Restore both subsystems.
+fn restore(t: &mut TrainSubsystem, b: &mut BridgeSubsystem, (st, sb): &(Vec<u8>, Vec<u8>)) {
+    t.restore_state(st).unwrap();
+    b.restore_state(sb).unwrap();
+}
+
+#[test]
+fn save_restore_and_redo_is_bit_identical_for_both_subsystems() {
+    let (mut t, mut b) = pair();
+    let saved = advance_and_save(&mut t, &mut b, 0..1500);
+    let first = advance_and_save(&mut t, &mut b, 1500..1800);
+    restore(&mut t, &mut b, &saved);
+    assert_eq!(first, advance_and_save(&mut t, &mut b, 1500..1800));
+    // Restoring into a fresh, initialised pair works too.
+    let (mut t2, mut b2) = pair();
+    restore(&mut t2, &mut b2, &saved);
+    assert_eq!(first, advance_and_save(&mut t2, &mut b2, 1500..1800));
+}
+
+#[test]
+fn dynamic_window_phases_survive_save_restore_bit_identically() {
+    // Vehicle 1 enters the window and vehicle 0 leaves it within steps 1500–1800
+    // (lead of vehicle 0 at 37 m at t = 1.5 s, 16.7 m/s); a restore in between redoes
+    // both transitions exactly.
+    let (mut t, mut b) = pair_with_window((26.0, 30.0));
+    let saved = advance_and_save(&mut t, &mut b, 0..1500);
+    assert!(t.is_dynamic(0) && !t.is_dynamic(1));
+    let first = advance_and_save(&mut t, &mut b, 1500..1800);
+    assert!(!t.is_dynamic(0) && t.is_dynamic(1));
+    restore(&mut t, &mut b, &saved);
+    assert_eq!(first, advance_and_save(&mut t, &mut b, 1500..1800));
+    // A vehicle that entered the window starts from equilibrium: its wheel loads sum
+    // to its weight reduced by the cant (seed eq. 9–10), within 2 % one step later.
+    let n1 = t.vehicle_wheelsets(1);
+    let p = &t.consist().vehicles[1];
+    let w = p.total_mass_kg() * crate::vehicle::model::G * 0.05f64.cos();
+    let fy: f64 = n1.map(|j| t.load(j).fy).sum();
+    assert!((fy + w).abs() / w < 0.02, "{fy} vs {w}");
+}
+
+#[test]
+fn variables_are_consistent_and_bad_inputs_rejected() {
+    let (mut t, mut b) = pair();
+    let n = t.n_wheelsets();
+    // Every train input has a bridge output of the same name and vice versa.
+    for v in t
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+    {
+        assert!(
+            b.variables()
+                .iter()
+                .any(|w| w.name == v.name && w.causality == Causality::Output),
+            "{}",
+            v.name
+        );
+    }
+    for v in b
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+    {
+        assert!(
+            t.variables()
+                .iter()
+                .any(|w| w.name == v.name && w.causality == Causality::Output),
+            "{}",
+            v.name
+        );
+    }
+    assert_eq!(
+        t.variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .count(),
+        4 * n + 5
+    );
+    let fy = t
+        .variables()
+        .iter()
+        .find(|v| v.name == "wheelset[0].rail_y")
+        .unwrap()
+        .value_reference;
+    assert!(matches!(
+        t.set_real(&[fy], &[f64::NAN]),
+        Err(SubsystemError::InvalidValue { .. })
+    ));
+    let s = b
+        .variables()
+        .iter()
+        .find(|v| v.name == "wheelset[0].Fy")
+        .unwrap()
+        .value_reference;
+    assert!(matches!(
+        b.set_real(&[s], &[f64::INFINITY]),
+        Err(SubsystemError::InvalidValue { .. })
+    ));
+    assert!(matches!(
+        t.set_real(&[0], &[50.0]),
+        Err(SubsystemError::NotSettable { .. })
+    ));
+    assert!(b.restore_state(b"nonsense").is_err());
+}

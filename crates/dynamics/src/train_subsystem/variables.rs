@@ -1,0 +1,262 @@
+//! The variable table of the train subsystem (the parameters, the wheelset inputs and
+//! outputs as two consecutive blocks, the running peaks over the train) and its
+//! `curvebridge_cosim::Subsystem` interface.
+
+use super::{Phase, TrainSubsystem};
+use crate::bridge_subsystem::{INPUT_UNITS, OUTPUT_UNITS, WHEELSET_INPUTS, WHEELSET_OUTPUTS};
+use crate::settings::Speed;
+use curvebridge_cosim::{
+    Causality, Result, Subsystem, SubsystemError, VarTable, Variable, all_finite, check_len,
+};
+
+/// Start value of `speed_kmh` (km/h).
+const DEFAULT_SPEED_KMH: f64 = 60.0;
+
+const PEAK_NAMES: [(&str, &str); 5] = [
+    ("train.derailment_coefficient_peak", "1"),
+    ("train.wheel_unloading_peak", "1"),
+    ("train.wheelset_lateral_force_peak", "N"),
+    ("train.carbody_lateral_acc_peak", "m/s2"),
+    ("train.carbody_vertical_acc_peak", "m/s2"),
+];
+
+/// What a Real value reference stands for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Role {
+    Speed,
+    Start,
+    DynamicFrom,
+    DynamicTo,
+    Input(usize, usize),
+    Output(usize, usize),
+    Peak(usize),
+}
+
+pub(super) fn default_speed() -> Speed {
+    Speed::from_kmh(DEFAULT_SPEED_KMH).expect("the default speed is in range")
+}
+
+/// The `speed_kmh` parameter, checked as every speed entering the solver.
+fn speed_parameter(x: f64) -> Result<Speed> {
+    Speed::from_kmh(x).map_err(|e| SubsystemError::InvalidValue {
+        name: "speed_kmh".into(),
+        reason: e.to_string(),
+    })
+}
+
+/// The variables of a train of `n` wheelsets. Its inputs are the bridge's outputs and
+/// its outputs the bridge's inputs, with the same names and units.
+pub(super) fn table(n: usize) -> VarTable<Role> {
+    let mut t = VarTable::new();
+    let (from, to) = super::DYNAMIC_WINDOW_DEFAULT_M;
+    for (name, unit, start, desc, role) in [
+        (
+            "speed_kmh",
+            "km/h",
+            DEFAULT_SPEED_KMH,
+            "train speed",
+            Role::Speed,
+        ),
+        (
+            "start_chainage_m",
+            "m",
+            0.0,
+            "chainage of wheelset 0 at the start time",
+            Role::Start,
+        ),
+        (
+            "dynamic_from_m",
+            "m",
+            from,
+            "a vehicle is integrated once its leading wheelset has reached this chainage",
+            Role::DynamicFrom,
+        ),
+        (
+            "dynamic_to_m",
+            "m",
+            to,
+            "a vehicle is frozen once its trailing wheelset has passed this chainage",
+            Role::DynamicTo,
+        ),
+    ] {
+        t.parameter(name, unit, start, desc, role);
+    }
+    for j in 0..n {
+        for (k, (name, u)) in WHEELSET_OUTPUTS.iter().zip(OUTPUT_UNITS).enumerate() {
+            t.real(
+                format!("wheelset[{j}].{name}"),
+                Causality::Input,
+                u,
+                "rail under the wheelset / track geometry",
+                Role::Input(j, k),
+            );
+        }
+    }
+    for j in 0..n {
+        for (k, (name, u)) in WHEELSET_INPUTS.iter().zip(INPUT_UNITS).enumerate() {
+            let desc = if k == 0 {
+                "chainage of the wheelset"
+            } else {
+                "load of the wheelset on the rails, moving track frame"
+            };
+            let name = format!("wheelset[{j}].{name}");
+            t.real(name, Causality::Output, u, desc, Role::Output(j, k));
+        }
+    }
+    for (i, (name, u)) in PEAK_NAMES.iter().enumerate() {
+        t.real(
+            *name,
+            Causality::Output,
+            u,
+            "running maximum over the train",
+            Role::Peak(i),
+        );
+    }
+    t
+}
+
+impl Subsystem for TrainSubsystem {
+    fn model_name(&self) -> &str {
+        "curvebridge_train"
+    }
+
+    fn variables(&self) -> &[Variable] {
+        self.table.variables()
+    }
+
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
+        check_len("set_real", vr.len(), values.len())?;
+        if let Some(o) = self.input_block.offset(vr)
+            && all_finite(values)
+        {
+            self.rail_values_mut()[o..o + vr.len()].copy_from_slice(values);
+            return Ok(());
+        }
+        for (&r, &x) in vr.iter().zip(values) {
+            let role = self.table.role(r)?;
+            self.table.check_finite(r, x)?;
+            match role {
+                Role::Speed | Role::Start | Role::DynamicFrom | Role::DynamicTo
+                    if !self.vehicles.is_empty() =>
+                {
+                    return Err(self.table.not_settable(r, "after initialisation"));
+                }
+                Role::Speed => self.speed = speed_parameter(x)?,
+                Role::Start => self.start_s = x,
+                Role::DynamicFrom => self.dyn_from = x,
+                Role::DynamicTo => self.dyn_to = x,
+                Role::Input(j, k) => self.rail_values_mut()[8 * j + k] = x,
+                _ => return Err(self.table.not_settable(r, "(it is an output)")),
+            }
+        }
+        Ok(())
+    }
+
+    fn get_real(&self, vr: &[u32], values: &mut [f64]) -> Result<()> {
+        check_len("get_real", vr.len(), values.len())?;
+        if let Some(o) = self.output_block.offset(vr) {
+            for (i, out) in (o..).zip(values.iter_mut()) {
+                *out = self.output(i / 4, i % 4);
+            }
+            return Ok(());
+        }
+        if let Some(o) = self.input_block.offset(vr) {
+            values.copy_from_slice(&self.rail_values()[o..o + vr.len()]);
+            return Ok(());
+        }
+        let peaks = self.safety_peaks();
+        for (&r, o) in vr.iter().zip(values.iter_mut()) {
+            *o = match self.table.role(r)? {
+                Role::Speed => self.speed.kmh(),
+                Role::Start => self.start_s,
+                Role::DynamicFrom => self.dyn_from,
+                Role::DynamicTo => self.dyn_to,
+                Role::Input(j, k) => self.rail_values()[8 * j + k],
+                Role::Output(j, k) => self.output(j, k),
+                Role::Peak(i) => [
+                    peaks.derailment_coefficient,
+                    peaks.wheel_unloading,
+                    peaks.wheelset_lateral_force_n,
+                    peaks.carbody_lateral_acc,
+                    peaks.carbody_vertical_acc,
+                ][i],
+            };
+        }
+        Ok(())
+    }
+
+    fn setup(&mut self, start_time: f64, _stop_time: Option<f64>) -> Result<()> {
+        self.t0 = start_time;
+        self.t = start_time;
+        Ok(())
+    }
+
+    fn initialize(&mut self) -> Result<()> {
+        self.phase = vec![Phase::Waiting; self.consist.vehicles.len()];
+        self.build(self.h)?;
+        self.equilibrate()?;
+        self.equilibrated = false;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        curvebridge_cosim::check_step(!self.vehicles.is_empty(), t, h)?;
+        if h != self.h {
+            self.build(h)?;
+        }
+        if !self.equilibrated {
+            self.equilibrate()?;
+            self.equilibrated = true;
+            // Vehicles already inside the window start from this equilibrium now.
+            for i in 0..self.vehicles.len() {
+                if self.phase[i] == Phase::Waiting
+                    && self.chainage(self.first_ws[i], t) >= self.dyn_from
+                {
+                    self.phase[i] = Phase::Dynamic;
+                }
+            }
+        }
+        // Only an integrated vehicle needs its state kept for `restep_vehicle`.
+        for ((c, v), p) in self
+            .checkpoint
+            .iter_mut()
+            .zip(&self.vehicles)
+            .zip(&self.phase)
+        {
+            if *p == Phase::Dynamic {
+                c.clone_from(&v.state);
+            }
+        }
+        self.checkpoint_phase.clone_from(&self.phase);
+        self.t_end = t + h;
+        for i in 0..self.vehicles.len() {
+            self.step_vehicle(i)?;
+        }
+        self.t = t + h;
+        if self
+            .loads
+            .iter()
+            .any(|l| !(l.fy.is_finite() && l.fz.is_finite()))
+        {
+            return Err(SubsystemError::Step {
+                t,
+                reason: "wheel–rail forces are not finite".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        self.write_state(out);
+        Ok(())
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.read_state(bytes)
+    }
+
+    fn reset(&mut self) -> Result<()> {
+        *self = TrainSubsystem::new(self.consist.clone());
+        Ok(())
+    }
+}

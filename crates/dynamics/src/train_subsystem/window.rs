@@ -1,0 +1,82 @@
+//! The vehicles of the train through the dynamic window (module doc of the train
+//! subsystem): built at the step size, put in static / steady-curving equilibrium on the
+//! rails, then waiting, integrated or frozen as their wheelsets' chainages say.
+
+use super::{Phase, TrainSubsystem};
+use crate::vehicle::Vehicle;
+use curvebridge_cosim::{Result, SubsystemError};
+
+impl TrainSubsystem {
+    pub(super) fn build(&mut self, h: f64) -> Result<()> {
+        let v = self.speed.m_s();
+        let mut vehicles = Vec::with_capacity(self.consist.vehicles.len());
+        for (i, p) in self.consist.vehicles.iter().enumerate() {
+            let mut veh = Vehicle::new(p, v, h)
+                .map_err(|e| SubsystemError::Initialization(format!("vehicle {i}: {e}")))?;
+            if let Some(old) = self.vehicles.get(i) {
+                veh.state = old.state.clone();
+            }
+            vehicles.push(veh);
+        }
+        self.checkpoint = vehicles.iter().map(|v| v.state.clone()).collect();
+        if self.phase.len() != vehicles.len() {
+            self.phase = vec![Phase::Waiting; vehicles.len()];
+        }
+        self.checkpoint_phase = self.phase.clone();
+        self.vehicles = vehicles;
+        self.h = h;
+        Ok(())
+    }
+
+    pub(super) fn equilibrate(&mut self) -> Result<()> {
+        for (i, veh) in self.vehicles.iter_mut().enumerate() {
+            let f = self.first_ws[i];
+            let rails = &self.rails[f..f + veh.n_wheelsets()];
+            veh.equilibrate(rails)
+                .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
+            self.loads[f..f + veh.n_wheelsets()].copy_from_slice(veh.loads());
+        }
+        Ok(())
+    }
+
+    /// Advance vehicle `i` to the end of the current step (time `self.t_end`), as its
+    /// phase in the dynamic window says.
+    pub(super) fn step_vehicle(&mut self, i: usize) -> Result<()> {
+        let f = self.first_ws[i];
+        let n = self.vehicles[i].n_wheelsets();
+        let t1 = self.t_end;
+        let (lead, trail) = (self.chainage(f, t1), self.chainage(f + n - 1, t1));
+        let rails = &self.rails[f..f + n];
+        let veh = &mut self.vehicles[i];
+        match self.phase[i] {
+            Phase::Waiting if lead >= self.dyn_from => {
+                veh.equilibrate(rails).map_err(|e| SubsystemError::Step {
+                    t: self.t,
+                    reason: format!("vehicle {i} entering the dynamic window: {e}"),
+                })?;
+                veh.adopt_rail_velocities(rails);
+                self.phase[i] = Phase::Dynamic;
+            }
+            Phase::Dynamic if trail > self.dyn_to => {
+                self.phase[i] = Phase::Done;
+            }
+            Phase::Dynamic => veh.step(rails),
+            Phase::Waiting | Phase::Done => return Ok(()),
+        }
+        self.loads[f..f + n].copy_from_slice(self.vehicles[i].loads());
+        Ok(())
+    }
+
+    /// In-process coupling iteration: restore vehicle `i` to its state at the start of the
+    /// current step and step it again with the current inputs (same code as `do_step`).
+    pub fn restep_vehicle(&mut self, i: usize) -> Result<()> {
+        match self.checkpoint_phase[i] {
+            Phase::Dynamic => self.vehicles[i].state.clone_from(&self.checkpoint[i]),
+            // Entering the window re-equilibrates from scratch: nothing to restore.
+            Phase::Waiting => {}
+            Phase::Done => return Ok(()),
+        }
+        self.phase[i] = self.checkpoint_phase[i];
+        self.step_vehicle(i)
+    }
+}
