@@ -36,7 +36,7 @@ fn write(dir: &Path, name: &str, text: &str) -> String {
 }
 
 /// JSON of the default route: keys with units, 9110 m long, R = 400 m left arc with
-/// 105 mm cant (11.8·60²/400 = 106.2 → 105 mm, physics.md §4) at s = 3000 m.
+/// 105 mm cant (11.8·60²/400 = 106.2 → 105 mm, docs/references.md §4) at s = 3000 m.
 #[test]
 fn route_json_has_unit_keys_and_seed_values() {
     let o = run(&["route", "--step", "500", "--json"]);
@@ -151,7 +151,7 @@ fn route_bad_files() {
 }
 
 /// The CSV header names every column with its unit; RMS over 1–50 m of a class-5 2 km
-/// sample within 10 % of physics.md §2.3 (5.71 / 3.45 / 4.03 mm); rails derived.
+/// sample within 10 % of docs/references.md §2.3 (5.71 / 3.45 / 4.03 mm); rails derived.
 #[test]
 fn irregularity_csv() {
     let dir = tempfile::tempdir().unwrap();

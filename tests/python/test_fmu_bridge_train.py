@@ -220,7 +220,7 @@ def beam_fmu(tmp_path_factory):
 def test_bridge_alone_under_a_moving_force_matches_fryba_within_1_percent(beam_fmu, alpha):
     """simulate_fmu on the bridge FMU alone, one wheelset's vertical force P = 100 kN
     moving at v = α·2 f1 L given as inputs: the midspan deflection history against Frýba's
-    series (31 odd modes) within 1 % of its peak, and the DAF of physics.md §6.1's table."""
+    series (31 odd modes) within 1 % of its peak, and the DAF of docs/references.md §6.1's table."""
     path, beam = beam_fmu
     assert validate_fmu(str(path)) == []
     L, m, EI, P = beam["span_m"], beam["mass_per_m"], beam["ei_vertical_nm2"], 1.0e5

@@ -64,7 +64,7 @@ fmi2GetBooleanStatus fmi2GetStringStatus
 
 
 def fryba_midspan(t, v, L, EI, mu, P, modes=31):
-    """Frýba's undamped series (physics.md §6.1), midspan, 0 ≤ t ≤ L/v, odd modes."""
+    """Frýba's undamped series (docs/references.md §6.1), midspan, 0 ≤ t ≤ L/v, odd modes."""
     w1 = np.pi ** 2 * np.sqrt(EI / mu) / L ** 2
     om = np.pi * v / L
     alpha = om / w1

@@ -45,7 +45,7 @@ def test_archive_layout_deflate_only_and_exports(fmus, tmp_path):
 @pytest.mark.parametrize("alpha", [0.1, 0.5, 0.62, 1.25])
 def test_moving_force_matches_fryba_within_1_percent_of_peak(fmus, alpha):
     """Frýba closed form (31 odd modes) vs the beam FMU (15 modes, RK4) under simulate_fmu:
-    whole midspan history within 1 % of the peak; the DAF of physics.md §6.1's table."""
+    whole midspan history within 1 % of the peak; the DAF of docs/references.md §6.1's table."""
     L, EI, mu, P = 25.0, 2.87e9 * 2.9, 2303.0, 1.0e5
     f1 = np.pi / (2 * L ** 2) * np.sqrt(EI / mu)
     v = alpha * 2 * f1 * L

@@ -2,21 +2,21 @@
 //! concrete T-beam spans of 16, 20, 24 and 32 m (two T-beams per span, one track), and
 //! round-ended solid piers whose section grows downwards with a batter.
 //!
-//! Sources (tags as in `/work/shared/reference/physics.md`):
+//! Sources (tags as in `docs/references.md`):
 //! - E = 34.5 GPa for C50 girder concrete (GB 50010) [K], G = 0.43 E (railway practice) [K];
 //!   ρ = 2600 kg/m³ for prestressed concrete [K].
-//! - Girder area, depth, B₂ and the second-moment ranges: physics.md §5.2 [E].
+//! - Girder area, depth, B₂ and the second-moment ranges: docs/references.md §5.2 [E].
 //! - Ballasted track (ballast, sleepers, rails, walkways): 3.8 t/m, inside the 3.5–4.5 t/m
-//!   of physics.md §5.2 [E].
+//!   of docs/references.md §5.2 [E].
 //! - 20 m and 24 m: I_v and I_lat calibrated so that the FE model of one span on its
 //!   bearings gives the first vertical / lateral frequencies of seed Table 1 (simulation
 //!   column: 6.16 / 12.06 Hz and 5.12 / 8.45 Hz) [P]. Starting point: the closed form of
-//!   physics.md §5.1; the FE values are lower by the bearing flexibility and rotary
+//!   docs/references.md §5.1; the FE values are lower by the bearing flexibility and rotary
 //!   inertia, and I was raised accordingly (test `catalogue_calibration_*`).
 //! - 16 m and 32 m: no published frequencies; I_v and I_lat are the middle of the
-//!   physics.md §5.2 ranges [E].
+//!   docs/references.md §5.2 ranges [E].
 //! - Torsion constant J (whole deck, effective: a two-girder deck twists mostly by
-//!   differential bending): 0.30 m⁴ (0.25 m⁴ for 16 m), the top of physics.md §5.2's
+//!   differential bending): 0.30 m⁴ (0.25 m⁴ for 16 m), the top of docs/references.md §5.2's
 //!   0.08–0.3 m⁴ [E]. With smaller J the first torsional mode of the 20 m span falls on
 //!   its lateral mode (≈ 12 Hz) and the two mix through the eccentric bearings.
 //! - Calibration result (`cargo run --release -p curvebridge-bridge --example
@@ -24,13 +24,13 @@
 //!   m⁴. The FE vertical frequency is ≈ 4.5 % below the closed form because the fixed
 //!   bearing sits 1.2–1.4 m below the centroid (end rotation drags the whole girder
 //!   longitudinally); I_lat is an effective value including bearing flexibility, above
-//!   physics.md's 2.2–3.3 m⁴ estimate for the same reason.
+//!   the 1.5–4.5 m⁴ estimate of docs/references.md §5.2 for the same reason.
 //! - Bearings: vertical 5×10⁹ N/m and horizontal 1×10⁹ N/m per bearing, inside the
-//!   ranges of physics.md §5.2 (bearings) [E/K]; fixed at the start of each span, movable
+//!   ranges of docs/references.md §5.2 (bearings) [E/K]; fixed at the start of each span, movable
 //!   (longitudinally free) at its end.
 //! - Piers: C30, E = 3.0×10¹⁰ Pa, ρ = 2500 kg/m³; top 5.0 × 2.0 m (16–24 m spans) or
 //!   6.0 × 2.4 m (32 m); batter 1:40 on each face; cap 1.2 m deep, 1.0 m wider and 0.6 m
-//!   longer than the top. All inside physics.md §5.2 (piers) [E].
+//!   longer than the top. All inside docs/references.md §5.2 (piers) [E].
 
 use crate::BridgeError;
 use crate::element::Section;

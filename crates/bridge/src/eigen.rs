@@ -1,7 +1,7 @@
 //! Generalised symmetric eigenproblem K·φ = ω²·M·φ with faer 0.24: Cholesky M = L Lᵀ,
 //! dense self-adjoint EVD of A = L⁻¹ K L⁻ᵀ, back-substitution φ = L⁻ᵀ y. The modes come
 //! out mass-normalised (φᵀMφ = I) and sorted by frequency. See
-//! `/work/shared/reference/numerics.md` for the measured solver figures.
+//! `docs/references.md` §N1 for the measured solver figures.
 
 use crate::BridgeError;
 use faer::diag::Diag;

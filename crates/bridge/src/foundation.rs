@@ -141,7 +141,7 @@ impl CapStiffness {
 impl PileGroup {
     /// The group under a pier of type `pier`: 2 × 3 bored piles of 1.25 m (2 × 4 of 1.5 m
     /// under the 32 m-span piers), 2.5 d apart, 40 m long, cap 2.0 m (2.5 m) thick —
-    /// usual railway practice for these loads (an engineering estimate, physics.md tag E).
+    /// usual railway practice for these loads (an engineering estimate, docs/references.md tag [E]).
     pub fn for_pier(pier: &PierType) -> PileGroup {
         if pier.top_transverse_m > 5.5 {
             PileGroup {

@@ -60,8 +60,8 @@ pub struct BridgeSpec {
 /// Modal-analysis settings. Defaults: every mode below 30 Hz, at least 20 (30 Hz covers
 /// the excitation of 40–80 km/h freight traffic — wheel and bogie passing, FRA
 /// irregularity of 1–50 m wavelengths up to ≈ 22 Hz — and the 20 Hz low-pass of the
-/// acceleration checks, physics.md §2.3, §7), damping ratio 2 % for every mode (the usual
-/// VBI value for prestressed concrete, physics.md §5.2).
+/// acceleration checks, docs/references.md §2.3, §7), damping ratio 2 % for every mode (the usual
+/// VBI value for prestressed concrete, docs/references.md §5.2).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModalSettings {
     /// Keep all modes below this frequency (Hz).

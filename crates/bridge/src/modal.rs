@@ -2,7 +2,7 @@
 //! Cholesky reduction, `eigen`), selection of the modes below the cut-off (at least
 //! `min_modes`), classes (`classify`), monitors and track-level shapes (`shapes`).
 //! Damping: modal, the same ratio ζ for every mode (default 2 %, the usual VBI choice
-//! for prestressed concrete, physics.md §5.2 [K]; 2–5 % is the quoted range).
+//! for prestressed concrete, docs/references.md §5.2 [K]; 2–5 % is the quoted range).
 
 use crate::assembly::Frame;
 use crate::classify::{Classifier, EnergySplit, ModeClass};

@@ -399,7 +399,7 @@ fn foundation_springs_lower_the_pier_frequency_and_stiff_springs_recover_the_fix
 
 #[test]
 fn analytic_beam_basis_matches_closed_form_sine_modes_tol_1e_6() {
-    // φ_n(x) = √(2/(mL))·sin(nπx/L), f_n = n²π/(2L²)·√(EI/m) (Yang & Yau beam, physics.md §6.2).
+    // φ_n(x) = √(2/(mL))·sin(nπx/L), f_n = n²π/(2L²)·√(EI/m) (Yang & Yau beam, docs/references.md §6.2).
     let (l, ei, m) = (25.0, 2.87e9 * 2.9, 2303.0);
     let b = ModalBasis::simply_supported_beam(100.0, l, ei, m, 3, 0.0);
     let f1 = std::f64::consts::PI / (2.0 * l * l) * (ei / m).sqrt();

@@ -1,6 +1,6 @@
 //! Wheel–rail contact under the tight-contact assumption (seed §2.1.2 (1)–(2)):
-//! Hertz contact ellipse (physics.md §3.2), Kalker linear creep coefficients by linear
-//! interpolation of his table in a/b (physics.md §3.1, ν = 0.30 columns), the creepages
+//! Hertz contact ellipse (docs/references.md §3.2), Kalker linear creep coefficients by linear
+//! interpolation of his table in a/b (docs/references.md §3.1, ν = 0.30 columns), the creepages
 //! with the curving corrections of seed eq. 7, creep forces of seed eq. 6/8 with
 //! Shen–Hedrick–Elkins saturation at μN, gravitational stiffness from the contact-angle
 //! difference, flange contact as a stiff lateral spring beyond the flangeway clearance,
@@ -15,12 +15,12 @@
 
 use crate::vehicle::WheelProfileParams;
 
-/// Rail/wheel steel Young's modulus (Pa), physics.md §3.2.
+/// Rail/wheel steel Young's modulus (Pa), docs/references.md §3.2.
 pub const STEEL_E: f64 = 2.1e11;
 /// Poisson's ratio (–).
 pub const STEEL_NU: f64 = 0.3;
 
-/// Kalker's coefficients for ν = 0.30 against a/b (physics.md §3.1 table):
+/// Kalker's coefficients for ν = 0.30 against a/b (docs/references.md §3.1 table):
 /// (a/b, C11, C22, C23, C33).
 const KALKER: [(f64, f64, f64, f64, f64); 11] = [
     (0.1, 3.56, 2.52, 0.515, 6.42),
@@ -322,7 +322,7 @@ mod tests {
 
     #[test]
     fn hertz_ellipse_matches_physics_md_table_2pct() {
-        // physics.md §3.2: C62 loaded N = 100.2 kN, r = 0.42: a = 6.85 mm, b = 5.48 mm,
+        // docs/references.md §3.2: C62 loaded N = 100.2 kN, r = 0.42: a = 6.85 mm, b = 5.48 mm,
         // f11 = 1.38e7 N, f22 = 1.23e7 N, f23 = 3.32e4 N·m. DF4 112.8 kN, r = 0.525:
         // a = 7.95, b = 5.48 mm, f11 = 1.67e7, f22 = 1.52e7.
         let (a, b) = hertz_ellipse(100.2e3, 0.42, 0.30);

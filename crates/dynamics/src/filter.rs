@@ -1,7 +1,7 @@
 //! 4th-order Butterworth low-pass as two biquads (bilinear transform with pre-warping),
 //! causal ([`Butterworth4::step`], for running peaks) and zero-phase forward–backward
 //! ([`filtfilt`], as scipy.signal.filtfilt with odd-reflection padding) for the deck
-//! accelerations before taking peaks (physics.md §7: 20 Hz low-pass).
+//! accelerations before taking peaks (docs/references.md §7: 20 Hz low-pass).
 
 /// One biquad, direct form II transposed.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

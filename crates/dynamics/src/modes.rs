@@ -64,7 +64,7 @@ impl AnalyticBeam {
         }
     }
 
-    /// A prestressed concrete double-T girder (physics.md §5.2 ranges for 32 m, scaled
+    /// A prestressed concrete double-T girder (docs/references.md §5.2 ranges for 32 m, scaled
     /// by (L/32)³): m = 12 t/m, EI_v = 7.5e10 N·m² (f₁ ≈ 3.9 Hz at 32 m), EI_lat = 2e11
     /// N·m² (f₁ ≈ 6.3 Hz), GJ = 1.5e10 N·m².
     pub fn typical(span_m: f64, n_spans: usize, start_chainage_m: f64) -> Self {
@@ -261,7 +261,7 @@ mod tests {
 
     #[test]
     fn analytic_modes_are_mass_normalised_and_match_closed_form_frequency() {
-        // ∫ m φ² dx = 1 (trapezoid, 1e-6) and f₁ = (π/(2L²))√(EI/m) (physics.md §5.1).
+        // ∫ m φ² dx = 1 (trapezoid, 1e-6) and f₁ = (π/(2L²))√(EI/m) (docs/references.md §5.1).
         let b = AnalyticBeam::typical(32.0, 2, 100.0);
         let m = BridgeModes::analytic(b.clone());
         let n = m.modes().len();

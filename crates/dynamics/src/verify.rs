@@ -2,9 +2,9 @@
 //! reference with a stated tolerance:
 //!
 //! (a) moving constant force over a simply supported beam — Frýba's series solution,
-//!     midspan DAF table of physics.md §6.1, at α = 0.1, 0.5 (near the DAF maximum) and
+//!     midspan DAF table of docs/references.md §6.1, at α = 0.1, 0.5 (near the DAF maximum) and
 //!     1.0 (resonance), 1 %;
-//! (b) Yang & Yau (1997) sprung mass over a simply supported beam — physics.md §6.2
+//! (b) Yang & Yau (1997) sprung mass over a simply supported beam — docs/references.md §6.2
 //!     (peak midspan deflection 2.408 mm, peak sprung-mass acceleration 0.148 m/s²), 2 %,
 //!     coupled through the generic `curvebridge_cosim` iterative master;
 //! (c) steady curving of one wagon on rigid track, from straight-track equilibrium into a

@@ -47,7 +47,7 @@ impl MachineState {
 /// A set of [`MachineState`]s: where a function may be called.
 pub type Mask = u8;
 
-/// Allowed states per function (FMI 2.0.5 §4.2.4 table; fmi.md §3).
+/// Allowed states per function (FMI 2.0.5 §4.2.4 table; docs/references.md §F3).
 pub mod mask {
     use super::MachineState::*;
     use super::Mask;

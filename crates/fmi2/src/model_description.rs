@@ -1,6 +1,6 @@
 //! modelDescription.xml (FMI 2.0.5 §2.2, §4.3) generated with quick-xml from a subsystem's
 //! variable table, so the XML, the value references the code answers to, and the
-//! ModelStructure can never disagree (fmi.md §8.2).
+//! ModelStructure can never disagree (docs/references.md §F8.2).
 //!
 //! * `UnitDefinitions` from the SI unit strings of the variables (`m`, `N.m`, `m/s2`, ...).
 //! * `ModelStructure`: every output in `Outputs` and in `InitialUnknowns`, each with an

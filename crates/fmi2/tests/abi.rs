@@ -397,7 +397,7 @@ fn a_panic_in_the_model_becomes_fatal_and_the_process_lives_on() {
 
 #[test]
 fn instances_on_parallel_threads_give_the_results_they_give_alone() {
-    // Different instances may be called concurrently (fmi.md §8.6): nothing is shared.
+    // Different instances may be called concurrently (docs/references.md §F8.6): nothing is shared.
     fn run(force: f64) -> Vec<f64> {
         let log = Log::default();
         let f = instantiate(&log, "", false);

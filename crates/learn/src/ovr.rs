@@ -137,7 +137,7 @@ pub(crate) fn argmax_class(classes: &[u32], f: &[f64]) -> u32 {
 }
 
 /// Train one binary RBF C-SVC with linfa-svm's SMO (eps = 1/γ, tolerance `tol`, no
-/// shrinking: see numerics.md) and return it in this crate's form: signed coefficients
+/// shrinking: see docs/references.md §N2) and return it in this crate's form: signed coefficients
 /// per training sample and ρ. Used as the reference implementation in tests and benches.
 pub fn fit_binary_linfa(
     z: ArrayView2<f64>,

@@ -1,5 +1,5 @@
 //! Figures (SVG and PNG) with plotters and an embedded font, so they render on a fresh
-//! machine with no system font libraries (see `shared/reference/numerics.md`, "Plots").
+//! machine with no system font libraries (see docs/references.md §N3).
 //!
 //! The figures the project draws are described as plain data and rendered by [`save`]:
 //! - [`LinePlot`]: several named series of (x, y) points — time histories, spectra,

@@ -1,8 +1,8 @@
 //! Code limits, evaluation ratios and the performance level (seed §3.1 and Fig. 11;
-//! physics.md §7, the Chinese Railway Bridge Inspection Specification as quoted by the seed).
+//! docs/references.md §7, the Chinese Railway Bridge Inspection Specification as quoted by the seed).
 //!
 //! Limits (displacements in **mm** with L, H, Δh and B2 in **m**; the only reading that is
-//! dimensionally sane, physics.md §7):
+//! dimensionally sane, docs/references.md §7):
 //! - midspan lateral amplitude, concrete girder, seed eq. (11): `A ≤ L / (7·B2)`, B2 the
 //!   girder centre spacing;
 //! - pier-top lateral amplitude, pile-founded pier, seed eq. (12):

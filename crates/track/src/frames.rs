@@ -255,7 +255,7 @@ mod tests {
     }
 
     /// Seed eq. (9): at the equilibrium cant sin γ = v²/(gR) the lateral term vanishes
-    /// (1e-12); physics.md §4 example h = 100 mm, R = 400 m, 80 km/h gives a_u = 0.58 m/s²
+    /// (1e-12); docs/references.md §4 example h = 100 mm, R = 400 m, 80 km/h gives a_u = 0.58 m/s²
     /// (tolerance 0.005, the table's rounding); the terms mirror for a right-hand curve.
     #[test]
     fn eq9_curving_terms_balance_and_physics_example() {

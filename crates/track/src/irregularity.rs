@@ -1,11 +1,11 @@
 //! FRA track irregularity: space-domain samples of vertical profile, alignment and
-//! cross-level by the spectral-representation method (physics.md §2.4), and the left and
+//! cross-level by the spectral-representation method (docs/references.md §2.4), and the left and
 //! right rail irregularities derived from them.
 //!
 //! r(x) = Σ_k a_k cos(Ω_k x + φ_k) with φ_k uniform on [0, 2π) (independent sets per
 //! channel, from a ChaCha8 stream seeded with the u64 seed) and a_k = √(2 σ_k²), where
 //! σ_k² = ∫ S dΩ over the frequency bin of Ω_k clipped to the band (closed form), so the
-//! terms' variances add up exactly to the band variance of physics.md §2.3. The
+//! terms' variances add up exactly to the band variance of docs/references.md §2.3. The
 //! frequencies are the harmonics Ω_k = 2πk/P of a period P = n·Δs ≥ the sample length
 //! (n a power of two), so the series is evaluated at all n grid points by one inverse FFT
 //! per channel, together with its exact derivative (the iΩ_k-weighted series). Between
@@ -13,7 +13,7 @@
 //! slopes (C¹, relative error ≈ (Ω Δs)⁴/384 ≈ 3·10⁻⁵ at λ = 1 m, Δs = 0.05 m): O(1) per
 //! call, never a sum over the series.
 //!
-//! Default band 1–50 m: the usual Chinese VBI truncation (physics.md §2.3); at the seed's
+//! Default band 1–50 m: the usual Chinese VBI truncation (docs/references.md §2.3); at the seed's
 //! 40–80 km/h it excites 0.22–22 Hz, which covers the carbody and bogie modes, the 3.6 Hz
 //! pier mode and the deck modes up to the 20 Hz low-pass of the acceleration checks,
 //! without the long wavelengths that a real line's alignment survey would remove.
@@ -22,7 +22,7 @@
 //! excitation smoothly (value and slope zero at s = 0); before s = 0 the irregularity is
 //! zero. Beyond P the sample repeats (the series is P-periodic).
 //!
-//! Rails (physics.md §2.4, gauge irregularity neglected): left vertical = profile − c/2,
+//! Rails (docs/references.md §2.4, gauge irregularity neglected): left vertical = profile − c/2,
 //! right vertical = profile + c/2 (c = cross-level, right minus left), both lateral =
 //! alignment.
 //!

@@ -9,7 +9,7 @@
 //!   neighbours, cant height linear between their cants (a straight ramp). A transition
 //!   between arcs of opposite hand is a reverse transition (ρ and h change sign inside).
 //!
-//! Cant design rule (physics.md §4): h = 11.8 V²/R mm with V the design speed in km/h
+//! Cant design rule (docs/references.md §4): h = 11.8 V²/R mm with V the design speed in km/h
 //! (equilibrium cant on the 1.5 m rail-centre base), rounded to the nearest 5 mm and capped
 //! at 150 mm (Chinese h_max for double track); an arc may give its own `cant_mm`.
 //!

@@ -42,7 +42,7 @@ use variables::RealRole;
 
 /// Half the rail-centre spacing used to turn a cross-level into a roll angle (m).
 pub const RAIL_SEMI_SPACING_M: f64 = 0.75;
-/// Wavelength band of generated irregularity (m): 1–50 m (physics.md §2.3).
+/// Wavelength band of generated irregularity (m): 1–50 m (docs/references.md §2.3).
 pub const IRREGULARITY_BAND_M: (f64, f64) = (1.0, 50.0);
 const TAG: [u8; 4] = *b"CBBR";
 const VERSION: u32 = 2;

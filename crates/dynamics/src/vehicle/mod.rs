@@ -847,7 +847,7 @@ mod tests {
 
     #[test]
     fn steady_curving_from_rest_reaches_unbalanced_centrifugal_force_2pct() {
-        // Net lateral wheel–rail force = m (v²/R − g h/s), s = 1.5 m (physics.md §4).
+        // Net lateral wheel–rail force = m (v²/R − g h/s), s = 1.5 m (docs/references.md §4).
         for name in ["c62-loaded", "c62-empty", "df4"] {
             let p = VehicleParams::embedded(name).unwrap();
             for kmh in [40.0, 80.0] {

@@ -303,7 +303,7 @@ mod tests {
 
     #[test]
     fn static_wheel_load_loaded_c62_is_physics_md_100kn() {
-        // physics.md §3.2: C62 loaded N = 100.2 kN (82.3 t gross / 8 wheels), 1 %.
+        // docs/references.md §3.2: C62 loaded N = 100.2 kN (82.3 t gross / 8 wheels), 1 %.
         let p = VehicleParams::embedded("c62-loaded").unwrap();
         let n = static_wheel_load(&p);
         assert!((n - 100.2e3).abs() / 100.2e3 < 0.01, "{n}");

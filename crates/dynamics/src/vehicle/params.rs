@@ -1,5 +1,5 @@
 //! Vehicle parameter sets (TOML schema) and consists. Physical figures and their sources
-//! are in `examples/vehicles/*.toml` (physics.md §1); those three files are embedded as
+//! are in `examples/vehicles/*.toml` (docs/references.md §1); those three files are embedded as
 //! defaults. Every field is SI with its unit in the name.
 
 use crate::DynamicsError;
@@ -429,7 +429,7 @@ mod tests {
         assert!(c.vehicles[0].name.contains("DF4"));
         assert!(c.vehicles[1].name.contains("loaded"));
         assert!(c.vehicles[20].name.contains("empty"));
-        // DF4 21.1 m + 20 × 13.438 m (physics.md §1.1, §1.3).
+        // DF4 21.1 m + 20 × 13.438 m (docs/references.md §1.1, §1.3).
         assert!((c.length_m() - (21.1 + 20.0 * 13.438)).abs() < 1e-9);
         let d = c.wheelset_distances_m();
         assert!(d.windows(2).all(|w| w[1] > w[0]));
@@ -437,7 +437,7 @@ mod tests {
 
     #[test]
     fn embedded_masses_match_physics_md_totals() {
-        // physics.md §1.1: C62 gross ≈ 82.3 t loaded, tare 22.3 t; §1.3: DF4 138 t.
+        // docs/references.md §1.1: C62 gross ≈ 82.3 t loaded, tare 22.3 t; §1.3: DF4 138 t.
         let l = VehicleParams::embedded("c62-loaded").unwrap();
         let e = VehicleParams::embedded("c62-empty").unwrap();
         let d = VehicleParams::embedded("df4").unwrap();

@@ -1,5 +1,5 @@
 //! Modal simply supported Euler beam under a constant force moving at speed v (Frýba,
-//! *Vibration of Solids and Structures under Moving Loads*, ch. 1; physics.md §6.1):
+//! *Vibration of Solids and Structures under Moving Loads*, ch. 1; docs/references.md §6.1):
 //! q_j'' + 2ζω_j q_j' + ω_j² q_j = 2F/(μL) · sin(jπ vt/L) while 0 ≤ vt ≤ L, with
 //! ω_j = (jπ/L)² √(EI/μ); midspan deflection w = Σ q_j sin(jπ/2) (downward positive).
 //! Integrated with RK4 sub-steps of at most 0.2/ω_max.

@@ -58,7 +58,7 @@ fn sim(
 
 #[test]
 fn limits_match_physics_md_section_7_hand_values() {
-    // Reference: physics.md §7 evaluated limits (B2 = 1.8 m), to 1e-3 mm.
+    // Reference: docs/references.md §7 evaluated limits (B2 = 1.8 m), to 1e-3 mm.
     assert!((midspan_lateral_limit_mm(24.0, 1.8) - 1.905).abs() < 1e-3);
     assert!((midspan_lateral_limit_mm(16.0, 1.8) - 1.270).abs() < 1e-3);
     assert!((midspan_lateral_limit_mm(32.0, 1.8) - 2.540).abs() < 1e-3);

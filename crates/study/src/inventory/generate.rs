@@ -25,9 +25,9 @@
 //!    16–24 m spans, 4.0–6.1 m under 32 m spans;
 //! 5. radius, hand and cant at the midpoint and the alignment kind are read off the route.
 //!
-//! Girder B2 = 1.8 m (physics.md §5.2, the T-beam centre spacing of the brief) and pier B2 =
+//! Girder B2 = 1.8 m (docs/references.md §5.2, the T-beam centre spacing of the brief) and pier B2 =
 //! 1.8 m (the bearing spacing on the pier cap: seed eq. 12 defines B2 as "the spacing between
-//! supports"; physics.md §8 item 5 lists this as unconfirmed).
+//! supports"; docs/references.md §8 item 5 lists this as unconfirmed).
 
 use curvebridge_bridge::foundation::PileGroup;
 use curvebridge_track::{Route, TrackPoint};

@@ -1,5 +1,5 @@
 //! FRA (US Federal Railroad Administration) track-geometry spectra, classes 1–6
-//! (physics.md §2.1–2.2), one-sided in the spatial angular frequency Ω (rad/m):
+//! (docs/references.md §2.1–2.2), one-sided in the spatial angular frequency Ω (rad/m):
 //!
 //! - vertical profile  S_v(Ω) = k A_v Ω_c² / [Ω² (Ω² + Ω_c²)]
 //! - alignment         S_a(Ω) = k A_a Ω_c² / [Ω² (Ω² + Ω_c²)]
@@ -7,7 +7,7 @@
 //!   (height difference between the rails, not a roll angle)
 //!
 //! with k = 0.25 and A in cm²·rad/m (× 10⁻⁴ for m²). Band variances in closed form:
-//! σ² = k A [F(Ω_u) − F(Ω_l)], F(Ω) = −1/Ω − atan(Ω/Ω_c)/Ω_c (physics.md §2.3), and for
+//! σ² = k A [F(Ω_u) − F(Ω_l)], F(Ω) = −1/Ω − atan(Ω/Ω_c)/Ω_c (docs/references.md §2.3), and for
 //! cross-level the partial-fraction form of 1/[(Ω² + a²)(Ω² + b²)].
 
 /// k of the FRA formulas.
@@ -31,7 +31,7 @@ impl Channel {
     pub const ALL: [Channel; 3] = [Channel::Profile, Channel::Alignment, Channel::Crosslevel];
 }
 
-/// Constants of one FRA class (physics.md §2.2).
+/// Constants of one FRA class (docs/references.md §2.2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FraClass {
     /// Class number 1–6.
@@ -46,7 +46,7 @@ pub struct FraClass {
     pub omega_c: f64,
 }
 
-/// The table of physics.md §2.2.
+/// The table of docs/references.md §2.2.
 const TABLE: [(f64, f64, f64); 6] = [
     (1.2107, 3.3634, 0.6046),
     (1.0181, 1.2107, 0.9308),
@@ -117,7 +117,7 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
-    /// Closed-form band RMS against the table of physics.md §2.3 (class 5 and 6, three
+    /// Closed-form band RMS against the table of docs/references.md §2.3 (class 5 and 6, three
     /// bands; the table gives 3 digits, tolerance 0.006 mm = its rounding + 1 %-of-digit).
     #[test]
     fn band_rms_matches_physics_table_2_3() {

@@ -6,7 +6,7 @@ fn channel(r: &RailIrregularity, c: usize) -> f64 {
     [r.profile, r.alignment, r.crosslevel][c]
 }
 
-/// Welch PSD of a 5 km sample within ±25 % of the FRA target spectrum (physics.md §2.1)
+/// Welch PSD of a 5 km sample within ±25 % of the FRA target spectrum (docs/references.md §2.1)
 /// in every octave band inside the 1–50 m band, classes 1, 3, 5 and 6, all channels.
 #[test]
 fn welch_psd_within_25_percent_per_octave_classes_1_3_5_6() {
@@ -38,7 +38,7 @@ fn welch_psd_within_25_percent_per_octave_classes_1_3_5_6() {
 }
 
 /// Over one full period the sample variance equals the closed-form band variance
-/// (physics.md §2.3) to 1e-9 relative: the a_k = √(2σ_k²) convention, not √(4…) or √(…).
+/// (docs/references.md §2.3) to 1e-9 relative: the a_k = √(2σ_k²) convention, not √(4…) or √(…).
 #[test]
 fn full_period_variance_equals_closed_form_tol_1e9() {
     let s = Sampling {
@@ -59,7 +59,7 @@ fn full_period_variance_equals_closed_form_tol_1e9() {
     }
 }
 
-/// RMS of a 2 km class-5 sample (the CLI's example) against physics.md §2.3
+/// RMS of a 2 km class-5 sample (the CLI's example) against docs/references.md §2.3
 /// (5.71 / 3.45 / 4.03 mm over 1–50 m), tolerance 5 % (finite-length scatter).
 #[test]
 fn class5_sample_rms_vs_table_tol_5_percent() {
@@ -227,7 +227,7 @@ fn bad_parameters_name_the_field() {
 }
 
 /// The FFT synthesis equals the direct sum of the series r(x) = Σ a_k cos(Ω_k x + φ_k)
-/// (physics.md §2.4) at off-grid points beyond the fade-in, to 1e-4 of the RMS (the cubic
+/// (docs/references.md §2.4) at off-grid points beyond the fade-in, to 1e-4 of the RMS (the cubic
 /// Hermite error bound at Δs = 0.05 m); slopes against the differentiated sum likewise.
 #[test]
 fn fft_synthesis_equals_direct_series_sum() {

@@ -133,7 +133,7 @@ fn default_route_continuous_at_every_join_tol_1e9() {
     }
 }
 
-/// Cant rule h = 11.8 V²/R at V = 60 km/h rounded to 5 mm (physics.md §4): 106.2 → 105 mm
+/// Cant rule h = 11.8 V²/R at V = 60 km/h rounded to 5 mm (docs/references.md §4): 106.2 → 105 mm
 /// on R = 400 m and 85.0 → 85 mm on R = 500 m; sin γ = h/1.5; signs follow the hand.
 #[test]
 fn default_cant_follows_design_rule() {
