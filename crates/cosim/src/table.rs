@@ -6,6 +6,9 @@
 use crate::variable::{Causality, Start, VarType, Variable};
 use crate::{Result, SubsystemError, VarBlockExt, VrBlock};
 
+/// A Real parameter: name, unit, start value, description, role.
+pub type Param<'a, R> = (&'a str, &'a str, f64, &'a str, R);
+
 /// Variables in declaration order, and the role `R` of each Real one (indexed by its
 /// value reference).
 #[derive(Debug, Clone)]
@@ -61,6 +64,41 @@ impl<R: Copy> VarTable<R> {
         self.real(name, Causality::Parameter, unit, description, role)
             .start = Some(Start::Real(start));
         self.vars.last_mut().expect("just pushed")
+    }
+
+    /// Add Real parameters `(name, unit, start, description, role)` in order.
+    pub fn parameters<'a>(&mut self, list: impl IntoIterator<Item = Param<'a, R>>) {
+        for (name, unit, start, description, role) in list {
+            self.parameter(name, unit, start, description, role);
+        }
+    }
+
+    /// Add the Real variables `{family}[j].{name}` for j in `0..count` and every
+    /// `(name, unit)` of `fields` (j-major, so each family is one consecutive block), with
+    /// the description `describe(k)` and the role `role(j, k)` of field k; the variables
+    /// added, to adjust.
+    pub fn indexed(
+        &mut self,
+        family: &str,
+        count: usize,
+        fields: &[(&str, &str)],
+        causality: Causality,
+        describe: impl Fn(usize) -> &'static str,
+        role: impl Fn(usize, usize) -> R,
+    ) -> &mut [Variable] {
+        let first = self.vars.len();
+        for j in 0..count {
+            for (k, (name, unit)) in fields.iter().enumerate() {
+                self.real(
+                    format!("{family}[{j}].{name}"),
+                    causality,
+                    unit,
+                    describe(k),
+                    role(j, k),
+                );
+            }
+        }
+        &mut self.vars[first..]
     }
 
     /// Add an Integer (`Start::Integer`) or String (`Start::String`) parameter with the

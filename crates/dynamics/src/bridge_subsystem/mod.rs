@@ -69,6 +69,14 @@ pub(crate) const SPAN_OUT: [(&str, &str); 4] = [
 pub(crate) const PIER_OUT: [(&str, &str); 2] =
     [("top_lateral_disp", "m"), ("top_lateral_acc", "m/s2")];
 
+/// (name, unit) pairs of parallel name and unit lists.
+pub(crate) fn fields(
+    names: &[&'static str],
+    units: &[&'static str],
+) -> Vec<(&'static str, &'static str)> {
+    names.iter().copied().zip(units.iter().copied()).collect()
+}
+
 /// Where the track geometry comes from.
 #[derive(Debug, Clone)]
 pub enum TrackGeometry {

@@ -5,7 +5,7 @@
 
 use super::{
     BridgeSubsystem, INPUT_UNITS, OUTPUT_UNITS, PIER_OUT, SPAN_OUT, WHEELSET_INPUTS,
-    WHEELSET_OUTPUTS,
+    WHEELSET_OUTPUTS, fields,
 };
 use crate::settings::Speed;
 use curvebridge_bridge::ModalSettings;
@@ -24,6 +24,9 @@ pub mod vr {
     /// String `bridge_id`.
     pub const BRIDGE_ID: u32 = 0;
 }
+
+/// A monitored output: name and unit.
+type Named = (&'static str, &'static str);
 
 /// Start value of `speed_kmh` (km/h).
 const DEFAULT_SPEED_KMH: f64 = 60.0;
@@ -47,9 +50,8 @@ pub(super) enum RealRole {
 }
 
 pub(super) fn default_speed() -> Speed {
-    Speed::from_kmh(DEFAULT_SPEED_KMH).expect("the default speed is in range")
+    Speed::any_kmh(DEFAULT_SPEED_KMH)
 }
-
 
 /// Monitor slots of `max_spans` spans: 4 per span, 2 per pier.
 pub(super) fn monitor_count(max_spans: usize) -> usize {
@@ -60,7 +62,7 @@ pub(super) fn monitor_count(max_spans: usize) -> usize {
 pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<RealRole> {
     let mut t = VarTable::new();
     let d = ModalSettings::default();
-    for (name, unit, start, desc, role) in [
+    t.parameters([
         (
             "speed_kmh",
             "km/h",
@@ -96,38 +98,35 @@ pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<
             "fade-in length of the irregularity",
             RealRole::FadeLen,
         ),
-    ] {
-        t.parameter(name, unit, start, desc, role);
-    }
-    for j in 0..n_ws {
-        for (k, (name, unit)) in WHEELSET_INPUTS.iter().zip(INPUT_UNITS).enumerate() {
-            let (desc, start) = if k == 0 {
-                ("chainage of the wheelset", OFF_TRACK_S)
+    ]);
+    let inputs = t.indexed(
+        "wheelset",
+        n_ws,
+        &fields(&WHEELSET_INPUTS, &INPUT_UNITS),
+        Causality::Input,
+        |k| {
+            if k == 0 {
+                "chainage of the wheelset"
             } else {
-                (
-                    "force/moment of the wheelset on the rails, moving track frame",
-                    0.0,
-                )
-            };
-            let name = format!("wheelset[{j}].{name}");
-            t.real(name, Causality::Input, unit, desc, RealRole::Input(j, k))
-                .start = Some(Start::Real(start));
-        }
+                "force/moment of the wheelset on the rails, moving track frame"
+            }
+        },
+        RealRole::Input,
+    );
+    for v in inputs.iter_mut().step_by(WHEELSET_INPUTS.len()) {
+        v.start = Some(Start::Real(OFF_TRACK_S));
     }
-    for j in 0..n_ws {
-        for (k, (name, unit)) in WHEELSET_OUTPUTS.iter().zip(OUTPUT_UNITS).enumerate() {
-            t.real(
-                format!("wheelset[{j}].{name}"),
-                Causality::Output,
-                unit,
-                "rail under the wheelset (bridge + irregularity) / track geometry",
-                RealRole::Output(j, k),
-            );
-        }
-    }
+    t.indexed(
+        "wheelset",
+        n_ws,
+        &fields(&WHEELSET_OUTPUTS, &OUTPUT_UNITS),
+        Causality::Output,
+        |_| "rail under the wheelset (bridge + irregularity) / track geometry",
+        RealRole::Output,
+    );
     // Monitored responses: every span's, then every pier's, each with its running peak.
     let mut slot = 0;
-    let families: [(&str, &[(&str, &str)], usize); 2] = [
+    let families: [(&str, &[Named], usize); 2] = [
         ("span", &SPAN_OUT, max_spans),
         ("pier", &PIER_OUT, max_spans.saturating_sub(1)),
     ];

@@ -3,7 +3,9 @@
 //! `curvebridge_cosim::Subsystem` interface.
 
 use super::{Phase, TrainSubsystem};
-use crate::bridge_subsystem::{INPUT_UNITS, OUTPUT_UNITS, WHEELSET_INPUTS, WHEELSET_OUTPUTS};
+use crate::bridge_subsystem::{
+    INPUT_UNITS, OUTPUT_UNITS, WHEELSET_INPUTS, WHEELSET_OUTPUTS, fields,
+};
 use crate::settings::Speed;
 use curvebridge_cosim::{
     Causality, Result, Subsystem, SubsystemError, VarTable, Variable, all_finite, check_len,
@@ -49,7 +51,7 @@ fn speed_parameter(x: f64) -> Result<Speed> {
 pub(super) fn table(n: usize) -> VarTable<Role> {
     let mut t = VarTable::new();
     let (from, to) = super::DYNAMIC_WINDOW_DEFAULT_M;
-    for (name, unit, start, desc, role) in [
+    t.parameters([
         (
             "speed_kmh",
             "km/h",
@@ -78,31 +80,29 @@ pub(super) fn table(n: usize) -> VarTable<Role> {
             "a vehicle is frozen once its trailing wheelset has passed this chainage",
             Role::DynamicTo,
         ),
-    ] {
-        t.parameter(name, unit, start, desc, role);
-    }
-    for j in 0..n {
-        for (k, (name, u)) in WHEELSET_OUTPUTS.iter().zip(OUTPUT_UNITS).enumerate() {
-            t.real(
-                format!("wheelset[{j}].{name}"),
-                Causality::Input,
-                u,
-                "rail under the wheelset / track geometry",
-                Role::Input(j, k),
-            );
-        }
-    }
-    for j in 0..n {
-        for (k, (name, u)) in WHEELSET_INPUTS.iter().zip(INPUT_UNITS).enumerate() {
-            let desc = if k == 0 {
+    ]);
+    t.indexed(
+        "wheelset",
+        n,
+        &fields(&WHEELSET_OUTPUTS, &OUTPUT_UNITS),
+        Causality::Input,
+        |_| "rail under the wheelset / track geometry",
+        Role::Input,
+    );
+    t.indexed(
+        "wheelset",
+        n,
+        &fields(&WHEELSET_INPUTS, &INPUT_UNITS),
+        Causality::Output,
+        |k| {
+            if k == 0 {
                 "chainage of the wheelset"
             } else {
                 "load of the wheelset on the rails, moving track frame"
-            };
-            let name = format!("wheelset[{j}].{name}");
-            t.real(name, Causality::Output, u, desc, Role::Output(j, k));
-        }
-    }
+            }
+        },
+        Role::Output,
+    );
     for (i, (name, u)) in PEAK_NAMES.iter().enumerate() {
         t.real(
             *name,
