@@ -4,7 +4,6 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use curvebridge_study::inventory::generate::{DEFAULT_SEED, GeneratorSettings, generate};
-use curvebridge_track::Route;
 
 /// Arguments of `curvebridge inventory`.
 #[derive(clap::Args, Debug)]
@@ -31,14 +30,7 @@ pub struct Args {
 
 /// Run `curvebridge inventory`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let route = match &args.route {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading {}", path.display()))?;
-            Route::from_toml_str(&text, &path.display().to_string())?
-        }
-        None => Route::embedded_default(),
-    };
+    let route = super::source::route(args.route.as_deref())?;
     let settings = GeneratorSettings {
         seed: args.seed,
         count: args.count,

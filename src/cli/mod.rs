@@ -14,6 +14,7 @@ pub mod plot;
 pub mod predict;
 pub mod route;
 pub mod simulate;
+pub mod source;
 pub mod study;
 pub mod verify;
 

@@ -2,13 +2,10 @@
 //! class, and the 22 design features of seed §3.2 — for a catalogue bridge on a test
 //! curve (`--span/--pier-height/--radius/--spans`) or an inventory bridge (`--bridge`).
 
+use super::source::{BridgeSource, TestCurve};
 use anyhow::Context;
 use curvebridge_bridge::report::{ModalReport, write_mode_shapes_csv};
-use curvebridge_bridge::{
-    Analysis, BridgeSpec, ModalSettings, ModelOptions, Parallelism, features,
-};
-use curvebridge_study::inventory::Inventory;
-use curvebridge_track::Route;
+use curvebridge_bridge::{Analysis, ModalSettings, ModelOptions, Parallelism, features};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -20,59 +17,9 @@ use std::path::PathBuf;
     curvebridge modal --bridge B07 --speed 80\n  \
     curvebridge modal --bridge B07 --inventory my-inventory.csv --route my-route.toml")]
 pub struct Args {
-    /// Span length of a catalogue girder: 16, 20, 24 or 32 m.
-    #[arg(
-        long,
-        value_name = "M",
-        conflicts_with = "bridge",
-        required_unless_present = "bridge"
-    )]
-    pub span: Option<f64>,
-    /// Number of equal spans (with `--span`).
-    #[arg(long, value_name = "N", default_value_t = 3, conflicts_with = "bridge")]
-    pub spans: usize,
-    /// Height of every pier above its foundation (m), with `--span`.
-    #[arg(
-        long,
-        value_name = "M",
-        default_value_t = 12.0,
-        conflicts_with = "bridge"
-    )]
-    pub pier_height: f64,
-    /// Radius of the left-hand test curve (`Route::single_curve`) (m), with `--span`.
-    #[arg(
-        long,
-        value_name = "M",
-        default_value_t = 400.0,
-        conflicts_with = "bridge"
-    )]
-    pub radius: f64,
-    /// Girder centre spacing B2 (m), with `--span`.
-    #[arg(
-        long,
-        value_name = "M",
-        default_value_t = 1.8,
-        conflicts_with = "bridge"
-    )]
-    pub b2: f64,
-    /// Corrected height Δh of seed eq. (12): fixity depth of the foundation piles (m); sets
-    /// the soil of the pile group (0: rigid foundation, pier clamped at the ground).
-    #[arg(
-        long,
-        value_name = "M",
-        default_value_t = 0.0,
-        conflicts_with = "bridge"
-    )]
-    pub delta_h: f64,
-    /// Id of a bridge of the inventory (instead of `--span`).
-    #[arg(long, value_name = "ID")]
-    pub bridge: Option<String>,
-    /// Inventory CSV (default: the embedded 80-bridge S-curve inventory).
-    #[arg(long, value_name = "FILE", requires = "bridge")]
-    pub inventory: Option<PathBuf>,
-    /// Route TOML of the inventory (default: the embedded S-curve).
-    #[arg(long, value_name = "FILE", requires = "bridge")]
-    pub route: Option<PathBuf>,
+    /// The bridge: `--bridge ID` of the inventory or `--span …` on a test curve.
+    #[command(flatten)]
+    pub source: BridgeSource,
     /// Train speed for feature (1) (km/h).
     #[arg(long, value_name = "KMH", default_value_t = 60.0)]
     pub speed: f64,
@@ -98,7 +45,12 @@ pub struct Args {
 
 /// Run `curvebridge modal`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let (spec, route) = bridge_and_route(&args)?;
+    let (spec, route) = args.source.resolve(&TestCurve {
+        spans: 3,
+        pier_height_m: 12.0,
+        radius_m: Some(400.0),
+        id: |spec, _, radius| format!("{}x{}m-R{radius}", spec.n_spans, spec.span_m),
+    })?;
     let settings = ModalSettings {
         cutoff_hz: args.cutoff_hz,
         min_modes: args.min_modes,
@@ -132,41 +84,4 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         write!(out, "{}", report.to_text())?;
     }
     Ok(())
-}
-
-fn bridge_and_route(args: &Args) -> anyhow::Result<(BridgeSpec, Route)> {
-    if let Some(id) = &args.bridge {
-        let inventory = match &args.inventory {
-            Some(p) => Inventory::from_path(p)?,
-            None => Inventory::embedded_default(),
-        };
-        let route = match &args.route {
-            Some(p) => Route::from_file(p)?,
-            None => Route::embedded_default(),
-        };
-        return Ok((inventory.get(id)?.to_spec(), route));
-    }
-    let span = args.span.context("give --span or --bridge")?;
-    if args.spans == 0 {
-        anyhow::bail!("--spans 0: a bridge has at least one span");
-    }
-    if !(args.radius.is_finite() && args.radius > 0.0) {
-        anyhow::bail!(
-            "--radius {}: must be a positive number of metres",
-            args.radius
-        );
-    }
-    let length = span * args.spans as f64;
-    let route = Route::single_curve(args.radius, length).context("building the test curve")?;
-    let spec = BridgeSpec {
-        id: format!("{}x{span}m-R{}", args.spans, args.radius),
-        start_chainage_m: Route::single_curve_bridge_start_m(),
-        n_spans: args.spans,
-        span_m: span,
-        pier_heights_m: vec![args.pier_height; args.spans - 1],
-        girder_b2_m: args.b2,
-        pier_b2_m: args.b2,
-        delta_h_m: args.delta_h,
-    };
-    Ok((spec, route))
 }

@@ -9,7 +9,6 @@ use anyhow::{Context, bail};
 use curvebridge_bridge::{FEATURE_NAMES, ModalSettings, design_features};
 use curvebridge_learn::input::{FeatureRows, read_feature_csv};
 use curvebridge_learn::model::{ModelFile, Predictor};
-use curvebridge_study::Inventory;
 use curvebridge_track::Route;
 use serde::Serialize;
 
@@ -149,10 +148,7 @@ fn inventory_rows(
     id: Option<&str>,
     speed: f64,
 ) -> anyhow::Result<(FeatureRows, Option<f64>)> {
-    let inv = match inventory {
-        Some(path) => Inventory::from_path(path)?,
-        None => Inventory::embedded_default(),
-    };
+    let inv = super::source::inventory(inventory.map(|p| p.as_path()))?;
     let where_ = inventory
         .map(|p| p.display().to_string())
         .unwrap_or_else(|| "the embedded inventory".into());

@@ -121,10 +121,7 @@ fn element_row(i: usize, e: &Element) -> ElementRow {
 
 /// Run `curvebridge route`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let route = match &args.route {
-        Some(path) => Route::from_file(path)?,
-        None => Route::embedded_default(),
-    };
+    let route = super::source::route(args.route.as_deref())?;
     let text = if args.toml {
         match &args.route {
             Some(_) => route.to_toml_string(),

@@ -1,15 +1,15 @@
 //! `curvebridge simulate`: one coupled train–bridge run. The bridge comes from the
-//! inventory (`--bridge ID [--inventory FILE]`, on the embedded seed route) or is
+//! inventory (`--bridge ID [--inventory FILE] [--route FILE]`) or is
 //! described on a single left-hand curve (`--span --pier-height --radius [--spans]`).
 //! Prints the peak responses (mm and m/s² at this edge, units in the key names), the
 //! running-safety indices, wall time and steps; `--out` writes the time histories.
 
+use super::source::{BridgeSource, TestCurve};
 use anyhow::Context;
-use curvebridge_bridge::BridgeSpec;
 use curvebridge_dynamics::{
     Consist, MonitorPeak, RunOptions, SimulationCase, SimulationOutput, Speed,
 };
-use curvebridge_track::{IrregularityParams, Route};
+use curvebridge_track::IrregularityParams;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 
@@ -19,24 +19,9 @@ use std::path::PathBuf;
     after_help = "Examples:\n  curvebridge simulate --span 32 --pier-height 20 --radius 400 --speed 60 --json\n  curvebridge simulate --bridge B07 --speed 80 --irregularity-class 5 --seed 3 --out history.csv\n  curvebridge simulate --span 24 --pier-height 12 --radius 500 --spans 3 --speed 40 --train my-train.toml"
 )]
 pub struct Args {
-    /// Bridge id in the inventory (on the embedded seed route).
-    #[arg(long, conflicts_with_all = ["span", "radius"])]
-    pub bridge: Option<String>,
-    /// Inventory CSV (default: the embedded seed inventory).
-    #[arg(long, requires = "bridge")]
-    pub inventory: Option<PathBuf>,
-    /// Span length (m) of a bridge on a single left-hand curve.
-    #[arg(long, requires = "radius")]
-    pub span: Option<f64>,
-    /// Pier height (m), every pier.
-    #[arg(long, default_value_t = 20.0)]
-    pub pier_height: f64,
-    /// Curve radius (m).
-    #[arg(long, requires = "span")]
-    pub radius: Option<f64>,
-    /// Number of spans.
-    #[arg(long, default_value_t = 2)]
-    pub spans: usize,
+    /// The bridge: `--bridge ID` of the inventory or `--span …` on a test curve.
+    #[command(flatten)]
+    pub source: BridgeSource,
     /// Train speed (km/h).
     #[arg(long)]
     pub speed: f64,
@@ -200,43 +185,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let mut opts = RunOptions::default();
     opts.settings.vehicle_window = !args.whole_train;
-    let spec = if let Some(id) = &args.bridge {
-        let inv = match &args.inventory {
-            Some(p) => curvebridge_study::inventory::Inventory::from_path(p)
-                .map_err(|e| anyhow::anyhow!("{e}"))?,
-            None => curvebridge_study::inventory::Inventory::embedded_default(),
-        };
-        let row = inv.get(id).map_err(|e| anyhow::anyhow!("{e}"))?;
-        row.to_spec()
-    } else {
-        let (Some(span), Some(radius)) = (args.span, args.radius) else {
-            anyhow::bail!("give either --bridge ID or --span, --pier-height and --radius");
-        };
-        if !(span.is_finite() && (5.0..=100.0).contains(&span)) {
-            anyhow::bail!("--span {span} m is not in 5–100 m");
-        }
-        if !(radius.is_finite() && radius >= 100.0) {
-            anyhow::bail!("--radius {radius} m must be at least 100 m");
-        }
-        if !(args.pier_height.is_finite() && args.pier_height > 0.0 && args.pier_height <= 100.0) {
-            anyhow::bail!("--pier-height {} m is not in (0, 100]", args.pier_height);
-        }
-        if !(1..=20).contains(&args.spans) {
-            anyhow::bail!("--spans {} is not in 1–20", args.spans);
-        }
-        let length = span * args.spans as f64;
-        opts.route = Route::single_curve(radius, length).map_err(|e| anyhow::anyhow!("{e}"))?;
-        BridgeSpec {
-            id: format!("L{span}-H{}-R{radius}", args.pier_height),
-            start_chainage_m: Route::single_curve_bridge_start_m(),
-            n_spans: args.spans,
-            span_m: span,
-            pier_heights_m: vec![args.pier_height; args.spans - 1],
-            girder_b2_m: 1.8,
-            pier_b2_m: 1.8,
-            delta_h_m: 0.0,
-        }
-    };
+    let (spec, route) = args.source.resolve(&TestCurve {
+        spans: 2,
+        pier_height_m: 20.0,
+        radius_m: None,
+        id: |spec, pier_height, radius| format!("L{}-H{pier_height}-R{radius}", spec.span_m),
+    })?;
+    opts.route = route;
     if let Some(p) = &args.train {
         opts.consist = Consist::from_file(p)?;
     }
