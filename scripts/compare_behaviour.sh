@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Compare the behaviour of two curvebridge binaries exactly: `verify --json`, several
 # `simulate --json` cases, a small `study` subset and the FMUs' text content
-# (modelDescription.xml, resources, documentation, system.ssd). Wall-clock figures are
+# (modelDescription.xml, resources, documentation, system.ssd). Wall-clock figures and
+# whole-line `#` comments of the TOML resources (the embedded input files' prose) are
 # removed before the comparison; every other byte must agree.
 #
 # Usage: scripts/compare_behaviour.sh BASELINE_BIN NEW_BIN [BASELINE_LIB_DIR NEW_LIB_DIR]
@@ -73,6 +74,7 @@ run_all() {
             (cd "$out/fmu/$f" && unzip -q "../$f.fmu" && rm -rf binaries)
             rm "$out/fmu/$f.fmu"
         done
+        find "$out/fmu" -name '*.toml' -exec sed -i '/^[[:space:]]*#/d' {} +
         mkdir -p "$out/fmu/system"
         (cd "$out/fmu/system" && unzip -q ../system.ssp && rm -f resources/*.fmu)
         rm "$out/fmu/system.ssp"
