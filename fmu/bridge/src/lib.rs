@@ -1,7 +1,4 @@
-//! The bridge FMU (`bridge.fmu`): the track–bridge subsystem of `curvebridge-dynamics`,
-//! exported through the generic FMI 2.0 layer. See [`model`] for its resources and
-//! `docs/fmu.md` for its interface.
+//! `bridge.fmu`'s binary: the model of `curvebridge-fmu-bridge-model` (the track–bridge
+//! subsystem) exported through the generic FMI 2.0 layer. See `docs/fmu.md`.
 
-pub mod model;
-
-curvebridge_fmi2::export_fmu!(model::build);
+curvebridge_fmi2::export_fmu!(curvebridge_fmu_bridge_model::build);

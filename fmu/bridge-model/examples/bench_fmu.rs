@@ -7,7 +7,7 @@
 //! 3. the same `System` over `bridge.fmu` + `train.fmu` loaded through their C ABI
 //!    (`curvebridge_master::FmuSubsystem`, i.e. dlopen + the 34 exported functions).
 //!
-//! `cargo run --release -p curvebridge-fmu-bridge --example bench_fmu` (each figure the best
+//! `cargo run --release -p curvebridge-fmu-bridge-model --example bench_fmu` (each figure the best
 //! of 3 runs)
 //! (needs `cargo build --release -p curvebridge-fmu-bridge -p curvebridge-fmu-train`).
 
@@ -17,10 +17,8 @@ use std::time::Instant;
 use curvebridge_cosim::{Algorithm, Subsystem, System};
 use curvebridge_dynamics::{RunOptions, RunPlan, SimulationCase};
 
-#[path = "../../train/src/model.rs"]
-#[allow(dead_code)]
-mod train_model;
-use curvebridge_fmu_bridge::model as bridge_model;
+use curvebridge_fmu_bridge_model as bridge_model;
+use curvebridge_fmu_train_model as train_model;
 
 const BRIDGE: &str = "B10";
 const SPEED_KMH: f64 = 60.0;

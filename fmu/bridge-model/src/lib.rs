@@ -1,4 +1,4 @@
-//! The bridge FMU's model: the track–bridge subsystem of `curvebridge-dynamics` (route,
+//! The bridge FMU's model library: the track–bridge subsystem of `curvebridge-dynamics` (route,
 //! irregularity, bridge by modal superposition), built from the FMU's resources:
 //!
 //! * `route.toml` — the route alignment (curvebridge-track schema);
@@ -9,9 +9,10 @@
 //! * or, instead of the route and the bridges, `beam.json` — one closed-form simply
 //!   supported span on straight track (`Beam`), for verification against Frýba's solution.
 //!
-//! This file is also compiled into the `curvebridge` CLI (`src/cli/fmu.rs`), which writes
-//! the resources and generates the model description with this same `build`, so the XML
-//! and the binary's GUID check cannot disagree. It uses only crates the CLI has too.
+//! The cdylib `fmu/bridge` is one `export_fmu!(build)` line over this crate; the
+//! `curvebridge fmu` command (`src/cli/fmu.rs`) depends on this crate to write the
+//! resources and generate the model description with this same `build`, so the XML and the
+//! binary's GUID check cannot disagree.
 
 use std::path::Path;
 

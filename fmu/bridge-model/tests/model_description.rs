@@ -6,9 +6,8 @@
 
 use std::path::{Path, PathBuf};
 
-#[path = "../../train/src/model.rs"]
-#[allow(dead_code)]
-mod train_model;
+use curvebridge_fmu_bridge_model as bridge_model;
+use curvebridge_fmu_train_model as train_model;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -24,17 +23,17 @@ fn default_xml(which: &str) -> String {
             .iter()
             .map(|r| r.to_spec())
             .collect();
-        let files = curvebridge_fmu_bridge::model::resources(
-            curvebridge_fmu_bridge::model::default_route_toml(),
+        let files = bridge_model::resources(
+            bridge_model::default_route_toml(),
             "default route",
             &bridges,
-            curvebridge_fmu_bridge::model::DEFAULT_BRIDGE_ID,
+            bridge_model::DEFAULT_BRIDGE_ID,
             n,
         )
         .unwrap();
         (
             files,
-            curvebridge_fmu_bridge::model::build as curvebridge_fmi2::Constructor,
+            bridge_model::build as curvebridge_fmi2::Constructor,
         )
     } else {
         (

@@ -1,11 +1,11 @@
-//! The train FMU's model: the train subsystem of `curvebridge-dynamics` (vehicles and
+//! The train FMU's model library: the train subsystem of `curvebridge-dynamics` (vehicles and
 //! wheel–rail contact), built from the FMU's resources: `train.toml`, the consist
 //! (curvebridge-dynamics schema), with any vehicle files it names (`file = "..."`) copied
 //! beside it. The train needs no route: curvature and cant arrive as inputs per wheelset.
 //!
-//! This file is also compiled into the `curvebridge` CLI (`src/cli/fmu.rs`), which writes
-//! the resources and generates the model description with this same `build`. It uses only
-//! crates the CLI has too.
+//! The cdylib `fmu/train` is one `export_fmu!(build)` line over this crate; the
+//! `curvebridge fmu` command depends on this crate to write the resources and generate the
+//! model description with this same `build`.
 
 use std::path::Path;
 
