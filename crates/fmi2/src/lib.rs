@@ -24,6 +24,7 @@ pub mod host;
 pub mod instance;
 pub mod model_description;
 pub mod package;
+pub mod spelling;
 mod state_fns;
 pub mod types;
 pub mod uri;

@@ -16,6 +16,7 @@ use curvebridge_cosim::{Causality, Initial, Start, Subsystem, VarType, Variabili
 use quick_xml::Writer;
 
 use crate::instance::LOG_CATEGORIES;
+use crate::spelling::FmiName;
 
 /// The preferred experiment (`DefaultExperiment`; for CS, `stepSize` is the preferred
 /// communication step).
@@ -255,35 +256,6 @@ pub fn base_units(unit: &str) -> Result<BaseUnit, String> {
     })
 }
 
-fn causality_str(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability_str(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial_str(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
-
 fn num(x: f64) -> String {
     format!("{x:?}")
 }
@@ -485,10 +457,10 @@ fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> std::io
     if !v.description.is_empty() {
         attrs.push(("description", v.description.as_str()));
     }
-    attrs.push(("causality", causality_str(v.causality)));
-    attrs.push(("variability", variability_str(v.variability)));
+    attrs.push(("causality", v.causality.fmi_name()));
+    attrs.push(("variability", v.variability.fmi_name()));
     if let Some(i) = v.initial {
-        attrs.push(("initial", initial_str(i)));
+        attrs.push(("initial", i.fmi_name()));
     }
     let (tag, start) = match (&v.var_type, &v.start) {
         (VarType::Real, s) => (

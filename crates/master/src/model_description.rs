@@ -6,6 +6,7 @@
 //! checked and an error names the variable and the value.
 
 use curvebridge_cosim::{Causality, Initial, Start, VarType, Variability, Variable};
+use curvebridge_fmi2::spelling::FmiName;
 use serde::Deserialize;
 
 /// What the master needs from a modelDescription.xml.
@@ -228,29 +229,27 @@ impl RawScalarVariable {
                 "variable '{name}' has no type element (Real, Integer, Boolean, String or Enumeration)"
             ));
         };
-        let causality = match self.causality.as_deref().unwrap_or("local") {
-            "parameter" => Causality::Parameter,
-            "calculatedParameter" => Causality::CalculatedParameter,
-            "input" => Causality::Input,
-            "output" => Causality::Output,
-            "local" => Causality::Local,
-            "independent" => Causality::Independent,
-            other => return Err(format!("variable '{name}': unknown causality '{other}'")),
-        };
-        let variability = match self.variability.as_deref().unwrap_or("continuous") {
-            "constant" => Variability::Constant,
-            "fixed" => Variability::Fixed,
-            "tunable" => Variability::Tunable,
-            "discrete" => Variability::Discrete,
-            "continuous" => Variability::Continuous,
-            other => return Err(format!("variable '{name}': unknown variability '{other}'")),
-        };
+        let causality = Causality::from_fmi_name(self.causality.as_deref().unwrap_or("local"))
+            .ok_or_else(|| {
+                format!(
+                    "variable '{name}': unknown causality '{}'",
+                    self.causality.as_deref().unwrap_or("")
+                )
+            })?;
+        let variability =
+            Variability::from_fmi_name(self.variability.as_deref().unwrap_or("continuous"))
+                .ok_or_else(|| {
+                    format!(
+                        "variable '{name}': unknown variability '{}'",
+                        self.variability.as_deref().unwrap_or("")
+                    )
+                })?;
         let initial = match self.initial.as_deref() {
             None => None,
-            Some("exact") => Some(Initial::Exact),
-            Some("approx") => Some(Initial::Approx),
-            Some("calculated") => Some(Initial::Calculated),
-            Some(other) => return Err(format!("variable '{name}': unknown initial '{other}'")),
+            Some(i) => Some(
+                Initial::from_fmi_name(i)
+                    .ok_or_else(|| format!("variable '{name}': unknown initial '{i}'"))?,
+            ),
         };
         Ok(Variable {
             name,

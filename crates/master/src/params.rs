@@ -4,9 +4,9 @@
 //! the FMU is instantiated, before fmi2SetupExperiment (FMI 2.0.5 §4.2.4).
 
 use crate::fmu::FmuSubsystem;
-use crate::run::causality_name;
 use crate::ssp::SspParameter;
 use curvebridge_cosim::{Causality, Start, Subsystem, VarType};
+use curvebridge_fmi2::spelling::FmiName;
 
 /// Index of the component whose name followed by '.' starts `name` (longest match).
 pub fn component_of(name: &str, components: &[String]) -> Option<usize> {
@@ -91,7 +91,7 @@ pub fn apply(
         if !matches!(v.causality, Causality::Parameter | Causality::Input) {
             return Err(format!(
                 "{what}: causality mismatch, the variable is an {} (only parameters and inputs can be given values)",
-                causality_name(v.causality)
+                v.causality.fmi_name()
             ));
         }
         let vr = [v.value_reference];

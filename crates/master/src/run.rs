@@ -12,6 +12,7 @@ use crate::fmu::{FmuSubsystem, LoadOptions};
 use crate::record::{self, Column, Recording};
 use crate::ssp::SspSystem;
 use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
+use curvebridge_fmi2::spelling::FmiName;
 use std::path::Path;
 use std::time::Instant;
 
@@ -100,17 +101,6 @@ fn find_var<'a>(
     })
 }
 
-pub(crate) fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
 impl CoSimulation {
     /// Read the system file and load its FMUs.
     pub fn open(path: &Path, settings: &Settings) -> Result<Self, String> {
@@ -178,8 +168,8 @@ impl CoSimulation {
                     return Err(format!(
                         "{what}: causality mismatch, '{comp}.{}' is an {} of its FMU but must be an {}",
                         v.name,
-                        causality_name(v.causality),
-                        causality_name(want)
+                        v.causality.fmi_name(),
+                        want.fmi_name()
                     ));
                 }
             }

@@ -20,7 +20,8 @@ pub use write::{
     write_system_ssp,
 };
 
-use curvebridge_cosim::{Start, VarType};
+use curvebridge_cosim::{Causality, Start, VarType};
+use curvebridge_fmi2::spelling::FmiName;
 use std::path::{Path, PathBuf};
 
 /// The kind of an SSP connector (SSP 1.0 §5.3.4).
@@ -33,25 +34,24 @@ pub enum ConnectorKind {
     CalculatedParameter,
 }
 
+curvebridge_fmi2::fmi_names!(ConnectorKind {
+    Input => "input",
+    Output => "output",
+    Inout => "inout",
+    Parameter => "parameter",
+    CalculatedParameter => "calculatedParameter",
+});
+
 impl ConnectorKind {
-    fn parse(s: &str) -> Option<Self> {
-        Some(match s {
-            "input" => Self::Input,
-            "output" => Self::Output,
-            "inout" => Self::Inout,
-            "parameter" => Self::Parameter,
-            "calculatedParameter" => Self::CalculatedParameter,
-            _ => return None,
-        })
-    }
-    /// The spelling in an .ssd file.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Input => "input",
-            Self::Output => "output",
-            Self::Inout => "inout",
-            Self::Parameter => "parameter",
-            Self::CalculatedParameter => "calculatedParameter",
+    /// The connector kind of an FMU variable of this causality (none for locals and the
+    /// independent variable).
+    pub fn of_causality(c: Causality) -> Option<Self> {
+        match c {
+            Causality::Input => Some(Self::Input),
+            Causality::Output => Some(Self::Output),
+            Causality::Parameter => Some(Self::Parameter),
+            Causality::CalculatedParameter => Some(Self::CalculatedParameter),
+            Causality::Local | Causality::Independent => None,
         }
     }
 }
@@ -183,7 +183,7 @@ pub fn parse_ssd(xml: &str, origin: &str, root: &Path) -> Result<SspSystem, Stri
         }
         let mut connectors = Vec::new();
         for k in c.connectors.unwrap_or_default().connectors {
-            let kind = ConnectorKind::parse(&k.kind).ok_or_else(|| {
+            let kind = ConnectorKind::from_fmi_name(&k.kind).ok_or_else(|| {
                 format!(
                     "{origin}: connector '{}.{}' has unknown kind '{}'",
                     c.name, k.name, k.kind
@@ -334,7 +334,7 @@ fn check_end(
     if !ok {
         return Err(format!(
             "{origin}: {what}: causality mismatch, connector '{element}.{connector}' is an {} but a connection {} must be an {}",
-            k.kind.as_str(),
+            k.kind.fmi_name(),
             if is_start { "starts at" } else { "ends at" },
             if is_start { "output" } else { "input" }
         ));

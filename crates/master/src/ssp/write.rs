@@ -7,6 +7,7 @@
 use super::{SspConnection, SspParameter};
 use crate::model_description::ModelDescription;
 use curvebridge_cosim::{Causality, Start, VarType};
+use curvebridge_fmi2::spelling::FmiName;
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use std::io::Write;
@@ -235,16 +236,12 @@ pub fn ssd_text(
         w.write_event(Event::Start(c))?;
         w.write_event(Event::Start(BytesStart::new("ssd:Connectors")))?;
         for v in &md.variables {
-            let kind = match v.causality {
-                Causality::Input => "input",
-                Causality::Output => "output",
-                Causality::Parameter => "parameter",
-                Causality::CalculatedParameter => "calculatedParameter",
-                _ => continue,
+            let Some(kind) = super::ConnectorKind::of_causality(v.causality) else {
+                continue;
             };
             let mut k = BytesStart::new("ssd:Connector");
             k.push_attribute(("name", v.name.as_str()));
-            k.push_attribute(("kind", kind));
+            k.push_attribute(("kind", kind.fmi_name()));
             w.write_event(Event::Start(k))?;
             // No `unit` attribute: in SSP it must name a unit defined with its SI base
             // exponents in ssd:Units, which a modelDescription unit string does not give.
