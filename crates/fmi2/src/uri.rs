@@ -1,6 +1,8 @@
-//! The `fmuResourceLocation` URI of `fmi2Instantiate` (FMI 2.0.5 §2.1.5): `file:///abs/path`
-//! and `file:/abs/path` (also `file://localhost/abs/path`), percent-decoded, since paths
-//! with spaces arrive as `%20` (modelica/Reference-FMUs#74).
+//! The one home of file-URI coding: the `fmuResourceLocation` URI of `fmi2Instantiate`
+//! (FMI 2.0.5 §2.1.5) decoded by the exporter ([`resource_path`]: `file:///abs/path`,
+//! `file:/abs/path`, `file://localhost/abs/path`, percent-decoded, since paths with spaces
+//! arrive as `%20`, modelica/Reference-FMUs#74), encoded by the importer ([`file_uri`]), and
+//! the `source` references of SSP files ([`percent_decode`]).
 
 use std::path::PathBuf;
 
@@ -52,10 +54,12 @@ pub fn percent_decode(s: &str) -> Result<String, String> {
     String::from_utf8(out).map_err(|_| format!("'{s}' does not decode to UTF-8"))
 }
 
-/// Encode a local absolute path as a `file:///` URI (for importers and tests).
+/// Encode a local path (made absolute) as a `file:///` URI, every byte outside the URI
+/// unreserved set and `/` percent-encoded (for importers and tests).
 pub fn file_uri(path: &std::path::Path) -> String {
+    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
     let mut out = String::from("file://");
-    for &c in path.to_string_lossy().as_bytes() {
+    for &c in abs.as_os_str().as_encoded_bytes() {
         if c.is_ascii_alphanumeric() || b"/-_.~".contains(&c) {
             out.push(c as char);
         } else {

@@ -80,7 +80,7 @@ impl FmuSubsystem {
         instance_name: &str,
         options: &LoadOptions,
     ) -> std::result::Result<Self, String> {
-        let (unpacked, dir) = unpack(path)?;
+        let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu-")?;
         let md_path = dir.join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path)
             .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", path.display()))?;
@@ -116,7 +116,7 @@ impl FmuSubsystem {
             .map_err(|_| format!("instance name '{instance_name}' contains a NUL byte"))?;
         let c_guid = CString::new(md.guid.clone())
             .map_err(|_| format!("{}: guid contains a NUL byte", path.display()))?;
-        let c_uri = CString::new(resource_uri(&dir.join("resources")))
+        let c_uri = CString::new(curvebridge_fmi2::uri::file_uri(&dir.join("resources")))
             .map_err(|_| format!("{}: path contains a NUL byte", dir.display()))?;
         let flag = |b: bool| if b { fmi2True } else { fmi2False };
         // SAFETY: arguments are valid NUL-terminated strings and a callback struct that
@@ -235,40 +235,6 @@ impl FmuSubsystem {
             reason,
         }
     }
-}
-
-/// Unzip an FMU into a fresh temporary directory, or take an unpacked FMU directory as is.
-fn unpack(path: &Path) -> std::result::Result<(Option<tempfile::TempDir>, PathBuf), String> {
-    if path.is_dir() {
-        return Ok((None, path.to_path_buf()));
-    }
-    let file = std::fs::File::open(path)
-        .map_err(|e| format!("cannot open FMU {}: {e}", path.display()))?;
-    let mut zip = zip::ZipArchive::new(file)
-        .map_err(|e| format!("{}: not a valid FMU (zip) archive: {e}", path.display()))?;
-    let tmp = tempfile::Builder::new()
-        .prefix("curvebridge-fmu-")
-        .tempdir()
-        .map_err(|e| format!("cannot create a temporary directory: {e}"))?;
-    zip.extract(tmp.path())
-        .map_err(|e| format!("{}: cannot unzip: {e}", path.display()))?;
-    let dir = tmp.path().to_path_buf();
-    Ok((Some(tmp), dir))
-}
-
-/// `file:///abs/path` with every byte outside the URI unreserved set and `/` percent-encoded
-/// (FMI 2.0.5 §2.1.5: resourceLocation is a URI).
-pub fn resource_uri(dir: &Path) -> String {
-    let abs = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
-    let mut out = String::from("file://");
-    for &b in abs.as_os_str().as_encoded_bytes() {
-        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
-            out.push(b as char);
-        } else {
-            out.push_str(&format!("%{b:02X}"));
-        }
-    }
-    out
 }
 
 const TICKET_TAG: [u8; 4] = *b"FMUS";

@@ -9,6 +9,7 @@
 //! * [`ssp`] — SSP 1.0 system structure: read (.ssp zip or directory, .ssd, .ssv) and write.
 
 pub mod api;
+pub mod archive;
 pub mod fmu;
 pub mod logger;
 pub mod model_description;

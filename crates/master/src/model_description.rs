@@ -102,17 +102,9 @@ impl ModelDescription {
             std::fs::read_to_string(path.join("modelDescription.xml"))
                 .map_err(|e| format!("{origin}: cannot read modelDescription.xml: {e}"))?
         } else {
-            let file =
-                std::fs::File::open(path).map_err(|e| format!("cannot open FMU {origin}: {e}"))?;
-            let mut zip = zip::ZipArchive::new(file)
-                .map_err(|e| format!("{origin}: not a valid FMU (zip) archive: {e}"))?;
-            let mut entry = zip
-                .by_name("modelDescription.xml")
-                .map_err(|e| format!("{origin}: no modelDescription.xml: {e}"))?;
-            let mut xml = String::new();
-            std::io::Read::read_to_string(&mut entry, &mut xml)
-                .map_err(|e| format!("{origin}: cannot read modelDescription.xml: {e}"))?;
-            xml
+            let bytes = curvebridge_fmi2::package::read_entry(path, "modelDescription.xml")?;
+            String::from_utf8(bytes)
+                .map_err(|_| format!("{origin}: modelDescription.xml is not UTF-8"))?
         };
         Self::parse(&xml, &origin)
     }

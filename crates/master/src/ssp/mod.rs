@@ -120,16 +120,7 @@ impl SspSystem {
         {
             (None, path.to_path_buf())
         } else {
-            let file = std::fs::File::open(path)
-                .map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-            let mut zip = zip::ZipArchive::new(file)
-                .map_err(|e| format!("{}: not an SSP archive (zip): {e}", path.display()))?;
-            let tmp = tempfile::Builder::new()
-                .prefix("curvebridge-ssp-")
-                .tempdir()
-                .map_err(|e| format!("cannot create a temporary directory: {e}"))?;
-            zip.extract(tmp.path())
-                .map_err(|e| format!("{}: cannot unzip: {e}", path.display()))?;
+            let tmp = crate::archive::unzip_to_tempdir(path, "curvebridge-ssp-")?;
             let ssd = tmp.path().join("SystemStructure.ssd");
             (Some(tmp), ssd)
         };
@@ -215,9 +206,11 @@ pub fn parse_ssd(xml: &str, origin: &str, root: &Path) -> Result<SspSystem, Stri
                 });
             }
         }
+        let source = resolve(root, &c.source)
+            .map_err(|e| format!("{origin}: component '{}': source: {e}", c.name))?;
         components.push(SspComponent {
             name: c.name,
-            source: resolve(root, &c.source),
+            source,
             connectors,
         });
     }
@@ -343,38 +336,12 @@ fn check_end(
 }
 
 /// Resolve a source attribute (relative URI or `file:` URI) against the SSP root.
-fn resolve(root: &Path, source: &str) -> PathBuf {
-    let s = source
-        .strip_prefix("file://")
-        .or_else(|| source.strip_prefix("file:"))
-        .unwrap_or(source);
-    let s = percent_decode(s);
-    let p = Path::new(&s);
-    if p.is_absolute() {
-        p.to_path_buf()
-    } else {
-        root.join(p)
+fn resolve(root: &Path, source: &str) -> Result<PathBuf, String> {
+    if source.starts_with("file:") {
+        return curvebridge_fmi2::uri::resource_path(source);
     }
-}
-
-fn percent_decode(s: &str) -> String {
-    let hex = |c: u8| (c as char).to_digit(16).map(|d| d as u8);
-    let b = s.as_bytes();
-    let mut out = Vec::with_capacity(b.len());
-    let mut i = 0;
-    while i < b.len() {
-        if b[i] == b'%'
-            && i + 2 < b.len()
-            && let (Some(h), Some(l)) = (hex(b[i + 1]), hex(b[i + 2]))
-        {
-            out.push(h * 16 + l);
-            i += 3;
-            continue;
-        }
-        out.push(b[i]);
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
+    let p = PathBuf::from(curvebridge_fmi2::uri::percent_decode(source)?);
+    Ok(if p.is_absolute() { p } else { root.join(p) })
 }
 
 /// The (name, value) pairs of one parameter binding, inline or from its .ssv file, with the
@@ -388,7 +355,8 @@ fn binding_values(
     let (set, from) = match (&b.values, &b.source) {
         (Some(v), _) => (&v.set, origin.to_string()),
         (None, Some(src)) => {
-            let path = resolve(root, src);
+            let path = resolve(root, src)
+                .map_err(|e| format!("{origin}: parameter binding source: {e}"))?;
             let text = std::fs::read_to_string(&path).map_err(|e| {
                 format!(
                     "{origin}: parameter binding source '{src}' ({}): {e}",
