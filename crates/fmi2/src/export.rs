@@ -2,7 +2,7 @@
 //! emits the `#[no_mangle] extern "C"` symbols, each forwarding here.
 //!
 //! Every function: checks the instance pointer (NULL → fmi2Error), the calling sequence
-//! ([`crate::instance::mask`]), its pointer arguments and value references, then calls the
+//! ([`crate::state_machine::mask`]), its pointer arguments and value references, then calls the
 //! subsystem inside `catch_unwind`, so no panic ever crosses the C boundary (a panic
 //! becomes fmi2Fatal with the panic message logged). Illegal calls are logged and answered
 //! with fmi2Error, after which the instance is in the error state (FMI 2.0.5 §2.1.3).
@@ -13,7 +13,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use curvebridge_cosim::VarType;
 
 use crate::fmu_state::SavedState;
-use crate::instance::{Category, Instance, Logger, MachineState, Mask, log_raw, mask};
+use crate::state_machine::{Category, Instance, Logger, MachineState, Mask, log_raw, mask};
 use crate::types::*;
 use crate::{Constructor, model_description};
 
@@ -178,9 +178,9 @@ pub unsafe fn instantiate(
             .subsystem
             .variables()
             .iter()
-            .map(crate::instance::settable_states)
+            .map(crate::state_machine::settable_states)
             .collect();
-        let real_runs = crate::instance::RealRuns::new(model.subsystem.variables(), &index);
+        let real_runs = crate::state_machine::RealRuns::new(model.subsystem.variables(), &index);
         let mut inst = Box::new(Instance {
             name: std::ffi::CString::new(name).map_err(|_| "bad instance name")?,
             guid: md.guid,
@@ -200,7 +200,7 @@ pub unsafe fn instantiate(
             states: Default::default(),
             strings: Vec::new(),
         });
-        inst.enabled &= (1 << crate::instance::LOG_CATEGORIES.len()) - 1;
+        inst.enabled &= (1 << crate::state_machine::LOG_CATEGORIES.len()) - 1;
         inst.log(
             fmi2Status::fmi2OK,
             Category::Events,
@@ -254,7 +254,7 @@ pub unsafe fn set_debug_logging(
     // SAFETY: per the function contract.
     unsafe {
         guarded(c, f, mask::SET_DEBUG_LOGGING, |inst| {
-            let all = (1u32 << crate::instance::LOG_CATEGORIES.len()) - 1;
+            let all = (1u32 << crate::state_machine::LOG_CATEGORIES.len()) - 1;
             let mut bits = 0u32;
             if n == 0 {
                 bits = all;
@@ -265,7 +265,7 @@ pub unsafe fn set_debug_logging(
                 for i in 0..n {
                     let name = c_str(*categories.add(i));
                     let Some(k) = name.and_then(|nm| {
-                        crate::instance::LOG_CATEGORIES
+                        crate::state_machine::LOG_CATEGORIES
                             .iter()
                             .position(|(cat, _)| *cat == nm)
                     }) else {

@@ -10,7 +10,7 @@
 use curvebridge_cosim::SubsystemError;
 use curvebridge_cosim::state::{StateReader, StateWriter};
 
-use crate::instance::{Instance, MachineState};
+use crate::state_machine::{Instance, MachineState};
 
 const TAG: [u8; 4] = *b"CBF2";
 const VERSION: u32 = 1;

@@ -12,7 +12,7 @@
 //!
 //! [`export_fmu!`] emits the 34 FMI 2.0 common and co-simulation functions with the exact
 //! C ABI ([`types`]); each forwards to the generic code in [`export`], which runs the
-//! calling-sequence state machine ([`instance`]), logs through the importer's callback,
+//! calling-sequence state machine ([`state_machine`]), logs through the importer's callback,
 //! keeps every piece of mutable data in the instance (any number of instances per
 //! process), saves and restores FMU states ([`fmu_state`]) and catches every panic.
 
@@ -21,11 +21,11 @@ pub mod export;
 pub mod fmu_state;
 pub mod header;
 pub mod host;
-pub mod instance;
 pub mod model_description;
 pub mod package;
 pub mod spelling;
 mod state_fns;
+pub mod state_machine;
 pub mod types;
 pub mod uri;
 mod value_fns;
@@ -253,7 +253,7 @@ macro_rules! export_fmu {
                     x::unsupported(
                         c,
                         "fmi2GetDirectionalDerivative",
-                        $crate::instance::mask::DIRECTIONAL_DERIVATIVE,
+                        $crate::state_machine::mask::DIRECTIONAL_DERIVATIVE,
                         "providesDirectionalDerivative is false",
                     )
                 }
@@ -270,7 +270,7 @@ macro_rules! export_fmu {
                     x::unsupported(
                         c,
                         "fmi2SetRealInputDerivatives",
-                        $crate::instance::mask::SET_INPUT_DERIVATIVES,
+                        $crate::state_machine::mask::SET_INPUT_DERIVATIVES,
                         "canInterpolateInputs is false",
                     )
                 }
@@ -287,7 +287,7 @@ macro_rules! export_fmu {
                     x::unsupported(
                         c,
                         "fmi2GetRealOutputDerivatives",
-                        $crate::instance::mask::GET_OUTPUT_DERIVATIVES,
+                        $crate::state_machine::mask::GET_OUTPUT_DERIVATIVES,
                         "maxOutputDerivativeOrder is 0",
                     )
                 }

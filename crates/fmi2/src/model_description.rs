@@ -15,8 +15,8 @@ use std::fmt::Write as _;
 use curvebridge_cosim::{Causality, Initial, Start, Subsystem, VarType, Variability, Variable};
 use quick_xml::Writer;
 
-use crate::instance::LOG_CATEGORIES;
 use crate::spelling::FmiName;
+use crate::state_machine::LOG_CATEGORIES;
 
 /// The preferred experiment (`DefaultExperiment`; for CS, `stepSize` is the preferred
 /// communication step).

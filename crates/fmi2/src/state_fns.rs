@@ -6,7 +6,7 @@
 
 use crate::export::guarded;
 use crate::fmu_state::SavedState;
-use crate::instance::{Instance, mask};
+use crate::state_machine::{Instance, mask};
 use crate::types::*;
 
 /// The saved state behind `s`, if this instance handed it out.

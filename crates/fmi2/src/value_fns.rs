@@ -8,7 +8,7 @@ use std::ffi::CString;
 use curvebridge_cosim::VarType;
 
 use crate::export::{c_str, ensure_initialized, guarded, type_name};
-use crate::instance::{Instance, mask};
+use crate::state_machine::{Instance, mask};
 use crate::types::*;
 
 /// Check the value-reference array and that every reference names a variable of type `t`.
@@ -127,7 +127,7 @@ unsafe fn set<T>(
             let vals = std::slice::from_raw_parts(value, n);
             match write(inst, vrs, vals) {
                 Ok(()) => {
-                    if inst.state == crate::instance::MachineState::InitializationMode {
+                    if inst.state == crate::state_machine::MachineState::InitializationMode {
                         // Outputs read next reflect these values (initialisation reruns).
                         inst.initialized = false;
                     }
