@@ -31,10 +31,7 @@ fn default_xml(which: &str) -> String {
             n,
         )
         .unwrap();
-        (
-            files,
-            bridge_model::build as curvebridge_fmi2::Constructor,
-        )
+        (files, bridge_model::build as curvebridge_fmi2::Constructor)
     } else {
         (
             train_model::resources(train, "default train", None).unwrap(),
