@@ -40,7 +40,8 @@ fn run() -> Result<(), String> {
             vec![(props.to_string(), text)],
             &dir.join(lib),
             "<p>A test model of the generic FMI 2.0 layer.</p>",
-        )?;
+        )
+        .map_err(|e| e.to_string())?;
         println!("{}", packed.path.display());
     }
     Ok(())

@@ -66,6 +66,10 @@ pub(crate) unsafe fn guarded(
     }
 }
 
+fn refuse(why: impl Into<String>) -> crate::Error {
+    crate::Error::Instantiate(why.into())
+}
+
 fn panic_text(payload: &Box<dyn std::any::Any + Send>) -> String {
     payload
         .downcast_ref::<&str>()
@@ -141,37 +145,41 @@ pub unsafe fn instantiate(
         };
         std::ptr::null_mut()
     };
-    let result = catch_unwind(AssertUnwindSafe(|| -> Result<Box<Instance>, String> {
+    let result = catch_unwind(AssertUnwindSafe(|| -> crate::Result<Box<Instance>> {
         // SAFETY: per the function contract.
         let name = unsafe { c_str(instance_name) }
             .filter(|n| !n.trim().is_empty())
-            .ok_or("instanceName is NULL, blank or not UTF-8")?;
+            .ok_or_else(|| refuse("instanceName is NULL, blank or not UTF-8"))?;
         if fmu_type != fmi2Type::fmi2CoSimulation {
-            return Err(
-                "this FMU supports co-simulation only (fmuType = fmi2ModelExchange)".into(),
-            );
-        }
-        // SAFETY: per the function contract.
-        let guid = unsafe { c_str(fmu_guid) }.ok_or("fmuGUID is NULL or not UTF-8")?;
-        // SAFETY: per the function contract.
-        let uri = unsafe { c_str(resource_location) }
-            .ok_or("fmuResourceLocation is NULL or not UTF-8: the FMU needs its resources/")?;
-        let dir = crate::uri::resource_path(uri)?;
-        if !dir.is_dir() {
-            return Err(format!(
-                "resource directory '{}' (from '{uri}') does not exist",
-                dir.display()
+            return Err(refuse(
+                "this FMU supports co-simulation only (fmuType = fmi2ModelExchange)",
             ));
         }
-        let model = construct(&dir)
-            .map_err(|e| format!("cannot build the model from '{}': {e}", dir.display()))?;
+        // SAFETY: per the function contract.
+        let guid =
+            unsafe { c_str(fmu_guid) }.ok_or_else(|| refuse("fmuGUID is NULL or not UTF-8"))?;
+        // SAFETY: per the function contract.
+        let uri = unsafe { c_str(resource_location) }.ok_or_else(|| {
+            refuse("fmuResourceLocation is NULL or not UTF-8: the FMU needs its resources/")
+        })?;
+        let dir = crate::uri::resource_path(uri)?;
+        if !dir.is_dir() {
+            return Err(refuse(format!(
+                "resource directory '{}' (from '{uri}') does not exist",
+                dir.display()
+            )));
+        }
+        let model = construct(&dir).map_err(|source| crate::Error::Model {
+            dir: dir.clone(),
+            source,
+        })?;
         let md = model_description::generate(&model.info, model.subsystem.as_ref())?;
         if md.guid != guid {
-            return Err(format!(
+            return Err(refuse(format!(
                 "fmuGUID '{guid}' does not match this FMU's GUID '{}' (for the resources in '{}')",
                 md.guid,
                 dir.display()
-            ));
+            )));
         }
         let index = Instance::build_index(model.subsystem.variables());
         let settable = model
@@ -182,7 +190,7 @@ pub unsafe fn instantiate(
             .collect();
         let real_runs = crate::state_machine::RealRuns::new(model.subsystem.variables(), &index);
         let mut inst = Box::new(Instance {
-            name: std::ffi::CString::new(name).map_err(|_| "bad instance name")?,
+            name: std::ffi::CString::new(name).map_err(|_| refuse("bad instance name"))?,
             guid: md.guid,
             logger,
             enabled: if logging_on != 0 { u32::MAX } else { 0 },
@@ -214,7 +222,7 @@ pub unsafe fn instantiate(
     }));
     match result {
         Ok(Ok(inst)) => Box::into_raw(inst).cast(),
-        Ok(Err(msg)) => fail(&msg),
+        Ok(Err(e)) => fail(&e.to_string()),
         Err(payload) => fail(&format!("internal error (panic): {}", panic_text(&payload))),
     }
 }

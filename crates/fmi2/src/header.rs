@@ -19,7 +19,7 @@ use crate::types::*;
 const TYPES_RS: &str = include_str!("types.rs");
 
 /// C spelling of a Rust type from `types.rs`.
-fn c_type(ty: &str, aliases: &HashMap<String, String>) -> Result<String, String> {
+fn c_type(ty: &str, aliases: &HashMap<String, String>) -> crate::Result<String> {
     let ty = ty.trim();
     if let Some(inner) = ty.strip_prefix("*const ") {
         return Ok(format!("{} const*", c_type(inner, aliases)?));
@@ -37,7 +37,11 @@ fn c_type(ty: &str, aliases: &HashMap<String, String>) -> Result<String, String>
         "fmi2Status" | "fmi2Type" | "fmi2StatusKind" | "fmi2CallbackFunctions" => ty.into(),
         _ => match aliases.get(ty) {
             Some(rhs) => c_type(rhs, aliases)?,
-            None => return Err(format!("types.rs: cannot map Rust type '{ty}' to C")),
+            None => {
+                return Err(crate::Error::Header(format!(
+                    "cannot map Rust type '{ty}' to C"
+                )));
+            }
         },
     })
 }
@@ -64,7 +68,7 @@ fn split_params(s: &str) -> Vec<String> {
 }
 
 /// The `(name, C prototype)` of every `fmi2…TYPE` function type in `types.rs`.
-pub fn prototypes() -> Result<Vec<(String, String)>, String> {
+pub fn prototypes() -> crate::Result<Vec<(String, String)>> {
     // Drop comments, join into statements.
     let code: String = TYPES_RS
         .lines()
@@ -81,7 +85,7 @@ pub fn prototypes() -> Result<Vec<(String, String)>, String> {
         let rest = &stmt[at + "pub type ".len()..];
         let stmt = stmt.trim();
         let Some((name, rhs)) = rest.split_once('=') else {
-            return Err(format!("types.rs: cannot parse '{stmt}'"));
+            return Err(crate::Error::Header(format!("cannot parse '{stmt}'")));
         };
         let (name, rhs) = (
             name.trim().to_string(),
@@ -100,14 +104,14 @@ pub fn prototypes() -> Result<Vec<(String, String)>, String> {
         };
         let close = sig
             .rfind(')')
-            .ok_or_else(|| format!("types.rs: bad signature of {name}"))?;
+            .ok_or_else(|| crate::Error::Header(format!("bad signature of {name}")))?;
         let params = split_params(&sig[..close]);
         let ret = sig[close + 1..].trim();
         let ret = match ret.strip_prefix("->") {
             Some(r) => c_type(r, &aliases)?,
             None => "void".into(),
         };
-        let ps: Result<Vec<String>, String> = params.iter().map(|p| c_type(p, &aliases)).collect();
+        let ps: crate::Result<Vec<String>> = params.iter().map(|p| c_type(p, &aliases)).collect();
         let ps = ps?;
         let ps = if ps.is_empty() {
             "void".to_string()
@@ -120,7 +124,7 @@ pub fn prototypes() -> Result<Vec<(String, String)>, String> {
 }
 
 /// The whole header text.
-pub fn c_header() -> Result<String, String> {
+pub fn c_header() -> crate::Result<String> {
     let mut h = String::from(
         "/* curvebridge FMI 2.0 co-simulation exports.\n * GENERATED from crates/fmi2/src/types.rs by curvebridge_fmi2::header::c_header();\n * do not edit (the test `header_matches_types_and_official_headers` regenerates and\n * compiles it against the official FMI 2.0 headers). */\n#ifndef CURVEBRIDGE_FMI2_H\n#define CURVEBRIDGE_FMI2_H\n\n#include <stddef.h>\n#include \"fmi2FunctionTypes.h\"\n\n",
     );

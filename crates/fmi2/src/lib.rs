@@ -6,7 +6,7 @@
 //! An FMU crate (a `cdylib`) is a few lines:
 //!
 //! ```ignore
-//! fn build(resources: &std::path::Path) -> Result<curvebridge_fmi2::Model, String> { ... }
+//! fn build(resources: &std::path::Path) -> Result<curvebridge_fmi2::Model, curvebridge_fmi2::ModelError> { ... }
 //! curvebridge_fmi2::export_fmu!(build);
 //! ```
 //!
@@ -17,6 +17,7 @@
 //! process), saves and restores FMU states ([`fmu_state`]) and catches every panic.
 
 pub mod documentation;
+pub mod error;
 pub mod export;
 pub mod fmu_state;
 pub mod header;
@@ -30,6 +31,7 @@ pub mod types;
 pub mod uri;
 mod value_fns;
 
+pub use error::{Error, Result};
 pub use model_description::{DefaultExperiment, ModelDescription, ModelInfo};
 
 /// A model ready to be exported: what the FMU says about itself and the subsystem.
@@ -39,9 +41,13 @@ pub struct Model {
 }
 
 /// Builds the model of one instance from the FMU's unpacked `resources/` directory
-/// (already decoded from the `fmuResourceLocation` URI). An `Err` text is logged and makes
+/// (already decoded from the `fmuResourceLocation` URI). An `Err` is logged and makes
 /// `fmi2Instantiate` return NULL.
-pub type Constructor = fn(&std::path::Path) -> Result<Model, String>;
+pub type Constructor = fn(&std::path::Path) -> std::result::Result<Model, ModelError>;
+
+/// The error of a model's [`Constructor`]: the model library's own error (any
+/// `std::error::Error`; a `String` converts with `?`).
+pub type ModelError = Box<dyn std::error::Error + Send + Sync>;
 
 /// Emit the 34 `fmi2*` functions of an FMI 2.0 co-simulation FMU for a [`Constructor`].
 /// Invoke once, in the FMU's `cdylib` crate. Each function's type is checked at compile

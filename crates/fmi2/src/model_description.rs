@@ -17,6 +17,7 @@ use quick_xml::Writer;
 
 use crate::spelling::FmiName;
 use crate::state_machine::LOG_CATEGORIES;
+use crate::{Error, Result};
 
 /// The preferred experiment (`DefaultExperiment`; for CS, `stepSize` is the preferred
 /// communication step).
@@ -48,7 +49,7 @@ pub struct ModelDescription {
 }
 
 /// Generate the model description of a subsystem.
-pub fn generate(info: &ModelInfo, model: &dyn Subsystem) -> Result<ModelDescription, String> {
+pub fn generate(info: &ModelInfo, model: &dyn Subsystem) -> Result<ModelDescription> {
     generate_from(info, model.model_name(), model.variables())
 }
 
@@ -57,15 +58,15 @@ pub fn generate_from(
     info: &ModelInfo,
     model_name: &str,
     vars: &[Variable],
-) -> Result<ModelDescription, String> {
+) -> Result<ModelDescription> {
     check_variables(vars)?;
     if !is_c_identifier(&info.model_identifier) {
-        return Err(format!(
-            "modelIdentifier '{}' is not a C identifier",
-            info.model_identifier
-        ));
+        return Err(Error::Variable {
+            at: format!("modelIdentifier '{}'", info.model_identifier),
+            problem: "not a C identifier".into(),
+        });
     }
-    let body = write_xml(info, model_name, vars).map_err(|e| format!("writing XML: {e}"))?;
+    let body = write_xml(info, model_name, vars).map_err(Error::Xml)?;
     let guid = guid_of(&body);
     let xml = body.replacen("guid=\"\"", &format!("guid=\"{guid}\""), 1);
     Ok(ModelDescription { xml, guid })
@@ -99,16 +100,20 @@ pub fn guid_of(text: &str) -> String {
 /// Check the table against the FMI 2.0 rules the XML would otherwise break (§2.2.7):
 /// unique names and value references, allowed causality/variability/initial combinations,
 /// start values where required and only there, known units, valid dependencies.
-pub fn check_variables(vars: &[Variable]) -> Result<(), String> {
+pub fn check_variables(vars: &[Variable]) -> Result<()> {
     let mut names = std::collections::HashSet::new();
     let mut refs = std::collections::HashSet::new();
     for v in vars {
         let at = format!("variable '{}' (vr {})", v.name, v.value_reference);
+        let bad = |problem: String| Error::Variable {
+            at: at.clone(),
+            problem,
+        };
         if v.name.is_empty() || !names.insert(v.name.as_str()) {
-            return Err(format!("{at}: empty or duplicate name"));
+            return Err(bad("empty or duplicate name".into()));
         }
         if !refs.insert((v.var_type, v.value_reference)) {
-            return Err(format!("{at}: duplicate {:?} value reference", v.var_type));
+            return Err(bad(format!("duplicate {:?} value reference", v.var_type)));
         }
         use Causality::*;
         use Variability::*;
@@ -120,27 +125,27 @@ pub fn check_variables(vars: &[Variable]) -> Result<(), String> {
             Independent => v.variability == Continuous,
         };
         if !ok {
-            return Err(format!(
-                "{at}: causality {:?} with variability {:?} is not allowed",
+            return Err(bad(format!(
+                "causality {:?} with variability {:?} is not allowed",
                 v.causality, v.variability
-            ));
+            )));
         }
         if v.var_type != VarType::Real && v.variability == Continuous {
-            return Err(format!("{at}: only Real variables can be continuous"));
+            return Err(bad("only Real variables can be continuous".into()));
         }
         let initial = effective_initial(v);
         if matches!(v.causality, Input | Independent) && v.initial.is_some() {
-            return Err(format!("{at}: inputs must not have an initial attribute"));
+            return Err(bad("inputs must not have an initial attribute".into()));
         }
         if v.causality == Parameter && initial != Some(Initial::Exact) {
-            return Err(format!("{at}: a parameter must have initial=exact"));
+            return Err(bad("a parameter must have initial=exact".into()));
         }
         let needs_start =
             v.causality == Input || matches!(initial, Some(Initial::Exact | Initial::Approx));
         let forbids_start = v.causality == Independent || initial == Some(Initial::Calculated);
         match (&v.start, needs_start, forbids_start) {
-            (None, true, _) => return Err(format!("{at}: a start value is required")),
-            (Some(_), _, true) => return Err(format!("{at}: a start value is not allowed")),
+            (None, true, _) => return Err(bad("a start value is required".into())),
+            (Some(_), _, true) => return Err(bad("a start value is not allowed".into())),
             _ => {}
         }
         if let Some(s) = &v.start {
@@ -152,16 +157,16 @@ pub fn check_variables(vars: &[Variable]) -> Result<(), String> {
                     | (Start::String(_), VarType::String)
             );
             if !type_ok {
-                return Err(format!("{at}: start value {s:?} has the wrong type"));
+                return Err(bad(format!("start value {s:?} has the wrong type")));
             }
             if let Start::Real(x) = s
                 && !x.is_finite()
             {
-                return Err(format!("{at}: start value {x} is not finite"));
+                return Err(bad(format!("start value {x} is not finite")));
             }
         }
         if let Some(u) = &v.unit {
-            base_units(u).map_err(|e| format!("{at}: {e}"))?;
+            base_units(u).map_err(|e| bad(e.to_string()))?;
         }
         if let Some(deps) = &v.dependencies {
             for d in deps {
@@ -171,9 +176,7 @@ pub fn check_variables(vars: &[Variable]) -> Result<(), String> {
                         && w.causality == Causality::Input
                 });
                 if !found {
-                    return Err(format!(
-                        "{at}: dependency on vr {d}, which is no Real input"
-                    ));
+                    return Err(bad(format!("dependency on vr {d}, which is no Real input")));
                 }
             }
         }
@@ -202,7 +205,11 @@ pub struct BaseUnit {
 
 /// Parse a unit string such as `N.m`, `m/s2`, `rad/s`, `1/m`, `kg/m`, `km/h`: factors
 /// joined by `.`, one optional `/`, integer exponents after the symbol.
-pub fn base_units(unit: &str) -> Result<BaseUnit, String> {
+pub fn base_units(unit: &str) -> Result<BaseUnit> {
+    let bad = |problem: String| Error::Unit {
+        unit: unit.to_string(),
+        problem,
+    };
     let mut exp = [0i32; 8];
     let mut factor = 1.0f64;
     let (num, den) = match unit.split_once('/') {
@@ -210,7 +217,7 @@ pub fn base_units(unit: &str) -> Result<BaseUnit, String> {
         None => (unit, None),
     };
     if num.is_empty() || den.is_some_and(|d| d.is_empty() || d.contains('/')) {
-        return Err(format!("unit '{unit}' is malformed"));
+        return Err(bad("malformed".into()));
     }
     for (part, sign) in [(num, 1), (den.unwrap_or("1"), -1)] {
         for f in part.split('.') {
@@ -222,7 +229,7 @@ pub fn base_units(unit: &str) -> Result<BaseUnit, String> {
                 1
             } else {
                 pow.parse()
-                    .map_err(|_| format!("bad exponent in unit '{unit}'"))?
+                    .map_err(|_| bad(format!("bad exponent in '{f}'")))?
             };
             let (base, k): ([i32; 8], f64) = match sym {
                 "" if pow == 1 => ([0; 8], 1.0), // the "1" of "1/m"
@@ -242,7 +249,7 @@ pub fn base_units(unit: &str) -> Result<BaseUnit, String> {
                 "J" => ([1, 2, -2, 0, 0, 0, 0, 0], 1.0),
                 "W" => ([1, 2, -3, 0, 0, 0, 0, 0], 1.0),
                 "Hz" => ([0, 0, -1, 0, 0, 0, 0, 0], 1.0),
-                _ => return Err(format!("unit '{unit}': unknown symbol '{f}'")),
+                _ => return Err(bad(format!("unknown symbol '{f}'"))),
             };
             for i in 0..8 {
                 exp[i] += sign * pow * base[i];

@@ -7,6 +7,8 @@ use std::path::Path;
 
 use zip::write::SimpleFileOptions;
 
+use crate::{Error, Result};
+
 /// What goes into one FMU.
 #[derive(Debug, Clone)]
 pub struct FmuContents<'a> {
@@ -21,9 +23,8 @@ pub struct FmuContents<'a> {
 }
 
 /// Write an `.fmu` archive.
-pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<(), String> {
-    let file = std::fs::File::create(path)
-        .map_err(|e| format!("cannot create '{}': {e}", path.display()))?;
+pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<()> {
+    let file = std::fs::File::create(path).map_err(|e| Error::io("create", path, e))?;
     let mut zip = zip::ZipWriter::new(std::io::BufWriter::new(file));
     let deflate = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -44,7 +45,7 @@ pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<(), String> {
     ] {
         for (name, bytes) in files {
             if name.contains('\\') || name.starts_with('/') || name.split('/').any(|p| p == "..") {
-                return Err(format!("bad archive path '{dir}/{name}'"));
+                return Err(Error::ArchivePath(format!("{dir}/{name}")));
             }
             entries.push((format!("{dir}/{name}"), bytes));
         }
@@ -57,12 +58,12 @@ pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<(), String> {
         };
         zip.start_file(name.as_str(), opts)
             .and_then(|()| zip.write_all(bytes).map_err(Into::into))
-            .map_err(|e| format!("writing '{name}' into '{}': {e}", path.display()))?;
+            .map_err(|e| Error::zip(format!("writing '{name}'"), path, e))?;
     }
     zip.finish()
-        .map_err(|e| format!("finishing '{}': {e}", path.display()))?
+        .map_err(|e| Error::zip("finishing", path, e))?
         .flush()
-        .map_err(|e| format!("writing '{}': {e}", path.display()))?;
+        .map_err(|e| Error::io("write", path, e))?;
     Ok(())
 }
 
@@ -84,7 +85,7 @@ pub fn build_fmu(
     resources: Vec<(String, Vec<u8>)>,
     binary_path: &Path,
     about_html: &str,
-) -> Result<Packed, String> {
+) -> Result<Packed> {
     let scratch = std::env::temp_dir().join(format!(
         "curvebridge-fmu-{}-{}",
         std::process::id(),
@@ -97,13 +98,15 @@ pub fn build_fmu(
         for (name, bytes) in &resources {
             let p = scratch.join(name);
             if let Some(parent) = p.parent() {
-                std::fs::create_dir_all(parent)
-                    .map_err(|e| format!("{}: {e}", parent.display()))?;
+                std::fs::create_dir_all(parent).map_err(|e| Error::io("create", parent, e))?;
             }
-            std::fs::write(&p, bytes).map_err(|e| format!("{}: {e}", p.display()))?;
+            std::fs::write(&p, bytes).map_err(|e| Error::io("write", &p, e))?;
         }
-        std::fs::create_dir_all(&scratch).map_err(|e| format!("{}: {e}", scratch.display()))?;
-        let model = construct(&scratch)?;
+        std::fs::create_dir_all(&scratch).map_err(|e| Error::io("create", &scratch, e))?;
+        let model = construct(&scratch).map_err(|source| Error::Model {
+            dir: scratch.clone(),
+            source,
+        })?;
         let md = crate::model_description::generate(&model.info, model.subsystem.as_ref())?;
         let doc = crate::documentation::index_html(
             &model.info,
@@ -112,8 +115,7 @@ pub fn build_fmu(
             about_html,
         );
         check_binary(binary_path, &md.guid, &scratch)?;
-        let binary = std::fs::read(binary_path)
-            .map_err(|e| format!("cannot read '{}': {e}", binary_path.display()))?;
+        let binary = std::fs::read(binary_path).map_err(|e| Error::io("read", binary_path, e))?;
         let path = out_dir.join(format!("{}.fmu", model.info.model_identifier));
         write_fmu(
             &path,
@@ -136,7 +138,7 @@ pub fn build_fmu(
 
 /// Load a built FMU binary and instantiate it once with `guid` and `resources`: catches a
 /// stale binary (its GUID differs) before it is shipped. The logged reason is returned.
-pub fn check_binary(binary: &Path, guid: &str, resources: &Path) -> Result<(), String> {
+pub fn check_binary(binary: &Path, guid: &str, resources: &Path) -> Result<()> {
     use crate::types::*;
     use std::ffi::{CStr, CString, c_char, c_void};
     use std::sync::Mutex;
@@ -169,7 +171,10 @@ pub fn check_binary(binary: &Path, guid: &str, resources: &Path) -> Result<(), S
         stepFinished: None,
         componentEnvironment: &messages as *const _ as *mut c_void,
     };
-    let fail = |what: String| format!("'{}': {what}", binary.display());
+    let fail = |problem: String| Error::Binary {
+        path: binary.to_path_buf(),
+        problem,
+    };
     // SAFETY: loading an FMU binary runs no initialisers beyond Rust's std.
     let lib = unsafe { libloading::Library::new(binary) }.map_err(|e| fail(e.to_string()))?;
     // SAFETY: the symbols have the FMI 2.0 types (checked by the header test).
@@ -180,8 +185,9 @@ pub fn check_binary(binary: &Path, guid: &str, resources: &Path) -> Result<(), S
         let free: libloading::Symbol<fmi2FreeInstanceTYPE> = lib
             .get(b"fmi2FreeInstance\0")
             .map_err(|e| fail(e.to_string()))?;
-        let g = CString::new(guid).map_err(|e| e.to_string())?;
-        let uri = CString::new(crate::uri::file_uri(resources)).map_err(|e| e.to_string())?;
+        let g = CString::new(guid).map_err(|e| fail(format!("GUID: {e}")))?;
+        let uri = CString::new(crate::uri::file_uri(resources))
+            .map_err(|e| fail(format!("resource URI: {e}")))?;
         let c = inst(
             c"check".as_ptr(),
             fmi2Type::fmi2CoSimulation,
@@ -204,35 +210,41 @@ pub fn check_binary(binary: &Path, guid: &str, resources: &Path) -> Result<(), S
 }
 
 /// Read one entry of an `.fmu` archive (e.g. `modelDescription.xml`).
-pub fn read_entry(fmu: &Path, name: &str) -> Result<Vec<u8>, String> {
+pub fn read_entry(fmu: &Path, name: &str) -> Result<Vec<u8>> {
     use std::io::Read;
-    let file =
-        std::fs::File::open(fmu).map_err(|e| format!("cannot open '{}': {e}", fmu.display()))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("'{}': {e}", fmu.display()))?;
+    let mut zip = open_zip(fmu)?;
     let mut entry = zip
         .by_name(name)
-        .map_err(|e| format!("'{}' has no entry '{name}': {e}", fmu.display()))?;
+        .map_err(|e| Error::zip(format!("no entry '{name}'"), fmu, e))?;
     let mut out = Vec::new();
     entry
         .read_to_end(&mut out)
-        .map_err(|e| format!("'{}': reading '{name}': {e}", fmu.display()))?;
+        .map_err(|e| Error::zip(format!("reading '{name}'"), fmu, e.into()))?;
     Ok(out)
 }
 
+fn open_zip(fmu: &Path) -> Result<zip::ZipArchive<std::fs::File>> {
+    let file = std::fs::File::open(fmu).map_err(|e| Error::io("open", fmu, e))?;
+    zip::ZipArchive::new(file).map_err(|e| Error::zip("not a zip archive", fmu, e))
+}
+
 /// Names and compression methods (0 store, 8 deflate) of the entries of an `.fmu`.
-pub fn list_entries(fmu: &Path) -> Result<Vec<(String, u16)>, String> {
-    let file =
-        std::fs::File::open(fmu).map_err(|e| format!("cannot open '{}': {e}", fmu.display()))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("'{}': {e}", fmu.display()))?;
+pub fn list_entries(fmu: &Path) -> Result<Vec<(String, u16)>> {
+    let mut zip = open_zip(fmu)?;
     let mut out = Vec::new();
     for i in 0..zip.len() {
-        let e = zip.by_index(i).map_err(|e| e.to_string())?;
+        let e = zip
+            .by_index(i)
+            .map_err(|e| Error::zip(format!("entry {i}"), fmu, e))?;
         let method = match e.compression() {
             zip::CompressionMethod::Stored => 0,
             zip::CompressionMethod::Deflated => 8,
             _ => u16::MAX,
         };
-        let name = e.name().map_err(|e| e.to_string())?.to_string();
+        let name = e
+            .name()
+            .map_err(|e| Error::zip(format!("name of entry {i}"), fmu, e))?
+            .to_string();
         out.push((name, method));
     }
     Ok(out)

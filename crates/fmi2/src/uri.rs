@@ -6,34 +6,39 @@
 
 use std::path::PathBuf;
 
+use crate::{Error, Result};
+
+fn bad(uri: &str, problem: impl Into<String>) -> Error {
+    Error::Uri {
+        uri: uri.to_string(),
+        problem: problem.into(),
+    }
+}
+
 /// Decode a resource URI into a local directory path.
-pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
+pub fn resource_path(uri: &str) -> Result<PathBuf> {
     let rest = uri
         .strip_prefix("file:")
-        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
+        .ok_or_else(|| bad(uri, "not a file: URI"))?;
     let path = if let Some(after) = rest.strip_prefix("//") {
         // file://host/path: only an empty host or localhost is local.
-        let slash = after
-            .find('/')
-            .ok_or_else(|| format!("resource location '{uri}' has no path"))?;
+        let slash = after.find('/').ok_or_else(|| bad(uri, "no path"))?;
         let host = &after[..slash];
         if !host.is_empty() && !host.eq_ignore_ascii_case("localhost") {
-            return Err(format!(
-                "resource location '{uri}' names the remote host '{host}'"
-            ));
+            return Err(bad(uri, format!("names the remote host '{host}'")));
         }
         &after[slash..]
     } else {
         rest
     };
     if !path.starts_with('/') {
-        return Err(format!("resource location '{uri}' is not an absolute path"));
+        return Err(bad(uri, "not an absolute path"));
     }
     Ok(PathBuf::from(percent_decode(path)?))
 }
 
 /// Decode `%XX` escapes (UTF-8).
-pub fn percent_decode(s: &str) -> Result<String, String> {
+pub fn percent_decode(s: &str) -> Result<String> {
     let b = s.as_bytes();
     let mut out = Vec::with_capacity(b.len());
     let mut i = 0;
@@ -43,7 +48,7 @@ pub fn percent_decode(s: &str) -> Result<String, String> {
                 .get(i + 1..i + 3)
                 .and_then(|h| std::str::from_utf8(h).ok())
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| format!("bad percent escape at byte {i} of '{s}'"))?;
+                .ok_or_else(|| bad(s, format!("bad percent escape at byte {i}")))?;
             out.push(hex);
             i += 3;
         } else {
@@ -51,7 +56,7 @@ pub fn percent_decode(s: &str) -> Result<String, String> {
             i += 1;
         }
     }
-    String::from_utf8(out).map_err(|_| format!("'{s}' does not decode to UTF-8"))
+    String::from_utf8(out).map_err(|_| bad(s, "does not decode to UTF-8"))
 }
 
 /// Encode a local path (made absolute) as a `file:///` URI, every byte outside the URI

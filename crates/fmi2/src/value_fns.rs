@@ -109,7 +109,7 @@ unsafe fn set<T>(
     vr: *const fmi2ValueReference,
     n: usize,
     value: *const T,
-    write: impl FnOnce(&mut Instance, &[u32], &[T]) -> Result<(), String>,
+    write: impl FnOnce(&mut Instance, &[u32], &[T]) -> curvebridge_cosim::Result<()>,
 ) -> fmi2Status {
     // SAFETY: per the callers' contracts.
     unsafe {
@@ -133,7 +133,7 @@ unsafe fn set<T>(
                     }
                     fmi2Status::fmi2OK
                 }
-                Err(e) => inst.error(f, &e),
+                Err(e) => inst.error(f, &e.to_string()),
             }
         })
     }
@@ -268,12 +268,12 @@ pub unsafe fn set_real(
                     .variable(VarType::Real, r[k])
                     .map(|v| v.name.clone())
                     .unwrap_or_default();
-                return Err(format!(
-                    "value {} for '{name}' (vr {}) is not finite",
-                    v[k], r[k]
-                ));
+                return Err(curvebridge_cosim::SubsystemError::InvalidValue {
+                    name,
+                    reason: format!("{} (vr {}) is not finite", v[k], r[k]),
+                });
             }
-            i.model.set_real(r, v).map_err(|e| e.to_string())
+            i.model.set_real(r, v)
         })
     }
 }
@@ -297,7 +297,7 @@ pub unsafe fn set_integer(
             vr,
             n,
             value,
-            |i, r, v| i.model.set_integer(r, v).map_err(|e| e.to_string()),
+            |i, r, v| i.model.set_integer(r, v),
         )
     }
 }
@@ -323,7 +323,7 @@ pub unsafe fn set_boolean(
             value,
             |i, r, v| {
                 let b: Vec<bool> = v.iter().map(|&x| x != 0).collect();
-                i.model.set_boolean(r, &b).map_err(|e| e.to_string())
+                i.model.set_boolean(r, &b)
             },
         )
     }
@@ -351,13 +351,14 @@ pub unsafe fn set_string(
             |i, r, v| {
                 let mut s = Vec::with_capacity(v.len());
                 for (k, &p) in v.iter().enumerate() {
-                    s.push(
-                        c_str(p).ok_or_else(|| {
-                            format!("string for vr {} is NULL or not UTF-8", r[k])
-                        })?,
-                    );
+                    s.push(c_str(p).ok_or_else(|| {
+                        curvebridge_cosim::SubsystemError::InvalidValue {
+                            name: format!("vr {}", r[k]),
+                            reason: "the string is NULL or not UTF-8".into(),
+                        }
+                    })?);
                 }
-                i.model.set_string(r, &s).map_err(|e| e.to_string())
+                i.model.set_string(r, &s)
             },
         )
     }

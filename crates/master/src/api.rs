@@ -4,6 +4,7 @@
 //! (`curvebridge_fmi2::types`). All 34 common and co-simulation functions must be exported
 //! (FMI 2.0.5 §2.1, §4.2); a missing one is an error that names it.
 
+use crate::error::Error;
 use curvebridge_fmi2::types::*;
 use libloading::Library;
 use std::os::raw::c_void;
@@ -39,11 +40,11 @@ pub struct Api {
 
 impl Api {
     /// Open `path` and resolve the functions.
-    pub fn load(path: &Path) -> Result<Api, String> {
+    pub fn load(path: &Path) -> crate::Result<Api> {
         // SAFETY: loading a library runs its initialisers; an FMU binary is trusted code
         // by the nature of co-simulation.
         let library = unsafe { Library::new(path) }
-            .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+            .map_err(|e| Error::Load(format!("cannot load {}: {e}", path.display())))?;
         let missing: Vec<&str> = FMI2_CS_FUNCTIONS
             .iter()
             .copied()
@@ -51,18 +52,19 @@ impl Api {
             .filter(|name| unsafe { library.get::<*const c_void>(*name) }.is_err())
             .collect();
         if !missing.is_empty() {
-            return Err(format!(
+            return Err(Error::Load(format!(
                 "{} does not export {} of the 34 FMI 2.0 co-simulation functions: {}",
                 path.display(),
                 missing.len(),
                 missing.join(", ")
-            ));
+            )));
         }
         macro_rules! f {
             ($name:literal) => {
                 // SAFETY: the symbol exists (checked above) and has the FMI 2.0 signature
                 // of the standard's header, which the type names.
-                *unsafe { library.get($name) }.map_err(|e| format!("{}: {e}", $name))?
+                *unsafe { library.get($name) }
+                    .map_err(|e| Error::Load(format!("{}: {e}", $name)))?
             };
         }
         Ok(Api {
@@ -96,11 +98,11 @@ impl Api {
 /// Load a shared library with RTLD_GLOBAL for the rest of the process, so FMUs that leave
 /// symbols to the host (PythonFMU FMUs expect libpython's `Py*` functions to be there) can
 /// resolve them.
-pub fn preload_global(path: &Path) -> Result<(), String> {
+pub fn preload_global(path: &Path) -> crate::Result<()> {
     use libloading::os::unix::{Library as UnixLibrary, RTLD_GLOBAL, RTLD_NOW};
     // SAFETY: as for an FMU binary: the user asked for this library to be loaded.
     let lib = unsafe { UnixLibrary::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }
-        .map_err(|e| format!("cannot preload {}: {e}", path.display()))?;
+        .map_err(|e| Error::Load(format!("cannot preload {}: {e}", path.display())))?;
     // Kept loaded until the process exits: FMUs may hold on to its symbols.
     std::mem::forget(lib);
     Ok(())

@@ -1,26 +1,27 @@
 //! The one home of unzipping: an FMU or SSP archive extracted into a fresh temporary
 //! directory (removed when the returned handle drops), or an unpacked directory used as is.
 
+use crate::error::Error;
 use std::path::{Path, PathBuf};
 
 /// Extract the zip archive `path` into a new temporary directory named `prefix…`.
-pub fn unzip_to_tempdir(path: &Path, prefix: &str) -> Result<tempfile::TempDir, String> {
-    let file =
-        std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+pub fn unzip_to_tempdir(path: &Path, prefix: &str) -> crate::Result<tempfile::TempDir> {
+    let file = std::fs::File::open(path)
+        .map_err(|e| Error::Archive(format!("cannot open {}: {e}", path.display())))?;
     let mut zip = zip::ZipArchive::new(file)
-        .map_err(|e| format!("{}: not a valid zip archive: {e}", path.display()))?;
+        .map_err(|e| Error::Archive(format!("{}: not a valid zip archive: {e}", path.display())))?;
     let tmp = tempfile::Builder::new()
         .prefix(prefix)
         .tempdir()
-        .map_err(|e| format!("cannot create a temporary directory: {e}"))?;
+        .map_err(|e| Error::Archive(format!("cannot create a temporary directory: {e}")))?;
     zip.extract(tmp.path())
-        .map_err(|e| format!("{}: cannot unzip: {e}", path.display()))?;
+        .map_err(|e| Error::Archive(format!("{}: cannot unzip: {e}", path.display())))?;
     Ok(tmp)
 }
 
 /// An archive unzipped by [`unzip_to_tempdir`], or a directory taken as is: the temporary
 /// directory (if any) to keep alive, and the directory to read.
-pub fn unpack(path: &Path, prefix: &str) -> Result<(Option<tempfile::TempDir>, PathBuf), String> {
+pub fn unpack(path: &Path, prefix: &str) -> crate::Result<(Option<tempfile::TempDir>, PathBuf)> {
     if path.is_dir() {
         return Ok((None, path.to_path_buf()));
     }

@@ -19,6 +19,7 @@
 //! standard allows no further call.
 
 use crate::api::{Api, status_name};
+use crate::error::Error;
 use crate::logger::{LogEnv, curvebridge_fmi2_logger};
 use crate::model_description::ModelDescription;
 use curvebridge_cosim::state::{StateReader, StateWriter};
@@ -75,15 +76,15 @@ unsafe impl Send for FmuSubsystem {}
 
 impl FmuSubsystem {
     /// Unzip (or use the unpacked directory), read, load and instantiate an FMU.
-    pub fn load(
-        path: &Path,
-        instance_name: &str,
-        options: &LoadOptions,
-    ) -> std::result::Result<Self, String> {
+    pub fn load(path: &Path, instance_name: &str, options: &LoadOptions) -> crate::Result<Self> {
         let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu-")?;
         let md_path = dir.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path)
-            .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", path.display()))?;
+        let xml = std::fs::read_to_string(&md_path).map_err(|e| {
+            Error::Load(format!(
+                "{}: cannot read modelDescription.xml: {e}",
+                path.display()
+            ))
+        })?;
         let md = ModelDescription::parse(&xml, &path.display().to_string())?;
         let id = &md.co_simulation.model_identifier;
         let binary = dir
@@ -91,19 +92,21 @@ impl FmuSubsystem {
             .join("linux64")
             .join(format!("{id}.so"));
         if !binary.is_file() {
-            return Err(format!(
+            return Err(Error::Load(format!(
                 "{}: no binary for this platform (expected binaries/linux64/{id}.so)",
                 path.display()
-            ));
+            )));
         }
         if md
             .generation_tool
             .as_deref()
             .is_some_and(|t| t.starts_with("PythonFMU"))
         {
-            crate::python::ensure_libpython().map_err(|e| format!("{}: {e}", path.display()))?;
+            crate::python::ensure_libpython()
+                .map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
         }
-        let api = Api::load(&binary).map_err(|e| format!("{}: {e}", path.display()))?;
+        let api =
+            Api::load(&binary).map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
         let log = LogEnv::new(options.debug_logging);
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(curvebridge_fmi2_logger),
@@ -112,12 +115,15 @@ impl FmuSubsystem {
             stepFinished: None,
             componentEnvironment: &*log as *const LogEnv as *mut c_void,
         });
-        let c_name = CString::new(instance_name)
-            .map_err(|_| format!("instance name '{instance_name}' contains a NUL byte"))?;
+        let c_name = CString::new(instance_name).map_err(|_| {
+            Error::Load(format!(
+                "instance name '{instance_name}' contains a NUL byte"
+            ))
+        })?;
         let c_guid = CString::new(md.guid.clone())
-            .map_err(|_| format!("{}: guid contains a NUL byte", path.display()))?;
+            .map_err(|_| Error::Load(format!("{}: guid contains a NUL byte", path.display())))?;
         let c_uri = CString::new(curvebridge_fmi2::uri::file_uri(&dir.join("resources")))
-            .map_err(|_| format!("{}: path contains a NUL byte", dir.display()))?;
+            .map_err(|_| Error::Load(format!("{}: path contains a NUL byte", dir.display())))?;
         let flag = |b: bool| if b { fmi2True } else { fmi2False };
         // SAFETY: arguments are valid NUL-terminated strings and a callback struct that
         // outlives the instance.
@@ -134,7 +140,7 @@ impl FmuSubsystem {
         };
         if component.is_null() {
             let said = log.take_messages();
-            return Err(format!(
+            return Err(Error::Load(format!(
                 "{}: fmi2Instantiate of '{instance_name}' failed{}",
                 path.display(),
                 if said.is_empty() {
@@ -142,7 +148,7 @@ impl FmuSubsystem {
                 } else {
                     format!(" (FMU said: {said})")
                 }
-            ));
+            )));
         }
         Ok(FmuSubsystem {
             instance_name: instance_name.to_string(),
@@ -193,7 +199,7 @@ impl FmuSubsystem {
     }
 
     /// Turn an FMI status into a result; warnings pass (the logger printed them).
-    fn check(&mut self, function: &str, status: fmi2Status) -> std::result::Result<(), String> {
+    fn check(&mut self, function: &str, status: fmi2Status) -> crate::Result<()> {
         match status {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
             s => {
@@ -207,32 +213,27 @@ impl FmuSubsystem {
         }
     }
 
-    fn check_ref(&self, function: &str, status: fmi2Status) -> std::result::Result<(), String> {
+    fn check_ref(&self, function: &str, status: fmi2Status) -> crate::Result<()> {
         match status {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
             s => Err(self.failure(function, s)),
         }
     }
 
-    fn failure(&self, function: &str, s: fmi2Status) -> String {
-        let said = self.log.take_messages();
-        format!(
-            "FMU '{}' ({}): {function} returned {}{}",
-            self.instance_name,
-            self.md.model_name,
-            status_name(s),
-            if said.is_empty() {
-                String::new()
-            } else {
-                format!("; FMU said: {said}")
-            }
-        )
+    fn failure(&self, function: &str, s: fmi2Status) -> Error {
+        Error::Call {
+            instance: self.instance_name.clone(),
+            model: self.md.model_name.clone(),
+            function: function.to_string(),
+            status: status_name(s),
+            log: self.log.take_messages(),
+        }
     }
 
-    fn invalid(&self, reason: String) -> SubsystemError {
+    fn invalid(&self, reason: Error) -> SubsystemError {
         SubsystemError::InvalidValue {
             name: self.instance_name.clone(),
-            reason,
+            reason: reason.to_string(),
         }
     }
 }
@@ -309,8 +310,10 @@ impl Subsystem for FmuSubsystem {
         let owned: Vec<CString> = values
             .iter()
             .map(|s| {
-                CString::new(*s)
-                    .map_err(|_| self.invalid(format!("string '{s}' contains a NUL byte")))
+                CString::new(*s).map_err(|_| SubsystemError::InvalidValue {
+                    name: self.instance_name.clone(),
+                    reason: format!("string '{s}' contains a NUL byte"),
+                })
             })
             .collect::<Result<_>>()?;
         let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
@@ -338,7 +341,7 @@ impl Subsystem for FmuSubsystem {
     }
 
     fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
-        let init = |e| SubsystemError::Initialization(e);
+        let init = |e: Error| SubsystemError::Initialization(e.to_string());
         let s = unsafe {
             (self.api.setup_experiment)(
                 self.component,
@@ -363,7 +366,7 @@ impl Subsystem for FmuSubsystem {
     fn initialize(&mut self) -> Result<()> {
         let s = unsafe { (self.api.exit_initialization_mode)(self.component) };
         self.check("fmi2ExitInitializationMode", s)
-            .map_err(SubsystemError::Initialization)?;
+            .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
         self.mode = Mode::StepComplete;
         Ok(())
     }
@@ -427,14 +430,14 @@ impl Subsystem for FmuSubsystem {
             // SAFETY: `state` is a state this instance returned and nobody else holds.
             let s = unsafe { (self.api.free_fmu_state)(self.component, &mut state) };
             self.check_ref("fmi2FreeFMUstate", s)
-                .map_err(SubsystemError::State)?;
+                .map_err(|e| SubsystemError::State(e.to_string()))?;
         }
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: a null `state` asks the FMU to allocate a new one.
         let s = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
         self.saved.set(state);
         self.check_ref("fmi2GetFMUstate", s)
-            .map_err(SubsystemError::State)?;
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
         let g = self.generation.get() + 1;
         self.generation.set(g);
         StateWriter::new(out, TICKET_TAG, 1)
@@ -456,14 +459,15 @@ impl Subsystem for FmuSubsystem {
         }
         let s = unsafe { (self.api.set_fmu_state)(self.component, self.saved.get()) };
         self.check("fmi2SetFMUstate", s)
-            .map_err(SubsystemError::State)?;
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
         self.mode = Mode::StepComplete;
         Ok(())
     }
 
     fn reset(&mut self) -> Result<()> {
         let s = unsafe { (self.api.reset)(self.component) };
-        self.check("fmi2Reset", s).map_err(SubsystemError::State)?;
+        self.check("fmi2Reset", s)
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
         self.mode = Mode::Instantiated;
         Ok(())
     }

@@ -10,6 +10,7 @@
 
 pub mod api;
 pub mod archive;
+pub mod error;
 pub mod fmu;
 pub mod logger;
 pub mod model_description;
@@ -19,6 +20,7 @@ pub mod record;
 pub mod run;
 pub mod ssp;
 
+pub use error::{Error, Result};
 pub use fmu::{FmuSubsystem, LoadOptions};
 pub use model_description::ModelDescription;
 pub use record::{Column, Extremes, Recording};

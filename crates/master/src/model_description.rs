@@ -5,6 +5,7 @@
 //! (vendor annotations, unit definitions, ...) are ignored, everything the master uses is
 //! checked and an error names the variable and the value.
 
+use crate::error::Error;
 use curvebridge_cosim::{Causality, Initial, Start, VarType, Variability, Variable};
 use curvebridge_fmi2::spelling::FmiName;
 use serde::Deserialize;
@@ -48,24 +49,30 @@ pub struct DefaultExperiment {
 
 impl ModelDescription {
     /// Parse the text of a modelDescription.xml; `origin` names it in errors.
-    pub fn parse(xml: &str, origin: &str) -> Result<Self, String> {
-        let raw: RawModelDescription = quick_xml::de::from_str(xml)
-            .map_err(|e| format!("{origin}: not a valid FMI 2.0 modelDescription: {e}"))?;
+    pub fn parse(xml: &str, origin: &str) -> crate::Result<Self> {
+        let raw: RawModelDescription = quick_xml::de::from_str(xml).map_err(|e| {
+            Error::ModelDescription(format!(
+                "{origin}: not a valid FMI 2.0 modelDescription: {e}"
+            ))
+        })?;
         if !raw.fmi_version.starts_with("2.") {
-            return Err(format!(
+            return Err(Error::ModelDescription(format!(
                 "{origin}: fmiVersion is '{}', only FMI 2.0 is supported",
                 raw.fmi_version
-            ));
+            )));
         }
         let cs = raw.co_simulation.ok_or_else(|| {
-            format!(
+            Error::ModelDescription(format!(
                 "{origin}: model '{}' has no <CoSimulation> element (Model Exchange FMUs are not supported)",
                 raw.model_name
-            )
+            ))
         })?;
         let mut variables = Vec::with_capacity(raw.model_variables.vars.len());
         for v in raw.model_variables.vars {
-            variables.push(v.into_variable().map_err(|e| format!("{origin}: {e}"))?);
+            variables.push(
+                v.into_variable()
+                    .map_err(|e| Error::ModelDescription(format!("{origin}: {e}")))?,
+            );
         }
         let de = raw.default_experiment.unwrap_or_default();
         Ok(ModelDescription {
@@ -96,15 +103,17 @@ impl ModelDescription {
     }
 
     /// Read modelDescription.xml from an `.fmu` archive (or an unpacked FMU directory).
-    pub fn from_fmu(path: &std::path::Path) -> Result<Self, String> {
+    pub fn from_fmu(path: &std::path::Path) -> crate::Result<Self> {
         let origin = path.display().to_string();
         let xml = if path.is_dir() {
-            std::fs::read_to_string(path.join("modelDescription.xml"))
-                .map_err(|e| format!("{origin}: cannot read modelDescription.xml: {e}"))?
+            std::fs::read_to_string(path.join("modelDescription.xml")).map_err(|e| {
+                Error::ModelDescription(format!("{origin}: cannot read modelDescription.xml: {e}"))
+            })?
         } else {
             let bytes = curvebridge_fmi2::package::read_entry(path, "modelDescription.xml")?;
-            String::from_utf8(bytes)
-                .map_err(|_| format!("{origin}: modelDescription.xml is not UTF-8"))?
+            String::from_utf8(bytes).map_err(|_| {
+                Error::ModelDescription(format!("{origin}: modelDescription.xml is not UTF-8"))
+            })?
         };
         Self::parse(&xml, &origin)
     }
@@ -206,7 +215,7 @@ fn none<T>() -> Option<T> {
 }
 
 impl RawScalarVariable {
-    fn into_variable(self) -> Result<Variable, String> {
+    fn into_variable(self) -> crate::Result<Variable> {
         let name = self.name;
         let (var_type, start, unit) = if let Some(r) = self.real {
             (VarType::Real, r.start.map(Start::Real), r.unit)
@@ -217,31 +226,30 @@ impl RawScalarVariable {
         } else if let Some(s) = self.string {
             (VarType::String, s.start.map(Start::String), None)
         } else {
-            return Err(format!(
+            return Err(Error::ModelDescription(format!(
                 "variable '{name}' has no type element (Real, Integer, Boolean, String or Enumeration)"
-            ));
+            )));
         };
         let causality = Causality::from_fmi_name(self.causality.as_deref().unwrap_or("local"))
             .ok_or_else(|| {
-                format!(
+                Error::ModelDescription(format!(
                     "variable '{name}': unknown causality '{}'",
                     self.causality.as_deref().unwrap_or("")
-                )
+                ))
             })?;
         let variability =
             Variability::from_fmi_name(self.variability.as_deref().unwrap_or("continuous"))
                 .ok_or_else(|| {
-                    format!(
+                    Error::ModelDescription(format!(
                         "variable '{name}': unknown variability '{}'",
                         self.variability.as_deref().unwrap_or("")
-                    )
+                    ))
                 })?;
         let initial = match self.initial.as_deref() {
             None => None,
-            Some(i) => Some(
-                Initial::from_fmi_name(i)
-                    .ok_or_else(|| format!("variable '{name}': unknown initial '{i}'"))?,
-            ),
+            Some(i) => Some(Initial::from_fmi_name(i).ok_or_else(|| {
+                Error::ModelDescription(format!("variable '{name}': unknown initial '{i}'"))
+            })?),
         };
         Ok(Variable {
             name,
@@ -313,20 +321,27 @@ mod tests {
     canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true"/>"#,
             r#"<ModelExchange modelIdentifier="Tiny"/>"#,
         );
-        let err = ModelDescription::parse(&me, "me.fmu").unwrap_err();
+        let err = ModelDescription::parse(&me, "me.fmu")
+            .unwrap_err()
+            .to_string();
         assert!(
             err.contains("me.fmu") && err.contains("CoSimulation"),
             "{err}"
         );
         let bad = TINY.replace(r#"causality="input""#, r#"causality="inptu""#);
-        let err = ModelDescription::parse(&bad, "bad.fmu").unwrap_err();
+        let err = ModelDescription::parse(&bad, "bad.fmu")
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("'u'") && err.contains("inptu"), "{err}");
-        let err = ModelDescription::parse("<fmiModelDescription", "cut.fmu").unwrap_err();
+        let err = ModelDescription::parse("<fmiModelDescription", "cut.fmu")
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("cut.fmu"), "{err}");
         let v1 = TINY.replace(r#"fmiVersion="2.0""#, r#"fmiVersion="1.0""#);
         assert!(
             ModelDescription::parse(&v1, "v1")
                 .unwrap_err()
+                .to_string()
                 .contains("1.0")
         );
     }

@@ -3,6 +3,7 @@
 //! variable table (exists, is a parameter or input, has the value's type) and set while
 //! the FMU is instantiated, before fmi2SetupExperiment (FMI 2.0.5 §4.2.4).
 
+use crate::error::Error;
 use crate::fmu::FmuSubsystem;
 use crate::ssp::SspParameter;
 use curvebridge_cosim::{Causality, Start, Subsystem, VarType};
@@ -25,16 +26,18 @@ pub fn parse_set(
     text: &str,
     fmus: &[FmuSubsystem],
     components: &[String],
-) -> Result<SspParameter, String> {
-    let (name, value) = text
-        .split_once('=')
-        .ok_or_else(|| format!("--set '{text}': expected <component>.<variable>=<value>"))?;
+) -> crate::Result<SspParameter> {
+    let (name, value) = text.split_once('=').ok_or_else(|| {
+        Error::System(format!(
+            "--set '{text}': expected <component>.<variable>=<value>"
+        ))
+    })?;
     let (name, value) = (name.trim(), value.trim());
     let c = component_of(name, components).ok_or_else(|| {
-        format!(
+        Error::System(format!(
             "--set '{text}': '{name}' does not start with a component of the system ({}) and '.'",
             components.join(", ")
-        )
+        ))
     })?;
     let variable = &name[components[c].len() + 1..];
     let v = fmus[c]
@@ -42,12 +45,16 @@ pub fn parse_set(
         .iter()
         .find(|v| v.name == variable)
         .ok_or_else(|| {
-            format!(
+            Error::System(format!(
                 "--set '{text}': component '{}' has no variable '{variable}'",
                 components[c]
-            )
+            ))
         })?;
-    let bad = |t: &str| format!("--set '{text}': '{value}' is not a valid {t} value for '{name}'");
+    let bad = |t: &str| {
+        Error::System(format!(
+            "--set '{text}': '{value}' is not a valid {t} value for '{name}'"
+        ))
+    };
     let value = match v.var_type {
         VarType::Real => Start::Real(value.parse().map_err(|_| bad("Real"))?),
         VarType::Integer => Start::Integer(value.parse().map_err(|_| bad("Integer"))?),
@@ -70,29 +77,31 @@ pub fn apply(
     fmus: &mut [FmuSubsystem],
     components: &[String],
     values: &[SspParameter],
-) -> Result<(), String> {
+) -> crate::Result<()> {
     for p in values {
         let what = format!("parameter '{}.{}'", p.component, p.variable);
         let k = components
             .iter()
             .position(|c| *c == p.component)
-            .ok_or_else(|| format!("{what}: there is no component '{}'", p.component))?;
+            .ok_or_else(|| {
+                Error::System(format!("{what}: there is no component '{}'", p.component))
+            })?;
         let v = fmus[k]
             .variables()
             .iter()
             .find(|v| v.name == p.variable)
             .ok_or_else(|| {
-                format!(
+                Error::System(format!(
                     "{what}: unknown parameter, the FMU of '{}' has no variable '{}'",
                     p.component, p.variable
-                )
+                ))
             })?
             .clone();
         if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-            return Err(format!(
+            return Err(Error::System(format!(
                 "{what}: causality mismatch, the variable is an {} (only parameters and inputs can be given values)",
                 v.causality.fmi_name()
-            ));
+            )));
         }
         let vr = [v.value_reference];
         let f = &mut fmus[k];
@@ -103,12 +112,12 @@ pub fn apply(
             (VarType::Boolean, Start::Boolean(b)) => f.set_boolean(&vr, &[*b]),
             (VarType::String, Start::String(s)) => f.set_string(&vr, &[s.as_str()]),
             (t, val) => {
-                return Err(format!(
+                return Err(Error::System(format!(
                     "{what}: type mismatch, the variable is {t:?} but the value is {val:?}"
-                ));
+                )));
             }
         };
-        r.map_err(|e| format!("{what}: {e}"))?;
+        r.map_err(|e| Error::System(format!("{what}: {e}")))?;
     }
     Ok(())
 }

@@ -7,10 +7,11 @@
 //! resources/ directory.
 
 use crate::api::{preload_global, process_has_symbol};
+use crate::error::Error;
 use std::path::PathBuf;
 
 /// Make sure libpython's symbols are visible to FMUs loaded after this call.
-pub fn ensure_libpython() -> Result<(), String> {
+pub fn ensure_libpython() -> crate::Result<()> {
     if process_has_symbol("Py_IsInitialized") {
         return Ok(());
     }
@@ -19,13 +20,13 @@ pub fn ensure_libpython() -> Result<(), String> {
         None => find_libpython()?,
     };
     preload_global(&lib).map_err(|e| {
-        format!(
+        Error::Load(format!(
             "this PythonFMU FMU needs libpython loaded in the host: {e} (set CURVEBRIDGE_LIBPYTHON)"
-        )
+        ))
     })
 }
 
-fn find_libpython() -> Result<PathBuf, String> {
+fn find_libpython() -> crate::Result<PathBuf> {
     let python = std::env::var("CURVEBRIDGE_PYTHON").unwrap_or_else(|_| "python3".to_string());
     // The shared library of the interpreter: LDLIBRARY (may be a static .a when Python
     // was built without --enable-shared), else INSTSONAME, in LIBDIR.
@@ -38,18 +39,18 @@ fn find_libpython() -> Result<PathBuf, String> {
         .args(["-c", script])
         .output()
         .map_err(|e| {
-            format!(
+            Error::Load(format!(
                 "this PythonFMU FMU needs libpython; running '{python}' to find it failed: {e} \
                  (set CURVEBRIDGE_LIBPYTHON to the path of libpython3.x.so)"
-            )
+            ))
         })?;
     let path = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
     if !out.status.success() || !path.is_file() {
-        return Err(format!(
+        return Err(Error::Load(format!(
             "this PythonFMU FMU needs a shared libpython, and '{python}' reports none \
              (got '{}'); set CURVEBRIDGE_LIBPYTHON to the path of libpython3.x.so",
             path.display()
-        ));
+        )));
     }
     Ok(path)
 }

@@ -2,6 +2,7 @@
 //! read per component in one `get_real` call, kept as rows, written as CSV with the unit
 //! in each column name, and summarised by their extremes.
 
+use crate::error::Error;
 use crate::fmu::FmuSubsystem;
 use curvebridge_cosim::{Causality, Subsystem, VarType, Variable};
 
@@ -69,16 +70,17 @@ impl Recording {
     }
 
     /// Write as CSV with a header row.
-    pub fn write_csv<W: std::io::Write>(&self, out: W) -> Result<(), String> {
+    pub fn write_csv<W: std::io::Write>(&self, out: W) -> crate::Result<()> {
         let mut w = csv::Writer::from_writer(out);
-        let e = |e: csv::Error| format!("writing CSV: {e}");
+        let e = |e: csv::Error| Error::Record(format!("writing CSV: {e}"));
         w.write_record(self.headers()).map_err(e)?;
         for (t, row) in self.times.iter().zip(&self.rows) {
             let mut rec = vec![t.to_string()];
             rec.extend(row.iter().map(|v| v.to_string()));
             w.write_record(rec).map_err(e)?;
         }
-        w.flush().map_err(|e| format!("writing CSV: {e}"))
+        w.flush()
+            .map_err(|e| Error::Record(format!("writing CSV: {e}")))
     }
 }
 
@@ -105,7 +107,7 @@ pub(crate) fn probes(
     fmus: &[FmuSubsystem],
     components: &[String],
     names: &[String],
-) -> Result<Probes, String> {
+) -> crate::Result<Probes> {
     let mut probes = Vec::new();
     let mut columns = Vec::new();
     let mut push = |c: usize, v: &Variable| {
@@ -139,15 +141,17 @@ pub(crate) fn probes(
                 }
             }
             if !matched {
-                return Err(format!("output pattern '{name}' matches no Real variable"));
+                return Err(Error::Record(format!(
+                    "output pattern '{name}' matches no Real variable"
+                )));
             }
             continue;
         }
         let c = crate::params::component_of(name, components).ok_or_else(|| {
-            format!(
+            Error::Record(format!(
                 "output '{name}' must be <component>.<variable> with a component of the system ({})",
                 components.join(", ")
-            )
+            ))
         })?;
         let var = &name[components[c].len() + 1..];
         let v = fmus[c]
@@ -155,16 +159,16 @@ pub(crate) fn probes(
             .iter()
             .find(|v| v.name == var)
             .ok_or_else(|| {
-                format!(
+                Error::Record(format!(
                     "output '{name}': component '{}' has no variable '{var}'",
                     components[c]
-                )
+                ))
             })?;
         if v.var_type != VarType::Real {
-            return Err(format!(
+            return Err(Error::Record(format!(
                 "output '{name}' is {:?}; only Real variables are recorded",
                 v.var_type
-            ));
+            )));
         }
         push(c, v);
     }

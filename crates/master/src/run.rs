@@ -8,6 +8,7 @@
 //! causality mismatch, a failing fmi2DoStep — is an error naming the component and,
 //! for steps, the time and status; dropping the [`CoSimulation`] frees every instance.
 
+use crate::error::Error;
 use crate::fmu::{FmuSubsystem, LoadOptions};
 use crate::record::{self, Column, Recording};
 use crate::ssp::SspSystem;
@@ -95,49 +96,54 @@ fn find_var<'a>(
     comp: &str,
     name: &str,
     what: &str,
-) -> Result<&'a Variable, String> {
+) -> crate::Result<&'a Variable> {
     vars.iter().find(|v| v.name == name).ok_or_else(|| {
-        format!("{what}: unknown connector, component '{comp}' (its FMU) has no variable '{name}'")
+        Error::System(format!(
+            "{what}: unknown connector, component '{comp}' (its FMU) has no variable '{name}'"
+        ))
     })
 }
 
 impl CoSimulation {
     /// Read the system file and load its FMUs.
-    pub fn open(path: &Path, settings: &Settings) -> Result<Self, String> {
+    pub fn open(path: &Path, settings: &Settings) -> crate::Result<Self> {
         let ssp = SspSystem::open(path)?;
         Self::from_ssp(&ssp, settings)
     }
 
     /// Load, parameterise, connect and initialise the FMUs of `ssp`.
-    pub fn from_ssp(ssp: &SspSystem, settings: &Settings) -> Result<Self, String> {
+    pub fn from_ssp(ssp: &SspSystem, settings: &Settings) -> crate::Result<Self> {
         let t0 = Instant::now();
         if ssp.components.is_empty() {
-            return Err(format!("system '{}' has no components", ssp.name));
+            return Err(Error::System(format!(
+                "system '{}' has no components",
+                ssp.name
+            )));
         }
         let iterative = matches!(settings.algorithm, Algorithm::Iterative { .. });
         let mut fmus = Vec::with_capacity(ssp.components.len());
         for c in &ssp.components {
             if !c.source.exists() {
-                return Err(format!(
+                return Err(Error::System(format!(
                     "component '{}': FMU {} does not exist",
                     c.name,
                     c.source.display()
-                ));
+                )));
             }
             let mut f = FmuSubsystem::load(&c.source, &c.name, &settings.load)
-                .map_err(|e| format!("component '{}': {e}", c.name))?;
+                .map_err(|e| Error::System(format!("component '{}': {e}", c.name)))?;
             if iterative
                 && !f
                     .model_description()
                     .co_simulation
                     .can_get_and_set_fmu_state
             {
-                return Err(format!(
+                return Err(Error::System(format!(
                     "component '{}' ({}) cannot save and restore its state (canGetAndSetFMUstate \
                      is not true), which the iterative algorithm needs: use --algorithm jacobi or gauss-seidel",
                     c.name,
                     f.model_description().model_name
-                ));
+                )));
             }
             f.set_no_rollback(!iterative);
             fmus.push(f);
@@ -154,8 +160,11 @@ impl CoSimulation {
                 c.to.0,
                 c.to.1
             );
-            let dangling =
-                |n: &str| format!("{what}: dangling connection, there is no component '{n}'");
+            let dangling = |n: &str| {
+                Error::System(format!(
+                    "{what}: dangling connection, there is no component '{n}'"
+                ))
+            };
             let a = index(&c.from.0).ok_or_else(|| dangling(&c.from.0))?;
             let b = index(&c.to.0).ok_or_else(|| dangling(&c.to.0))?;
             let va = find_var(fmus[a].variables(), &c.from.0, &c.from.1, &what)?;
@@ -165,25 +174,25 @@ impl CoSimulation {
                 (vb, &c.to.0, Causality::Input),
             ] {
                 if v.causality != want {
-                    return Err(format!(
+                    return Err(Error::System(format!(
                         "{what}: causality mismatch, '{comp}.{}' is an {} of its FMU but must be an {}",
                         v.name,
                         v.causality.fmi_name(),
                         want.fmi_name()
-                    ));
+                    )));
                 }
             }
             if va.var_type != vb.var_type {
-                return Err(format!(
+                return Err(Error::System(format!(
                     "{what}: type mismatch, '{}.{}' is {:?} but '{}.{}' is {:?}",
                     c.from.0, va.name, va.var_type, c.to.0, vb.name, vb.var_type
-                ));
+                )));
             }
             if va.var_type != VarType::Real {
-                return Err(format!(
+                return Err(Error::System(format!(
                     "{what}: only Real connections are supported, this one is {:?}",
                     va.var_type
-                ));
+                )));
             }
             connections.push(Connection {
                 from: (a, va.value_reference),
@@ -204,22 +213,22 @@ impl CoSimulation {
             .into_iter()
             .map(|f| Box::new(f) as Box<dyn Subsystem>)
             .collect();
-        let mut system = System::new(components, connections).map_err(|e| e.to_string())?;
-        system
-            .set_relaxation(settings.relaxation)
-            .map_err(|e| e.to_string())?;
+        let mut system = System::new(components, connections)?;
+        system.set_relaxation(settings.relaxation)?;
         let start = settings.start_time.or(ssp.start_time).unwrap_or(0.0);
         let stop = settings.stop_time.or(ssp.stop_time).ok_or_else(|| {
-            "no stop time: give --stop or a DefaultExperiment stopTime in the SSD".to_string()
+            Error::System(
+                "no stop time: give --stop or a DefaultExperiment stopTime in the SSD".into(),
+            )
         })?;
         if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater) {
-            return Err(format!(
+            return Err(Error::System(format!(
                 "stop time {stop} s is not after the start time {start} s"
-            ));
+            )));
         }
         system
             .initialize(start, Some(stop))
-            .map_err(|e| format!("initialisation: {e}"))?;
+            .map_err(|e| Error::System(format!("initialisation: {e}")))?;
         Ok(CoSimulation {
             system,
             component_names,
@@ -247,14 +256,16 @@ impl CoSimulation {
         &self.component_names
     }
 
-    fn sample(&mut self, row: &mut Vec<f64>) -> Result<(), String> {
+    fn sample(&mut self, row: &mut Vec<f64>) -> crate::Result<()> {
         row.clear();
         row.resize(self.columns.len(), 0.0);
         for (c, vrs, cols) in &self.batches {
             self.scratch.resize(vrs.len(), 0.0);
             self.system.components[*c]
                 .get_real(vrs, &mut self.scratch)
-                .map_err(|e| format!("recording '{}': {e}", self.component_names[*c]))?;
+                .map_err(|e| {
+                    Error::System(format!("recording '{}': {e}", self.component_names[*c]))
+                })?;
             for (&j, &v) in cols.iter().zip(&self.scratch) {
                 row[j] = v;
             }
@@ -268,27 +279,27 @@ impl CoSimulation {
         &mut self,
         settings: &Settings,
         progress: &mut dyn FnMut(f64) -> bool,
-    ) -> Result<(Recording, Summary), String> {
+    ) -> crate::Result<(Recording, Summary)> {
         let h = settings.step;
         if !(h > 0.0 && h.is_finite()) {
-            return Err(format!("step {h} s must be positive"));
+            return Err(Error::System(format!("step {h} s must be positive")));
         }
         let span = self.stop - self.start;
         let n = (span / h).round() as usize;
         if n == 0 || ((n as f64) * h - span).abs() > 1e-9 * span.max(1.0) {
-            return Err(format!(
+            return Err(Error::System(format!(
                 "the run from {} s to {} s is not a whole number of {h} s steps",
                 self.start, self.stop
-            ));
+            )));
         }
         let every = match settings.output_interval {
             None => 1,
             Some(dt) => {
                 let m = (dt / h).round() as usize;
                 if m == 0 || ((m as f64) * h - dt).abs() > 1e-9 * dt.max(1.0) {
-                    return Err(format!(
+                    return Err(Error::System(format!(
                         "output interval {dt} s is not a whole multiple of the step {h} s"
-                    ));
+                    )));
                 }
                 m
             }
@@ -314,10 +325,7 @@ impl CoSimulation {
         };
         for k in 0..n {
             let t = self.start + k as f64 * h;
-            let r = self
-                .system
-                .step(t, h, settings.algorithm)
-                .map_err(|e| e.to_string())?;
+            let r = self.system.step(t, h, settings.algorithm)?;
             summary.iterations_total += r.iterations;
             summary.iterations_max = summary.iterations_max.max(r.iterations);
             summary.residual_max = summary.residual_max.max(r.residual);
@@ -332,7 +340,7 @@ impl CoSimulation {
             }
             let t = self.start + done as f64 * h;
             if !progress(t) {
-                return Err(format!("interrupted at t = {t} s"));
+                return Err(Error::System(format!("interrupted at t = {t} s")));
             }
         }
         summary.run_wall_s = t0.elapsed().as_secs_f64();

@@ -136,7 +136,7 @@ fn failing_step_is_reported_and_every_instance_freed() {
     };
     let mut sim = CoSimulation::from_ssp(&system, &settings).unwrap();
     assert_eq!(live.count(), 2);
-    let err = sim.run(&settings, &mut |_| true).unwrap_err();
+    let err = sim.run(&settings, &mut |_| true).unwrap_err().to_string();
     for needle in [
         "t = 0.5 s",
         "FMU 'b'",
@@ -191,7 +191,8 @@ fn wrong_guid_quotes_the_fmu() {
     std::fs::write(&md, text).unwrap();
     let err = curvebridge_master::FmuSubsystem::load(&unpacked, "g", &Default::default())
         .err()
-        .unwrap();
+        .unwrap()
+        .to_string();
     assert!(
         err.contains("fmi2Instantiate of 'g' failed") && err.contains("wrong guid '{other}'"),
         "{err}"

@@ -152,7 +152,7 @@ pub fn read_inputs(dir: &Path) -> Result<Inputs, String> {
 }
 
 /// The FMU constructor (see `curvebridge_fmi2::Constructor`).
-pub fn build(dir: &Path) -> Result<Model, String> {
+pub fn build(dir: &Path) -> Result<Model, curvebridge_fmi2::ModelError> {
     if dir.join(BEAM_FILE).exists() {
         return build_beam(dir);
     }
@@ -172,7 +172,7 @@ pub fn build(dir: &Path) -> Result<Model, String> {
     Ok(model(Box::new(subsystem)))
 }
 
-fn build_beam(dir: &Path) -> Result<Model, String> {
+fn build_beam(dir: &Path) -> Result<Model, curvebridge_fmi2::ModelError> {
     let beam: Beam = serde_json::from_str(&read(dir, BEAM_FILE)?)
         .map_err(|e| format!("resources/{BEAM_FILE}: {e}"))?;
     let interface: Interface = serde_json::from_str(&read(dir, INTERFACE_FILE)?)

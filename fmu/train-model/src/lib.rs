@@ -70,7 +70,7 @@ pub fn resources(
 }
 
 /// The FMU constructor (see `curvebridge_fmi2::Constructor`).
-pub fn build(dir: &Path) -> Result<Model, String> {
+pub fn build(dir: &Path) -> Result<Model, curvebridge_fmi2::ModelError> {
     let p = dir.join(TRAIN_FILE);
     let text = std::fs::read_to_string(&p)
         .map_err(|e| format!("cannot read resource '{}': {e}", p.display()))?;

@@ -56,10 +56,10 @@ pub fn oscillator_from_text(text: &str) -> Result<Model, String> {
     })
 }
 
-pub fn build_beam(dir: &std::path::Path) -> Result<Model, String> {
-    beam_from_text(&read(dir, BEAM_PROPERTIES)?)
+pub fn build_beam(dir: &std::path::Path) -> Result<Model, curvebridge_fmi2::ModelError> {
+    Ok(beam_from_text(&read(dir, BEAM_PROPERTIES)?)?)
 }
 
-pub fn build_oscillator(dir: &std::path::Path) -> Result<Model, String> {
-    oscillator_from_text(&read(dir, OSCILLATOR_PROPERTIES)?)
+pub fn build_oscillator(dir: &std::path::Path) -> Result<Model, curvebridge_fmi2::ModelError> {
+    Ok(oscillator_from_text(&read(dir, OSCILLATOR_PROPERTIES)?)?)
 }

@@ -20,6 +20,7 @@ pub use write::{
     write_system_ssp,
 };
 
+use crate::error::Error;
 use curvebridge_cosim::{Causality, Start, VarType};
 use curvebridge_fmi2::spelling::FmiName;
 use std::path::{Path, PathBuf};
@@ -109,11 +110,14 @@ pub struct SspSystem {
 
 impl SspSystem {
     /// Read `.ssp` (zip), an SSP directory or a `.ssd` file.
-    pub fn open(path: &Path) -> Result<SspSystem, String> {
+    pub fn open(path: &Path) -> crate::Result<SspSystem> {
         let (unpacked, ssd_path) = if path.is_dir() {
             (None, path.join("SystemStructure.ssd"))
         } else if !path.exists() {
-            return Err(format!("system file {} does not exist", path.display()));
+            return Err(Error::Ssp(format!(
+                "system file {} does not exist",
+                path.display()
+            )));
         } else if path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("ssd"))
@@ -129,8 +133,8 @@ impl SspSystem {
         } else {
             ssd_path.display().to_string()
         };
-        let xml =
-            std::fs::read_to_string(&ssd_path).map_err(|e| format!("cannot read {origin}: {e}"))?;
+        let xml = std::fs::read_to_string(&ssd_path)
+            .map_err(|e| Error::Ssp(format!("cannot read {origin}: {e}")))?;
         let root = ssd_path
             .parent()
             .map(Path::to_path_buf)
@@ -147,38 +151,48 @@ impl SspSystem {
 }
 
 /// Parse the text of a SystemStructure.ssd whose relative references resolve against `root`.
-pub fn parse_ssd(xml: &str, origin: &str, root: &Path) -> Result<SspSystem, String> {
-    let ssd: schema::Ssd = quick_xml::de::from_str(xml)
-        .map_err(|e| format!("{origin}: not a valid SSP 1.0 SystemStructureDescription: {e}"))?;
+pub fn parse_ssd(xml: &str, origin: &str, root: &Path) -> crate::Result<SspSystem> {
+    let ssd: schema::Ssd = quick_xml::de::from_str(xml).map_err(|e| {
+        Error::Ssp(format!(
+            "{origin}: not a valid SSP 1.0 SystemStructureDescription: {e}"
+        ))
+    })?;
     let sys = ssd.system;
     let elements = sys.elements.unwrap_or_default();
     if !elements.systems.is_empty() {
-        return Err(format!("{origin}: nested systems are not supported"));
+        return Err(Error::Ssp(format!(
+            "{origin}: nested systems are not supported"
+        )));
     }
     if !elements.signal_dictionary_references.is_empty() {
-        return Err(format!("{origin}: signal dictionaries are not supported"));
+        return Err(Error::Ssp(format!(
+            "{origin}: signal dictionaries are not supported"
+        )));
     }
     let mut components: Vec<SspComponent> = Vec::new();
     let mut parameters = Vec::new();
     for c in elements.components {
         if components.iter().any(|k| k.name == c.name) {
-            return Err(format!("{origin}: two components are named '{}'", c.name));
+            return Err(Error::Ssp(format!(
+                "{origin}: two components are named '{}'",
+                c.name
+            )));
         }
         if let Some(kind) = c.kind.as_deref()
             && kind != "application/x-fmu-sharedlibrary"
         {
-            return Err(format!(
+            return Err(Error::Ssp(format!(
                 "{origin}: component '{}' has type '{kind}'; only FMUs (application/x-fmu-sharedlibrary) are supported",
                 c.name
-            ));
+            )));
         }
         let mut connectors = Vec::new();
         for k in c.connectors.unwrap_or_default().connectors {
             let kind = ConnectorKind::from_fmi_name(&k.kind).ok_or_else(|| {
-                format!(
+                Error::Ssp(format!(
                     "{origin}: connector '{}.{}' has unknown kind '{}'",
                     c.name, k.name, k.kind
-                )
+                ))
             })?;
             let var_type = if k.real.is_some() {
                 Some(VarType::Real)
@@ -207,7 +221,7 @@ pub fn parse_ssd(xml: &str, origin: &str, root: &Path) -> Result<SspSystem, Stri
             }
         }
         let source = resolve(root, &c.source)
-            .map_err(|e| format!("{origin}: component '{}': source: {e}", c.name))?;
+            .map_err(|e| Error::Ssp(format!("{origin}: component '{}': source: {e}", c.name)))?;
         components.push(SspComponent {
             name: c.name,
             source,
@@ -223,11 +237,11 @@ pub fn parse_ssd(xml: &str, origin: &str, root: &Path) -> Result<SspSystem, Stri
                 .filter(|c| name.starts_with(&format!("{}.", c.name)))
                 .max_by_key(|c| c.name.len())
                 .ok_or_else(|| {
-                    format!(
+                    Error::Ssp(format!(
                         "{origin}: system parameter '{name}' does not start with a component name \
                          followed by '.' (components: {})",
                         names(&components)
-                    )
+                    ))
                 })?;
             system_params.push(SspParameter {
                 component: comp.name.clone(),
@@ -255,19 +269,19 @@ pub fn parse_ssd(xml: &str, origin: &str, root: &Path) -> Result<SspSystem, Stri
             c.end_connector
         );
         let (Some(se), Some(ee)) = (c.start_element, c.end_element) else {
-            return Err(format!(
+            return Err(Error::Ssp(format!(
                 "{origin}: {what}: connections to system-level connectors are not supported"
-            ));
+            )));
         };
         let from = check_end(&components, &se, &c.start_connector, true, origin, &what)?;
         let to = check_end(&components, &ee, &c.end_connector, false, origin, &what)?;
         if let (Some(a), Some(b)) = (from, to)
             && a != b
         {
-            return Err(format!(
+            return Err(Error::Ssp(format!(
                 "{origin}: {what}: type mismatch, {se}.{} is {a:?} but {ee}.{} is {b:?}",
                 c.start_connector, c.end_connector
-            ));
+            )));
         }
         connections.push(SspConnection {
             from: (se, c.start_connector),
@@ -301,12 +315,12 @@ fn check_end(
     is_start: bool,
     origin: &str,
     what: &str,
-) -> Result<Option<VarType>, String> {
+) -> crate::Result<Option<VarType>> {
     let comp = components.iter().find(|c| c.name == element).ok_or_else(|| {
-        format!(
+        Error::Ssp(format!(
             "{origin}: {what}: dangling connection, there is no component '{element}' (components: {})",
             names(components)
-        )
+        ))
     })?;
     if comp.connectors.is_empty() {
         // Connectors are optional in SSP; the FMU's variables are checked at load.
@@ -317,7 +331,9 @@ fn check_end(
         .iter()
         .find(|k| k.name == connector)
         .ok_or_else(|| {
-            format!("{origin}: {what}: component '{element}' has no connector '{connector}'")
+            Error::Ssp(format!(
+                "{origin}: {what}: component '{element}' has no connector '{connector}'"
+            ))
         })?;
     let ok = match k.kind {
         ConnectorKind::Inout => true,
@@ -325,20 +341,20 @@ fn check_end(
         ConnectorKind::Input | ConnectorKind::Parameter => !is_start,
     };
     if !ok {
-        return Err(format!(
+        return Err(Error::Ssp(format!(
             "{origin}: {what}: causality mismatch, connector '{element}.{connector}' is an {} but a connection {} must be an {}",
             k.kind.fmi_name(),
             if is_start { "starts at" } else { "ends at" },
             if is_start { "output" } else { "input" }
-        ));
+        )));
     }
     Ok(k.var_type)
 }
 
 /// Resolve a source attribute (relative URI or `file:` URI) against the SSP root.
-fn resolve(root: &Path, source: &str) -> Result<PathBuf, String> {
+fn resolve(root: &Path, source: &str) -> crate::Result<PathBuf> {
     if source.starts_with("file:") {
-        return curvebridge_fmi2::uri::resource_path(source);
+        return Ok(curvebridge_fmi2::uri::resource_path(source)?);
     }
     let p = PathBuf::from(curvebridge_fmi2::uri::percent_decode(source)?);
     Ok(if p.is_absolute() { p } else { root.join(p) })
@@ -350,28 +366,29 @@ fn binding_values(
     b: &schema::ParameterBinding,
     origin: &str,
     root: &Path,
-) -> Result<Vec<(String, Start)>, String> {
+) -> crate::Result<Vec<(String, Start)>> {
     let owned;
     let (set, from) = match (&b.values, &b.source) {
         (Some(v), _) => (&v.set, origin.to_string()),
         (None, Some(src)) => {
             let path = resolve(root, src)
-                .map_err(|e| format!("{origin}: parameter binding source: {e}"))?;
+                .map_err(|e| Error::Ssp(format!("{origin}: parameter binding source: {e}")))?;
             let text = std::fs::read_to_string(&path).map_err(|e| {
-                format!(
+                Error::Ssp(format!(
                     "{origin}: parameter binding source '{src}' ({}): {e}",
                     path.display()
-                )
+                ))
             })?;
             let from = path.display().to_string();
-            owned = quick_xml::de::from_str::<schema::ParameterSet>(&text)
-                .map_err(|e| format!("{from}: not a valid SSP 1.0 ParameterSet: {e}"))?;
+            owned = quick_xml::de::from_str::<schema::ParameterSet>(&text).map_err(|e| {
+                Error::Ssp(format!("{from}: not a valid SSP 1.0 ParameterSet: {e}"))
+            })?;
             (&owned, from)
         }
         (None, None) => {
-            return Err(format!(
+            return Err(Error::Ssp(format!(
                 "{origin}: a ParameterBinding has neither a source nor inline ParameterValues"
-            ));
+            )));
         }
     };
     let prefix = b.prefix.as_deref().unwrap_or("");
@@ -386,21 +403,21 @@ fn binding_values(
         } else if let Some(v) = &p.string {
             Start::String(v.value.clone())
         } else if p.enumeration.is_some() {
-            return Err(format!(
+            return Err(Error::Ssp(format!(
                 "{from}: parameter '{}': enumeration values are not supported",
                 p.name
-            ));
+            )));
         } else {
-            return Err(format!(
+            return Err(Error::Ssp(format!(
                 "{from}: parameter '{}' has no value (Real, Integer, Boolean or String)",
                 p.name
-            ));
+            )));
         };
         let name = p.name.strip_prefix(prefix).ok_or_else(|| {
-            format!(
+            Error::Ssp(format!(
                 "{from}: parameter '{}' does not start with the binding prefix '{prefix}'",
                 p.name
-            )
+            ))
         })?;
         out.push((name.to_string(), value));
     }

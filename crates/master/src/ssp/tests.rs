@@ -122,7 +122,7 @@ const SSV: &str = r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/S
   </ssv:Parameters>
 </ssv:ParameterSet>"#;
 
-fn with_ssv(ssd: &str) -> Result<SspSystem, String> {
+fn with_ssv(ssd: &str) -> crate::Result<SspSystem> {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("params.ssv"), SSV).unwrap();
     std::fs::write(dir.path().join("SystemStructure.ssd"), ssd).unwrap();
@@ -156,12 +156,14 @@ fn reads_inline_and_referenced_parameters_in_order() {
 }
 
 fn err(ssd: &str) -> String {
-    with_ssv(ssd).unwrap_err()
+    with_ssv(ssd).unwrap_err().to_string()
 }
 
 #[test]
 fn malformed_systems_give_named_errors() {
-    let e = SspSystem::open(Path::new("/nonexistent/sys.ssp")).unwrap_err();
+    let e = SspSystem::open(Path::new("/nonexistent/sys.ssp"))
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("/nonexistent/sys.ssp") && e.contains("does not exist"),
         "{e}"
@@ -253,6 +255,8 @@ fn coupled_ssp_archive_carries_fmus_connections_and_defaults() {
         assert_eq!(md.model_name.to_lowercase(), c.name);
     }
     // Nothing to connect is an error, not an empty system.
-    let e = write_coupled_ssp(&out, "x", &[("train", &train), ("t2", &train)]).unwrap_err();
+    let e = write_coupled_ssp(&out, "x", &[("train", &train), ("t2", &train)])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("no output"), "{e}");
 }

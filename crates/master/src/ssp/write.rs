@@ -5,6 +5,7 @@
 //! `ssv:ParameterSet`s, and the FMUs themselves under `resources/`.
 
 use super::{SspConnection, SspParameter};
+use crate::error::Error;
 use crate::model_description::ModelDescription;
 use curvebridge_cosim::{Causality, Start, VarType};
 use curvebridge_fmi2::spelling::FmiName;
@@ -71,7 +72,7 @@ pub fn write_coupled_ssp(
     out: &Path,
     system_name: &str,
     fmus: &[(&str, &Path)],
-) -> Result<Vec<SspConnection>, String> {
+) -> crate::Result<Vec<SspConnection>> {
     write_coupled_ssp_with(out, system_name, fmus, &[], None)
 }
 
@@ -84,7 +85,7 @@ pub fn write_coupled_ssp_with(
     fmus: &[(&str, &Path)],
     overrides: &[SspParameter],
     experiment: Option<(f64, f64)>,
-) -> Result<Vec<SspConnection>, String> {
+) -> crate::Result<Vec<SspConnection>> {
     let mut mds = Vec::new();
     for (name, path) in fmus {
         mds.push((*name, ModelDescription::from_fmu(path)?));
@@ -92,10 +93,10 @@ pub fn write_coupled_ssp_with(
     let refs: Vec<(&str, &ModelDescription)> = mds.iter().map(|(n, m)| (*n, m)).collect();
     let connections = connect_by_name(&refs);
     if connections.is_empty() {
-        return Err(format!(
+        return Err(Error::Ssp(format!(
             "no output of one FMU has the name of an input of another ({})",
             fmus.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
-        ));
+        )));
     }
     let parameters: Vec<SspParameter> = mds
         .iter()
@@ -113,10 +114,10 @@ pub fn write_coupled_ssp_with(
             .iter()
             .any(|p| p.component == o.component && p.variable == o.variable)
     }) {
-        return Err(format!(
+        return Err(Error::Ssp(format!(
             "no parameter '{}' in component '{}'",
             o.variable, o.component
-        ));
+        )));
     }
     let experiment = experiment.or_else(|| {
         mds.iter().find_map(|(_, m)| {
@@ -145,39 +146,38 @@ pub fn write_system_ssp(
     connections: &[SspConnection],
     parameters: &[SspParameter],
     experiment: Option<(f64, f64)>,
-) -> Result<(), String> {
+) -> crate::Result<()> {
     let mut mds = Vec::new();
     for (name, path) in fmus {
         mds.push((*name, ModelDescription::from_fmu(path)?));
     }
     for c in connections {
         for (comp, var) in [&c.from, &c.to] {
-            let (_, md) = mds
-                .iter()
-                .find(|(n, _)| n == comp)
-                .ok_or_else(|| format!("connection names unknown component '{comp}'"))?;
+            let (_, md) = mds.iter().find(|(n, _)| n == comp).ok_or_else(|| {
+                Error::Ssp(format!("connection names unknown component '{comp}'"))
+            })?;
             if md.variable(var).is_none() {
-                return Err(format!(
+                return Err(Error::Ssp(format!(
                     "connection names '{comp}.{var}', but {} has no variable '{var}'",
                     md.model_name
-                ));
+                )));
             }
         }
     }
     let ssd = ssd_text(system_name, &mds, connections, parameters, experiment)
-        .map_err(|e| format!("writing SystemStructure.ssd: {e}"))?;
-    let file =
-        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+        .map_err(|e| Error::Ssp(format!("writing SystemStructure.ssd: {e}")))?;
+    let file = std::fs::File::create(out)
+        .map_err(|e| Error::Ssp(format!("cannot create {}: {e}", out.display())))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
-    let err = |e: &dyn std::fmt::Display| format!("writing {}: {e}", out.display());
+    let err = |e: &dyn std::fmt::Display| Error::Ssp(format!("writing {}: {e}", out.display()));
     zip.start_file("SystemStructure.ssd", opts)
         .map_err(|e| err(&e))?;
     zip.write_all(ssd.as_bytes()).map_err(|e| err(&e))?;
     for (name, path) in fmus {
-        let bytes =
-            std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let bytes = std::fs::read(path)
+            .map_err(|e| Error::Ssp(format!("cannot read {}: {e}", path.display())))?;
         // An FMU is already compressed.
         let stored = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Stored);
