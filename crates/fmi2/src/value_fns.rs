@@ -8,7 +8,7 @@ use std::ffi::CString;
 use curvebridge_cosim::VarType;
 
 use crate::export::{c_str, ensure_initialized, guarded, type_name};
-use crate::state_machine::{Instance, mask};
+use crate::state_machine::{Category, Instance, mask};
 use crate::types::*;
 
 /// Check the value-reference array and that every reference names a variable of type `t`.
@@ -44,16 +44,21 @@ unsafe fn refs<'a>(
     Ok(vrs)
 }
 
+/// Whether `vrs` is the block of coupling inputs and may be set in the current state (the
+/// per-step path: one check for the whole block).
+fn settable_block(inst: &Instance, t: VarType, vrs: &[u32]) -> bool {
+    t == VarType::Real
+        && curvebridge_cosim::consecutive_run(vrs)
+            .and_then(|first| inst.real_runs.block(first, vrs.len()))
+            .is_some_and(|m| m & inst.state as u8 != 0)
+}
+
 /// Check that every referenced variable may be set in the current state.
 fn settable(inst: &mut Instance, f: &str, t: VarType, vrs: &[u32]) -> Result<(), fmi2Status> {
-    let state = inst.state as u8;
-    if t == VarType::Real
-        && let Some(first) = curvebridge_cosim::consecutive_run(vrs)
-        && let Some(m) = inst.real_runs.block(first, vrs.len())
-        && m & state != 0
-    {
+    if settable_block(inst, t, vrs) {
         return Ok(());
     }
+    let state = inst.state as u8;
     for &r in vrs {
         // `refs` checked that the reference exists.
         let Some(i) = inst.index.get(t, r) else {
@@ -67,6 +72,32 @@ fn settable(inst: &mut Instance, f: &str, t: VarType, vrs: &[u32]) -> Result<(),
         }
     }
     Ok(())
+}
+
+/// The positions `k` at which a parameter is set to the value it already holds. Such a
+/// set changes nothing, so it is accepted in every state as a logged no-op (a master
+/// such as libcosim re-applies a system file's parameter values after initialisation;
+/// FMI 2.0.5 §4.2.4 forbids changing a fixed parameter then, not naming its value again).
+/// A real change goes on to [`settable`], which refuses it outside the allowed states.
+fn unchanged_parameters<T>(
+    inst: &Instance,
+    t: VarType,
+    vrs: &[u32],
+    vals: &[T],
+    holds: &impl Fn(&Instance, u32, &T) -> bool,
+) -> Vec<usize> {
+    if settable_block(inst, t, vrs) {
+        return Vec::new();
+    }
+    let vars = inst.model.variables();
+    (0..vrs.len())
+        .filter(|&k| {
+            inst.index.get(t, vrs[k]).is_some_and(|i| {
+                vars[i].causality == curvebridge_cosim::Causality::Parameter
+                    && holds(inst, vrs[k], &vals[k])
+            })
+        })
+        .collect()
 }
 
 /// Shared body of the four getters: state, initialisation, references, then `read`.
@@ -101,14 +132,18 @@ unsafe fn get<T>(
     }
 }
 
-/// Shared body of the four setters: state, references, settability, then `write`.
-unsafe fn set<T>(
+/// Shared body of the four setters: state, references, unchanged parameters (a logged
+/// no-op, [`unchanged_parameters`]), settability of the rest, then `write`. `holds` tells
+/// whether a variable holds a value already.
+#[allow(clippy::too_many_arguments)]
+unsafe fn set<T: Copy>(
     c: fmi2Component,
     f: &str,
     t: VarType,
     vr: *const fmi2ValueReference,
     n: usize,
     value: *const T,
+    holds: impl Fn(&Instance, u32, &T) -> bool,
     write: impl FnOnce(&mut Instance, &[u32], &[T]) -> curvebridge_cosim::Result<()>,
 ) -> fmi2Status {
     // SAFETY: per the callers' contracts.
@@ -118,13 +153,37 @@ unsafe fn set<T>(
                 Ok(v) => v,
                 Err(s) => return s,
             };
-            if let Err(s) = settable(inst, f, t, vrs) {
-                return s;
-            }
             if n == 0 {
                 return fmi2Status::fmi2OK;
             }
             let vals = std::slice::from_raw_parts(value, n);
+            let unchanged = unchanged_parameters(inst, t, vrs, vals, &holds);
+            let (kept_vrs, kept_vals): (Vec<u32>, Vec<T>);
+            let (vrs, vals) = if unchanged.is_empty() {
+                (vrs, vals)
+            } else {
+                let names: Vec<&str> = unchanged
+                    .iter()
+                    .filter_map(|&k| inst.variable(t, vrs[k]).map(|v| v.name.as_str()))
+                    .collect();
+                let msg = format!(
+                    "{f}: {} already hold(s) the value set; nothing changes (state {:?})",
+                    names.join(", "),
+                    inst.state
+                );
+                inst.log(fmi2Status::fmi2OK, Category::Events, &msg);
+                (kept_vrs, kept_vals) = (0..n)
+                    .filter(|k| !unchanged.contains(k))
+                    .map(|k| (vrs[k], vals[k]))
+                    .unzip();
+                if kept_vrs.is_empty() {
+                    return fmi2Status::fmi2OK;
+                }
+                (&kept_vrs[..], &kept_vals[..])
+            };
+            if let Err(s) = settable(inst, f, t, vrs) {
+                return s;
+            }
             match write(inst, vrs, vals) {
                 Ok(()) => {
                     if inst.state == crate::state_machine::MachineState::InitializationMode {
@@ -259,22 +318,35 @@ pub unsafe fn set_real(
 ) -> fmi2Status {
     // SAFETY: per the function contract.
     unsafe {
-        set(c, "fmi2SetReal", VarType::Real, vr, n, value, |i, r, v| {
-            // One branch-free pass on the usual, all-finite path.
-            if !curvebridge_cosim::all_finite(v)
-                && let Some(k) = v.iter().position(|x| !x.is_finite())
-            {
-                let name = i
-                    .variable(VarType::Real, r[k])
-                    .map(|v| v.name.clone())
-                    .unwrap_or_default();
-                return Err(curvebridge_cosim::SubsystemError::InvalidValue {
-                    name,
-                    reason: format!("{} (vr {}) is not finite", v[k], r[k]),
-                });
-            }
-            i.model.set_real(r, v)
-        })
+        let holds = |i: &Instance, r: u32, x: &f64| {
+            let mut y = [0.0];
+            i.model.get_real(&[r], &mut y).is_ok() && (y[0] == *x || y[0].to_bits() == x.to_bits())
+        };
+        set(
+            c,
+            "fmi2SetReal",
+            VarType::Real,
+            vr,
+            n,
+            value,
+            holds,
+            |i, r, v| {
+                // One branch-free pass on the usual, all-finite path.
+                if !curvebridge_cosim::all_finite(v)
+                    && let Some(k) = v.iter().position(|x| !x.is_finite())
+                {
+                    let name = i
+                        .variable(VarType::Real, r[k])
+                        .map(|v| v.name.clone())
+                        .unwrap_or_default();
+                    return Err(curvebridge_cosim::SubsystemError::InvalidValue {
+                        name,
+                        reason: format!("{} (vr {}) is not finite", v[k], r[k]),
+                    });
+                }
+                i.model.set_real(r, v)
+            },
+        )
     }
 }
 
@@ -297,6 +369,10 @@ pub unsafe fn set_integer(
             vr,
             n,
             value,
+            |i, r, x| {
+                let mut y = [0];
+                i.model.get_integer(&[r], &mut y).is_ok() && y[0] == *x
+            },
             |i, r, v| i.model.set_integer(r, v),
         )
     }
@@ -321,6 +397,10 @@ pub unsafe fn set_boolean(
             vr,
             n,
             value,
+            |i, r, x| {
+                let mut y = [false];
+                i.model.get_boolean(&[r], &mut y).is_ok() && y[0] == (*x != 0)
+            },
             |i, r, v| {
                 let b: Vec<bool> = v.iter().map(|&x| x != 0).collect();
                 i.model.set_boolean(r, &b)
@@ -348,6 +428,12 @@ pub unsafe fn set_string(
             vr,
             n,
             value,
+            |i, r, &p| {
+                let mut y = [String::new()];
+                // SAFETY (of the enclosing block): each string is NULL or NUL-terminated.
+                let x = c_str(p);
+                x.is_some_and(|x| i.model.get_string(&[r], &mut y).is_ok() && y[0] == x)
+            },
             |i, r, v| {
                 let mut s = Vec::with_capacity(v.len());
                 for (k, &p) in v.iter().enumerate() {

@@ -439,3 +439,29 @@ fn initialization_mode_outputs_follow_values_set_there() {
         "fixed parameter after initialisation"
     );
 }
+
+/// FMI 2.0.5 §4.2.4 forbids *changing* a fixed parameter after initialisation. Naming the
+/// value it already holds (libcosim re-applies a system file's parameter values there)
+/// changes nothing: accepted with fmi2OK and logged; a real change stays fmi2Error, and the
+/// other values of the same call are applied.
+#[test]
+fn a_fixed_parameter_set_to_the_value_it_holds_is_a_logged_no_op() {
+    let log = Log::default();
+    let f = instantiate(&log, "", true);
+    start(&f, None);
+    let (s, k) = get(&f, osc::K);
+    assert_eq!(s, fmi2OK);
+    log.take();
+    assert_eq!(set(&f, osc::K, k), fmi2OK, "the value it holds");
+    assert!(log.contains("already hold"), "{:?}", log.take());
+    let vrs = [osc::K, osc::F];
+    let vals = [k, 2.5];
+    assert_eq!(
+        unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, vals.as_ptr()) },
+        fmi2OK,
+        "unchanged parameter and an input in one call"
+    );
+    assert_eq!(get(&f, osc::F), (fmi2OK, 2.5));
+    assert_eq!(set(&f, osc::K, k * 2.0), fmi2Error, "a change");
+    assert!(log.contains("cannot be set"));
+}
