@@ -199,8 +199,16 @@ impl System {
         for c in self.components.iter_mut() {
             c.initialize()?;
         }
-        self.gather_all()?;
-        self.scatter_all()?;
+        // One exchange per component: an initial output that depends on another unit's
+        // initial output (the rails and curvature under the train's initial chainages)
+        // is right only after the pass that delivered that input, and a unit that settles
+        // at its first step (the train's equilibrium on the curve) must see it (FMI 2.0.5
+        // §3.2.3: inputs are consistent with the other units' outputs before the first
+        // step).
+        for _ in 0..self.components.len().max(1) {
+            self.gather_all()?;
+            self.scatter_all()?;
+        }
         Ok(())
     }
 

@@ -57,9 +57,11 @@ pub struct FmuSubsystem {
     instance_name: String,
     md: ModelDescription,
     component: fmi2Component,
-    mode: Mode,
+    mode: Cell<Mode>,
     /// Passed to fmi2DoStep: true when no state restore will follow (non-iterative runs).
     no_set_prior: bool,
+    /// `initialize` was called; `fmi2ExitInitializationMode` follows at the first step.
+    exit_pending: Cell<bool>,
     saved: Cell<fmi2FMUstate>,
     generation: Cell<u64>,
     // Drop order matters: the instance is freed in Drop, then these go.
@@ -154,7 +156,8 @@ impl FmuSubsystem {
             instance_name: instance_name.to_string(),
             md,
             component,
-            mode: Mode::Instantiated,
+            mode: Cell::new(Mode::Instantiated),
+            exit_pending: Cell::new(false),
             no_set_prior: false,
             saved: Cell::new(std::ptr::null_mut()),
             generation: Cell::new(0),
@@ -198,16 +201,35 @@ impl FmuSubsystem {
         self.no_set_prior = promise;
     }
 
+    /// `fmi2ExitInitializationMode` if `initialize` deferred it (see there).
+    fn leave_initialization(&self) -> Result<()> {
+        if !self.exit_pending.replace(false) {
+            return Ok(());
+        }
+        // SAFETY: the instance is alive and in initialization mode.
+        let s = unsafe { (self.api.exit_initialization_mode)(self.component) };
+        if let Err(e) = self.check_ref("fmi2ExitInitializationMode", s) {
+            self.mode.set(if s == fmi2Status::fmi2Fatal {
+                Mode::Fatal
+            } else {
+                Mode::Failed
+            });
+            return Err(SubsystemError::Initialization(e.to_string()));
+        }
+        self.mode.set(Mode::StepComplete);
+        Ok(())
+    }
+
     /// Turn an FMI status into a result; warnings pass (the logger printed them).
     fn check(&mut self, function: &str, status: fmi2Status) -> crate::Result<()> {
         match status {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
             s => {
-                self.mode = if s == fmi2Status::fmi2Fatal {
+                self.mode.set(if s == fmi2Status::fmi2Fatal {
                     Mode::Fatal
                 } else {
                     Mode::Failed
-                };
+                });
                 Err(self.failure(function, s))
             }
         }
@@ -359,19 +381,24 @@ impl Subsystem for FmuSubsystem {
         self.check("fmi2SetupExperiment", s).map_err(init)?;
         let s = unsafe { (self.api.enter_initialization_mode)(self.component) };
         self.check("fmi2EnterInitializationMode", s).map_err(init)?;
-        self.mode = Mode::Initialization;
+        self.mode.set(Mode::Initialization);
         Ok(())
     }
 
+    /// The FMU stays in initialization mode until its first step (or state call): the
+    /// master's initial exchange then reaches it while it still recomputes its outputs
+    /// from the inputs it is given (FMI 2.0.5 §3.2.3, §4.2.4), so the first step of every
+    /// unit starts from outputs consistent with the others' (the rails under the train's
+    /// initial chainages, not under default ones).
     fn initialize(&mut self) -> Result<()> {
-        let s = unsafe { (self.api.exit_initialization_mode)(self.component) };
-        self.check("fmi2ExitInitializationMode", s)
-            .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
-        self.mode = Mode::StepComplete;
+        if self.mode.get() == Mode::Initialization {
+            self.exit_pending.set(true);
+        }
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        self.leave_initialization()?;
         let flag = if self.no_set_prior {
             fmi2True
         } else {
@@ -394,7 +421,7 @@ impl Subsystem for FmuSubsystem {
                 } else {
                     String::new()
                 };
-                self.mode = Mode::Failed;
+                self.mode.set(Mode::Failed);
                 Err(SubsystemError::Step {
                     t,
                     reason: format!("{}{reached} (h = {h} s)", self.failure("fmi2DoStep", s)),
@@ -402,17 +429,18 @@ impl Subsystem for FmuSubsystem {
             }
             s => {
                 let reason = format!("{} (h = {h} s)", self.failure("fmi2DoStep", s));
-                self.mode = if s == fmi2Status::fmi2Fatal {
+                self.mode.set(if s == fmi2Status::fmi2Fatal {
                     Mode::Fatal
                 } else {
                     Mode::Failed
-                };
+                });
                 Err(SubsystemError::Step { t, reason })
             }
         }
     }
 
     fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        self.leave_initialization()?;
         if !self.md.co_simulation.can_get_and_set_fmu_state {
             return Err(SubsystemError::Unsupported(format!(
                 "FMU '{}' ({}) cannot save its state (canGetAndSetFMUstate is not true in its \
@@ -447,6 +475,7 @@ impl Subsystem for FmuSubsystem {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.leave_initialization()?;
         let mut r = StateReader::new(bytes, TICKET_TAG, 1)?;
         let (owner, g) = (r.u64()?, r.u64()?);
         r.finish()?;
@@ -460,7 +489,7 @@ impl Subsystem for FmuSubsystem {
         let s = unsafe { (self.api.set_fmu_state)(self.component, self.saved.get()) };
         self.check("fmi2SetFMUstate", s)
             .map_err(|e| SubsystemError::State(e.to_string()))?;
-        self.mode = Mode::StepComplete;
+        self.mode.set(Mode::StepComplete);
         Ok(())
     }
 
@@ -468,14 +497,14 @@ impl Subsystem for FmuSubsystem {
         let s = unsafe { (self.api.reset)(self.component) };
         self.check("fmi2Reset", s)
             .map_err(|e| SubsystemError::State(e.to_string()))?;
-        self.mode = Mode::Instantiated;
+        self.mode.set(Mode::Instantiated);
         Ok(())
     }
 }
 
 impl Drop for FmuSubsystem {
     fn drop(&mut self) {
-        if self.mode == Mode::Fatal {
+        if self.mode.get() == Mode::Fatal {
             // FMI 2.0.5 §2.1.3: after fmi2Fatal no function may be called; leak it.
             return;
         }
@@ -484,7 +513,7 @@ impl Drop for FmuSubsystem {
             if !state.is_null() {
                 (self.api.free_fmu_state)(self.component, &mut state);
             }
-            if self.mode == Mode::StepComplete {
+            if self.mode.get() == Mode::StepComplete {
                 (self.api.terminate)(self.component);
             }
             (self.api.free_instance)(self.component);
