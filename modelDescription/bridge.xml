@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_bridge" guid="{afcadccb-ce92-eec4-35a1-4b56a904b862}" description="curvebridge track–bridge subsystem: route, track irregularity and a multi-span bridge on a curve (modal superposition), loaded by the wheel–rail forces of N wheelsets" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_bridge" guid="{d03a24f3-2645-df7a-b4f0-3ab92c7062bd}" description="curvebridge track–bridge subsystem: route, track irregularity and a multi-span bridge on a curve (modal superposition), loaded by the wheel–rail forces of N wheelsets" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -3334,7 +3334,7 @@
       <Integer start="20"/>
     </ScalarVariable>
     <ScalarVariable name="bridge_id" valueReference="0" description="which bridge of the inventory" causality="parameter" variability="fixed" initial="exact">
-      <String start="B10"/>
+      <String start="R400"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

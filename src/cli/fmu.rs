@@ -102,8 +102,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(p) => curvebridge_study::Inventory::from_path(p)?,
         None => curvebridge_study::Inventory::embedded_default(),
     };
-    let bridges: Vec<curvebridge_bridge::BridgeSpec> =
+    let mut bridges: Vec<curvebridge_bridge::BridgeSpec> =
         inventory.rows().iter().map(|r| r.to_spec()).collect();
+    // The seed-case bridge of the shipped system lies on the embedded route's R 400 m arc.
+    if args.route.is_none() {
+        bridges = bridge_model::with_seed_case(bridges);
+    }
     let default_id = match &args.bridge {
         Some(id) => {
             if !bridges.iter().any(|b| &b.id == id) {
@@ -115,7 +119,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             }
             id.clone()
         }
-        None => bridge_model::DEFAULT_BRIDGE_ID.to_string(),
+        None if args.route.is_none() => bridge_model::DEFAULT_BRIDGE_ID.to_string(),
+        None => bridges
+            .first()
+            .map(|b| b.id.clone())
+            .context("the inventory holds no bridge")?,
     };
     let bridge_resources = match &args.analytic_beam {
         Some(p) => {
@@ -165,7 +173,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     // system.ssp: both FMUs, every output connected to the input of the same name, every
     // parameter at its default (curvebridge-master) but those of `simulate`'s run over the
-    // packaged bridge at the FMUs' default speed, and that run's stop time.
+    // packaged bridge in the shipped case (80 km/h, FRA class 5, seed 1), and that run's
+    // stop time.
     let ssp = args.out.join("system.ssp");
     let fmus: Vec<(&str, &Path)> = written
         .iter()
@@ -184,15 +193,33 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             standard_case(spec, &consist)
         }
     };
-    curvebridge_master::ssp::write_coupled_ssp_with(
+    let connections = curvebridge_master::ssp::write_coupled_ssp_with(
         &ssp,
         "curvebridge",
         &fmus,
         &overrides,
         experiment,
     )
-    .map_err(anyhow::Error::msg)
     .with_context(|| format!("writing {}", ssp.display()))?;
+    // The same system in libcosim's own format, beside the FMUs it names.
+    let osp = args.out.join("OspSystemStructure.xml");
+    let sources: Vec<(&str, String)> = written
+        .iter()
+        .map(|w| {
+            let file = w.path.file_name().map(|f| f.to_string_lossy().into_owned());
+            (w.model_identifier.as_str(), file.unwrap_or_default())
+        })
+        .collect();
+    let sources: Vec<(&str, &str)> = sources.iter().map(|(n, f)| (*n, f.as_str())).collect();
+    curvebridge_master::ssp::osp::write_osp_system(
+        &osp,
+        &sources,
+        &connections,
+        &overrides,
+        experiment.map_or(0.0, |e| e.0),
+        curvebridge_dynamics::SolverSettings::default().dt,
+    )
+    .with_context(|| format!("writing {}", osp.display()))?;
     if args.json {
         crate::cli::print_json(&written)?;
     } else {
@@ -200,14 +227,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             println!("{}  {}", w.path.display(), w.guid);
         }
         println!("{}", ssp.display());
+        println!("{}", osp.display());
     }
     Ok(())
 }
 
-/// The parameters and (start, stop) time of `curvebridge simulate --bridge ID --speed 60
-/// --irregularity-class 0` for the coupled FMUs: approach, irregularity fade-in, the train's
-/// dynamic window and the run length, all as `simulate` sets them from the default
-/// `SolverSettings`.
+/// The parameters and (start, stop) time of `curvebridge simulate --bridge ID --speed 80
+/// --irregularity-class 5 --seed 1` (`bridge_model::SHIPPED_CASE`) for the coupled FMUs:
+/// approach, irregularity class, seed and fade-in, the train's dynamic window and the run
+/// length, all as `simulate` sets them from the default `SolverSettings`.
 fn standard_case(
     spec: &curvebridge_bridge::BridgeSpec,
     consist: &curvebridge_dynamics::Consist,
@@ -222,20 +250,33 @@ fn standard_case(
         spec.start_chainage_m,
         spec.start_chainage_m + spec.n_spans as f64 * spec.span_m,
     );
-    let plan = settings.run_plan(range, last, 60.0);
+    let case = bridge_model::SHIPPED_CASE;
+    let plan = settings.run_plan(range, last, case.speed_kmh);
     let stop = plan.steps as f64 * settings.dt;
-    let params = [("train", &plan.train), ("bridge", &plan.bridge)]
-        .into_iter()
-        .flat_map(|(component, list)| {
-            list.iter().map(
-                move |&(variable, x)| curvebridge_master::ssp::SspParameter {
-                    component: component.into(),
+    let integers = [
+        ("irregularity_class", case.irregularity_class),
+        ("irregularity_seed", case.irregularity_seed),
+    ];
+    let params =
+        [("train", &plan.train), ("bridge", &plan.bridge)]
+            .into_iter()
+            .flat_map(|(component, list)| {
+                list.iter().map(
+                    move |&(variable, x)| curvebridge_master::ssp::SspParameter {
+                        component: component.into(),
+                        variable: variable.into(),
+                        value: curvebridge_cosim::Start::Real(x),
+                    },
+                )
+            })
+            .chain(integers.into_iter().map(|(variable, k)| {
+                curvebridge_master::ssp::SspParameter {
+                    component: "bridge".into(),
                     variable: variable.into(),
-                    value: curvebridge_cosim::Start::Real(x),
-                },
-            )
-        })
-        .collect();
+                    value: curvebridge_cosim::Start::Integer(k),
+                }
+            }))
+            .collect();
     (params, Some((0.0, stop)))
 }
 

@@ -4,7 +4,7 @@
 //! * `route.toml` — the route alignment (curvebridge-track schema);
 //! * `bridges.json` — every bridge the `bridge_id` parameter may choose (a JSON list of
 //!   `BridgeSpec`, the study inventory by default);
-//! * `interface.json` — `{"wheelsets": N, "bridge_id": "B10"}`: the number of wheelset
+//! * `interface.json` — `{"wheelsets": N, "bridge_id": "R400"}`: the number of wheelset
 //!   blocks of the coupling interface and the default bridge;
 //! * or, instead of the route and the bridges, `beam.json` — one closed-form simply
 //!   supported span on straight track (`Beam`), for verification against Frýba's solution.
@@ -23,9 +23,55 @@ pub const ROUTE_FILE: &str = "route.toml";
 pub const BRIDGES_FILE: &str = "bridges.json";
 pub const INTERFACE_FILE: &str = "interface.json";
 pub const BEAM_FILE: &str = "beam.json";
-/// Three 24 m spans on the 400 m arc, piers of about 12.5 m.
-pub const DEFAULT_BRIDGE_ID: &str = "B10";
+/// The bridge of the shipped system: [`seed_case_bridge`].
+pub const DEFAULT_BRIDGE_ID: &str = "R400";
 pub const MODEL_IDENTIFIER: &str = "bridge";
+
+/// The bridge of the shipped `system.ssp`, the seed's case: three 32 m spans on 20 m piers
+/// on the R = 400 m arc of the S-curve (the arc runs from chainage 2550 m to 3650 m, cant
+/// 105 mm; the bridge from 2800 m to 2896 m, so the approach and the whole train's passage
+/// over it lie on the arc). It has its own id, so it stays on the arc whatever bridges the
+/// inventory holds; [`with_seed_case`] adds it to a list.
+pub fn seed_case_bridge() -> BridgeSpec {
+    BridgeSpec {
+        id: DEFAULT_BRIDGE_ID.into(),
+        start_chainage_m: 2800.0,
+        n_spans: 3,
+        span_m: 32.0,
+        pier_heights_m: vec![20.0, 20.0],
+        girder_b2_m: 1.8,
+        pier_b2_m: 1.8,
+        delta_h_m: 5.0,
+    }
+}
+
+/// `bridges` with [`seed_case_bridge`] appended, unless a bridge of that id is there.
+pub fn with_seed_case(mut bridges: Vec<BridgeSpec>) -> Vec<BridgeSpec> {
+    if !bridges.iter().any(|b| b.id == DEFAULT_BRIDGE_ID) {
+        bridges.push(seed_case_bridge());
+    }
+    bridges
+}
+
+/// The run of the shipped system on [`seed_case_bridge`]: the seed's top speed, 80 km/h,
+/// far above the arc's equilibrium speed (cant 105 mm set for 60 km/h), so the train runs
+/// with an unbalanced lateral acceleration v²/R − g·h/s = 1.235 − 0.687 = 0.55 m/s²
+/// (s = 1.5 m), over FRA class 5 irregularity of seed 1 (`curvebridge simulate`'s
+/// defaults).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SystemCase {
+    pub speed_kmh: f64,
+    /// FRA class, 0 = none.
+    pub irregularity_class: i32,
+    pub irregularity_seed: i32,
+}
+
+/// See [`SystemCase`].
+pub const SHIPPED_CASE: SystemCase = SystemCase {
+    speed_kmh: 80.0,
+    irregularity_class: 5,
+    irregularity_seed: 1,
+};
 
 /// `interface.json`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -18,11 +18,13 @@ fn default_xml(which: &str) -> String {
     let train = train_model::default_train_toml();
     let n = train_model::wheelsets(train, "default train", None).unwrap();
     let (files, model) = if which == "bridge" {
-        let bridges: Vec<_> = curvebridge_study::Inventory::embedded_default()
-            .rows()
-            .iter()
-            .map(|r| r.to_spec())
-            .collect();
+        let bridges = bridge_model::with_seed_case(
+            curvebridge_study::Inventory::embedded_default()
+                .rows()
+                .iter()
+                .map(|r| r.to_spec())
+                .collect(),
+        );
         let files = bridge_model::resources(
             bridge_model::default_route_toml(),
             "default route",

@@ -12,6 +12,7 @@
 //!
 //! Write: [`write_system_ssp`] (see [`write`]).
 
+pub mod osp;
 mod schema;
 pub mod write;
 

@@ -198,7 +198,7 @@ fn type_tag(t: VarType) -> &'static str {
     }
 }
 
-fn value_text(v: &Start) -> (&'static str, String) {
+pub(super) fn value_text(v: &Start) -> (&'static str, String) {
     match v {
         Start::Real(x) => ("Real", format!("{x:?}")),
         Start::Integer(i) => ("Integer", i.to_string()),
