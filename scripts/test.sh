@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Run every test of curvebridge. Installs what the tests need itself: a Python venv in
-# .venv with fmpy, numpy, scikit-learn, pythonfmu and pytest (tests/python/requirements.txt).
+# .venv with fmpy, numpy, scikit-learn, pythonfmu, libcosimpy and pytest
+# (tests/python/requirements.txt).
 # Heavy validation runs in release mode.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -21,7 +21,7 @@ from test_cosim import BIN, ROOT, cosim
 @pytest.fixture(scope="module")
 def shipped(tmp_path_factory):
     out = tmp_path_factory.mktemp("shipped")
-    subprocess.run([BIN, "fmu", "--out", str(out)], check=True, capture_output=True)
+    subprocess.run([BIN, "fmu", "--bridge", "B10", "--out", str(out)], check=True, capture_output=True)
     return out
 
 
@@ -60,6 +60,22 @@ def run_case(shipped, algorithm, steps):
     return {e["name"]: e["last"] for e in report["extremes"]}
 
 
+def simulate_peaks(report):
+    """The peak displacements (m) of `simulate --json` under the names of the bridge FMU's
+    running-peak outputs: midspan lateral and vertical of every span, pier top lateral."""
+    want = {}
+    for s in report["spans"]:
+        i = s["index"]
+        want[f"bridge.span[{i}].midspan_lateral_disp_peak"] = 1e-3 * max(
+            abs(s["midspan_lateral_disp_max_mm"]), abs(s["midspan_lateral_disp_min_mm"]))
+        want[f"bridge.span[{i}].midspan_vertical_disp_peak"] = 1e-3 * s["midspan_vertical_disp_max_abs_mm"]
+    for p in report["piers"]:
+        i = p["index"]
+        want[f"bridge.pier[{i}].top_lateral_disp_peak"] = 1e-3 * max(
+            abs(p["top_lateral_disp_max_mm"]), abs(p["top_lateral_disp_min_mm"]))
+    return want
+
+
 @pytest.fixture(scope="module")
 def reference():
     r = subprocess.run([BIN, "simulate", "--bridge", "B10", "--speed", "60", "--irregularity-class", "0",
@@ -70,16 +86,7 @@ def reference():
 @pytest.mark.parametrize("algorithm, tol", [("iterative", 0.005), ("jacobi", 0.02)])
 def test_cosim_reproduces_simulate_peaks(shipped, reference, algorithm, tol):
     got = run_case(shipped, algorithm, reference["steps"])
-    want = {}
-    for s in reference["spans"]:
-        i = s["index"]
-        want[f"bridge.span[{i}].midspan_lateral_disp_peak"] = 1e-3 * max(
-            abs(s["midspan_lateral_disp_max_mm"]), abs(s["midspan_lateral_disp_min_mm"]))
-        want[f"bridge.span[{i}].midspan_vertical_disp_peak"] = 1e-3 * s["midspan_vertical_disp_max_abs_mm"]
-    for p in reference["piers"]:
-        i = p["index"]
-        want[f"bridge.pier[{i}].top_lateral_disp_peak"] = 1e-3 * max(
-            abs(p["top_lateral_disp_max_mm"]), abs(p["top_lateral_disp_min_mm"]))
+    want = simulate_peaks(reference)
     assert len(want) >= 3
     for k, v in want.items():
         assert v > 0 and abs(got[k] - v) <= tol * v, f"{algorithm} {k}: cosim {got[k]} vs simulate {v}"
@@ -87,21 +94,21 @@ def test_cosim_reproduces_simulate_peaks(shipped, reference, algorithm, tol):
 
 def test_shipped_ssp_alone_reproduces_simulate_on_a_curved_bridge_with_irregularity(tmp_path):
     """`curvebridge fmu --bridge B40` writes a system.ssp whose parameter values and stop
-    time are those of `simulate --bridge B40 --speed 60` (approach, fade-in, the train's
-    dynamic window, run length); `cosim` on it with only the irregularity class set must
-    reproduce `simulate --irregularity-class 5 --seed 1` (same FRA sample over the whole
-    route) on every peak displacement within 0.5 % (iterative, tolerance 1e-4). B40 lies on
-    the R = 500 m arc, so the lateral responses are of physical size (~0.7 mm)."""
+    time are those of `simulate --bridge B40 --speed 80 --irregularity-class 5 --seed 1`
+    (the shipped case's speed and irregularity; approach, fade-in, the train's
+    dynamic window, run length); `cosim` on it as shipped must reproduce that `simulate`
+    (same FRA sample over the whole route) on every peak displacement within 0.5 %
+    (iterative, tolerance 1e-4). B40 lies on the R = 500 m arc, so the lateral responses
+    are of physical size."""
     subprocess.run([BIN, "fmu", "--bridge", "B40", "--out", str(tmp_path)], check=True,
                    capture_output=True)
     ref = json.loads(subprocess.run(
-        [BIN, "simulate", "--bridge", "B40", "--speed", "60", "--irregularity-class", "5",
+        [BIN, "simulate", "--bridge", "B40", "--speed", "80", "--irregularity-class", "5",
          "--seed", "1", "--json"], capture_output=True, text=True, check=True).stdout)
     stop = ref["steps"] * 1e-3
     report = json.loads(cosim(tmp_path / "system.ssp", "--algorithm", "iterative",
                               "--tolerance", "1e-4", "--json", "--output-interval", repr(stop),
-                              "--outputs", "bridge.*_peak",
-                              "--set", "bridge.irregularity_class=5").stdout)
+                              "--outputs", "bridge.*_peak").stdout)
     assert report["steps"] == ref["steps"]  # the SSP's stop time is simulate's run length
     got = {e["name"]: e["last"] for e in report["extremes"]}
     for s in ref["spans"]:

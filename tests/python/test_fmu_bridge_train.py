@@ -23,7 +23,7 @@ from test_fmu_common import (ALLOWED_LIBS, FMI2_CS_FUNCTIONS, ROOT, curvebridge_
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory):
     out = tmp_path_factory.mktemp("fmu out")
-    subprocess.run([str(curvebridge_bin()), "fmu", "--out", str(out)], check=True,
+    subprocess.run([str(curvebridge_bin()), "fmu", "--bridge", "B10", "--out", str(out)], check=True,
                    capture_output=True)
     return {n: out / f"{n}.fmu" for n in ("bridge", "train")}
 
