@@ -11,6 +11,10 @@ same names can replace either side.
         --stop-time 6 --step 0.002 --set bridge.speed_kmh=60 --set train.speed_kmh=60 \
         --algorithm gauss-seidel --json peaks.json
 
+    # the case of the shipped system.ssp (its parameter values and stop time)
+    python examples/fmpy_cosim.py build/fmu/bridge.fmu build/fmu/train.fmu \
+        --ssp build/fmu/system.ssp --step 0.001
+
 Algorithms: `jacobi` (both step with the inputs of the last communication point),
 `gauss-seidel` (the first FMU steps, then the second with the first one's new outputs),
 `iterative` (bridge-then-train Gauss–Seidel repeated from saved FMU states until the
@@ -63,6 +67,26 @@ class Unit:
             self.slave.setBoolean([v.valueReference], [text.lower() in ("1", "true")])
         else:
             self.slave.setString([v.valueReference], [text])
+
+
+def ssp_case(path):
+    """The inline parameter values ([("bridge.NAME", text)]) and the DefaultExperiment stop
+    time (or None) of an SSP archive, as `curvebridge fmu` writes them into system.ssp."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    with zipfile.ZipFile(path) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    settings = []
+    for comp in root.iterfind("ssd:System/ssd:Elements/ssd:Component", ns):
+        for p in comp.iterfind(".//ssv:Parameter", ns):
+            value = next(iter(p))  # ssv:Real / Integer / Boolean / String
+            settings.append((f"{comp.get('name')}.{p.get('name')}", value.get("value")))
+    e = root.find("ssd:DefaultExperiment", ns)
+    stop = float(e.get("stopTime")) if e is not None and e.get("stopTime") else None
+    return settings, stop
 
 
 def connections(src, dst):
@@ -173,7 +197,9 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("bridge_fmu")
     p.add_argument("train_fmu")
-    p.add_argument("--stop-time", type=float, required=True, help="s")
+    p.add_argument("--stop-time", type=float, help="s (default: the --ssp file's stop time)")
+    p.add_argument("--ssp", help="take the parameter values and stop time of this SSP file "
+                                 "(e.g. the system.ssp of `curvebridge fmu`); --set overrides")
     p.add_argument("--step", type=float, default=0.002, help="communication step (s)")
     p.add_argument("--set", action="append", default=[], metavar="FMU.NAME=VALUE",
                    help="parameter start value, e.g. bridge.speed_kmh=60")
@@ -182,13 +208,16 @@ def main(argv=None):
     p.add_argument("--tolerance", type=float, default=1e-4)
     p.add_argument("--json", help="write the peaks to this file")
     a = p.parse_args(argv)
-    settings = []
+    settings, stop = ssp_case(a.ssp) if a.ssp else ([], None)
+    stop = a.stop_time if a.stop_time is not None else stop
+    if stop is None:
+        raise SystemExit("error: give --stop-time (or --ssp with a DefaultExperiment)")
     for s in a.set:
         key, eq, value = s.partition("=")
         if not eq:
             raise SystemExit(f"error: --set {s}: expected FMU.NAME=VALUE")
         settings.append((key, value))
-    peaks, stats, _ = run(a.bridge_fmu, a.train_fmu, a.stop_time, a.step, settings,
+    peaks, stats, _ = run(a.bridge_fmu, a.train_fmu, stop, a.step, settings,
                           a.algorithm, a.tolerance)
     rows = {k: {"max": v[0], "min": v[1]} for k, v in peaks.items()}
     if a.json:
