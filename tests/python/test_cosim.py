@@ -269,7 +269,9 @@ def test_ctrl_c_stops_with_an_error_line(tmp_path, fmus):
     env = dict(os.environ, CURVEBRIDGE_PYTHON=sys.executable)
     p = subprocess.Popen([BIN, "cosim", str(system), "--stop", "1000", "--json"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    time.sleep(1.5)
+    # Long enough for the FMUs (PythonFMU: libpython) to load and the loop, which installs
+    # the handler, to start, also on a loaded machine (1.5 s was not, at load 24).
+    time.sleep(5.0)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
     assert p.returncode == 1
