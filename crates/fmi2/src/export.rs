@@ -2,7 +2,7 @@
 //! emits the `#[no_mangle] extern "C"` symbols, each forwarding here.
 //!
 //! Every function: checks the instance pointer (NULL → fmi2Error), the calling sequence
-//! ([`crate::instance::mask`]), its pointer arguments and value references, then calls the
+//! ([`crate::state_machine::mask`]), its pointer arguments and value references, then calls the
 //! subsystem inside `catch_unwind`, so no panic ever crosses the C boundary (a panic
 //! becomes fmi2Fatal with the panic message logged). Illegal calls are logged and answered
 //! with fmi2Error, after which the instance is in the error state (FMI 2.0.5 §2.1.3).
@@ -13,7 +13,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use curvebridge_cosim::VarType;
 
 use crate::fmu_state::SavedState;
-use crate::instance::{Category, Instance, Logger, MachineState, Mask, log_raw, mask};
+use crate::state_machine::{Category, Instance, Logger, MachineState, Mask, log_raw, mask};
 use crate::types::*;
 use crate::{Constructor, model_description};
 
@@ -64,6 +64,10 @@ pub(crate) unsafe fn guarded(
             fmi2Status::fmi2Fatal
         }
     }
+}
+
+fn refuse(why: impl Into<String>) -> crate::Error {
+    crate::Error::Instantiate(why.into())
 }
 
 fn panic_text(payload: &Box<dyn std::any::Any + Send>) -> String {
@@ -141,48 +145,52 @@ pub unsafe fn instantiate(
         };
         std::ptr::null_mut()
     };
-    let result = catch_unwind(AssertUnwindSafe(|| -> Result<Box<Instance>, String> {
+    let result = catch_unwind(AssertUnwindSafe(|| -> crate::Result<Box<Instance>> {
         // SAFETY: per the function contract.
         let name = unsafe { c_str(instance_name) }
             .filter(|n| !n.trim().is_empty())
-            .ok_or("instanceName is NULL, blank or not UTF-8")?;
+            .ok_or_else(|| refuse("instanceName is NULL, blank or not UTF-8"))?;
         if fmu_type != fmi2Type::fmi2CoSimulation {
-            return Err(
-                "this FMU supports co-simulation only (fmuType = fmi2ModelExchange)".into(),
-            );
-        }
-        // SAFETY: per the function contract.
-        let guid = unsafe { c_str(fmu_guid) }.ok_or("fmuGUID is NULL or not UTF-8")?;
-        // SAFETY: per the function contract.
-        let uri = unsafe { c_str(resource_location) }
-            .ok_or("fmuResourceLocation is NULL or not UTF-8: the FMU needs its resources/")?;
-        let dir = crate::uri::resource_path(uri)?;
-        if !dir.is_dir() {
-            return Err(format!(
-                "resource directory '{}' (from '{uri}') does not exist",
-                dir.display()
+            return Err(refuse(
+                "this FMU supports co-simulation only (fmuType = fmi2ModelExchange)",
             ));
         }
-        let model = construct(&dir)
-            .map_err(|e| format!("cannot build the model from '{}': {e}", dir.display()))?;
+        // SAFETY: per the function contract.
+        let guid =
+            unsafe { c_str(fmu_guid) }.ok_or_else(|| refuse("fmuGUID is NULL or not UTF-8"))?;
+        // SAFETY: per the function contract.
+        let uri = unsafe { c_str(resource_location) }.ok_or_else(|| {
+            refuse("fmuResourceLocation is NULL or not UTF-8: the FMU needs its resources/")
+        })?;
+        let dir = crate::uri::resource_path(uri)?;
+        if !dir.is_dir() {
+            return Err(refuse(format!(
+                "resource directory '{}' (from '{uri}') does not exist",
+                dir.display()
+            )));
+        }
+        let model = construct(&dir).map_err(|source| crate::Error::Model {
+            dir: dir.clone(),
+            source,
+        })?;
         let md = model_description::generate(&model.info, model.subsystem.as_ref())?;
         if md.guid != guid {
-            return Err(format!(
+            return Err(refuse(format!(
                 "fmuGUID '{guid}' does not match this FMU's GUID '{}' (for the resources in '{}')",
                 md.guid,
                 dir.display()
-            ));
+            )));
         }
         let index = Instance::build_index(model.subsystem.variables());
         let settable = model
             .subsystem
             .variables()
             .iter()
-            .map(crate::instance::settable_states)
+            .map(crate::state_machine::settable_states)
             .collect();
-        let real_runs = crate::instance::RealRuns::new(model.subsystem.variables(), &index);
+        let real_runs = crate::state_machine::RealRuns::new(model.subsystem.variables(), &index);
         let mut inst = Box::new(Instance {
-            name: std::ffi::CString::new(name).map_err(|_| "bad instance name")?,
+            name: std::ffi::CString::new(name).map_err(|_| refuse("bad instance name"))?,
             guid: md.guid,
             logger,
             enabled: if logging_on != 0 { u32::MAX } else { 0 },
@@ -200,7 +208,7 @@ pub unsafe fn instantiate(
             states: Default::default(),
             strings: Vec::new(),
         });
-        inst.enabled &= (1 << crate::instance::LOG_CATEGORIES.len()) - 1;
+        inst.enabled &= (1 << crate::state_machine::LOG_CATEGORIES.len()) - 1;
         inst.log(
             fmi2Status::fmi2OK,
             Category::Events,
@@ -214,7 +222,7 @@ pub unsafe fn instantiate(
     }));
     match result {
         Ok(Ok(inst)) => Box::into_raw(inst).cast(),
-        Ok(Err(msg)) => fail(&msg),
+        Ok(Err(e)) => fail(&e.to_string()),
         Err(payload) => fail(&format!("internal error (panic): {}", panic_text(&payload))),
     }
 }
@@ -254,7 +262,7 @@ pub unsafe fn set_debug_logging(
     // SAFETY: per the function contract.
     unsafe {
         guarded(c, f, mask::SET_DEBUG_LOGGING, |inst| {
-            let all = (1u32 << crate::instance::LOG_CATEGORIES.len()) - 1;
+            let all = (1u32 << crate::state_machine::LOG_CATEGORIES.len()) - 1;
             let mut bits = 0u32;
             if n == 0 {
                 bits = all;
@@ -265,7 +273,7 @@ pub unsafe fn set_debug_logging(
                 for i in 0..n {
                     let name = c_str(*categories.add(i));
                     let Some(k) = name.and_then(|nm| {
-                        crate::instance::LOG_CATEGORIES
+                        crate::state_machine::LOG_CATEGORIES
                             .iter()
                             .position(|(cat, _)| *cat == nm)
                     }) else {

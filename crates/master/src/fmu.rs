@@ -19,6 +19,7 @@
 //! standard allows no further call.
 
 use crate::api::{Api, status_name};
+use crate::error::Error;
 use crate::logger::{LogEnv, curvebridge_fmi2_logger};
 use crate::model_description::ModelDescription;
 use curvebridge_cosim::state::{StateReader, StateWriter};
@@ -56,9 +57,11 @@ pub struct FmuSubsystem {
     instance_name: String,
     md: ModelDescription,
     component: fmi2Component,
-    mode: Mode,
+    mode: Cell<Mode>,
     /// Passed to fmi2DoStep: true when no state restore will follow (non-iterative runs).
     no_set_prior: bool,
+    /// `initialize` was called; `fmi2ExitInitializationMode` follows at the first step.
+    exit_pending: Cell<bool>,
     saved: Cell<fmi2FMUstate>,
     generation: Cell<u64>,
     // Drop order matters: the instance is freed in Drop, then these go.
@@ -75,15 +78,15 @@ unsafe impl Send for FmuSubsystem {}
 
 impl FmuSubsystem {
     /// Unzip (or use the unpacked directory), read, load and instantiate an FMU.
-    pub fn load(
-        path: &Path,
-        instance_name: &str,
-        options: &LoadOptions,
-    ) -> std::result::Result<Self, String> {
-        let (unpacked, dir) = unpack(path)?;
+    pub fn load(path: &Path, instance_name: &str, options: &LoadOptions) -> crate::Result<Self> {
+        let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu-")?;
         let md_path = dir.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path)
-            .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", path.display()))?;
+        let xml = std::fs::read_to_string(&md_path).map_err(|e| {
+            Error::Load(format!(
+                "{}: cannot read modelDescription.xml: {e}",
+                path.display()
+            ))
+        })?;
         let md = ModelDescription::parse(&xml, &path.display().to_string())?;
         let id = &md.co_simulation.model_identifier;
         let binary = dir
@@ -91,19 +94,21 @@ impl FmuSubsystem {
             .join("linux64")
             .join(format!("{id}.so"));
         if !binary.is_file() {
-            return Err(format!(
+            return Err(Error::Load(format!(
                 "{}: no binary for this platform (expected binaries/linux64/{id}.so)",
                 path.display()
-            ));
+            )));
         }
         if md
             .generation_tool
             .as_deref()
             .is_some_and(|t| t.starts_with("PythonFMU"))
         {
-            crate::python::ensure_libpython().map_err(|e| format!("{}: {e}", path.display()))?;
+            crate::python::ensure_libpython()
+                .map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
         }
-        let api = Api::load(&binary).map_err(|e| format!("{}: {e}", path.display()))?;
+        let api =
+            Api::load(&binary).map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
         let log = LogEnv::new(options.debug_logging);
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(curvebridge_fmi2_logger),
@@ -112,12 +117,15 @@ impl FmuSubsystem {
             stepFinished: None,
             componentEnvironment: &*log as *const LogEnv as *mut c_void,
         });
-        let c_name = CString::new(instance_name)
-            .map_err(|_| format!("instance name '{instance_name}' contains a NUL byte"))?;
+        let c_name = CString::new(instance_name).map_err(|_| {
+            Error::Load(format!(
+                "instance name '{instance_name}' contains a NUL byte"
+            ))
+        })?;
         let c_guid = CString::new(md.guid.clone())
-            .map_err(|_| format!("{}: guid contains a NUL byte", path.display()))?;
-        let c_uri = CString::new(resource_uri(&dir.join("resources")))
-            .map_err(|_| format!("{}: path contains a NUL byte", dir.display()))?;
+            .map_err(|_| Error::Load(format!("{}: guid contains a NUL byte", path.display())))?;
+        let c_uri = CString::new(curvebridge_fmi2::uri::file_uri(&dir.join("resources")))
+            .map_err(|_| Error::Load(format!("{}: path contains a NUL byte", dir.display())))?;
         let flag = |b: bool| if b { fmi2True } else { fmi2False };
         // SAFETY: arguments are valid NUL-terminated strings and a callback struct that
         // outlives the instance.
@@ -134,7 +142,7 @@ impl FmuSubsystem {
         };
         if component.is_null() {
             let said = log.take_messages();
-            return Err(format!(
+            return Err(Error::Load(format!(
                 "{}: fmi2Instantiate of '{instance_name}' failed{}",
                 path.display(),
                 if said.is_empty() {
@@ -142,13 +150,14 @@ impl FmuSubsystem {
                 } else {
                     format!(" (FMU said: {said})")
                 }
-            ));
+            )));
         }
         Ok(FmuSubsystem {
             instance_name: instance_name.to_string(),
             md,
             component,
-            mode: Mode::Instantiated,
+            mode: Cell::new(Mode::Instantiated),
+            exit_pending: Cell::new(false),
             no_set_prior: false,
             saved: Cell::new(std::ptr::null_mut()),
             generation: Cell::new(0),
@@ -192,83 +201,63 @@ impl FmuSubsystem {
         self.no_set_prior = promise;
     }
 
+    /// `fmi2ExitInitializationMode` if `initialize` deferred it (see there).
+    fn leave_initialization(&self) -> Result<()> {
+        if !self.exit_pending.replace(false) {
+            return Ok(());
+        }
+        // SAFETY: the instance is alive and in initialization mode.
+        let s = unsafe { (self.api.exit_initialization_mode)(self.component) };
+        if let Err(e) = self.check_ref("fmi2ExitInitializationMode", s) {
+            self.mode.set(if s == fmi2Status::fmi2Fatal {
+                Mode::Fatal
+            } else {
+                Mode::Failed
+            });
+            return Err(SubsystemError::Initialization(e.to_string()));
+        }
+        self.mode.set(Mode::StepComplete);
+        Ok(())
+    }
+
     /// Turn an FMI status into a result; warnings pass (the logger printed them).
-    fn check(&mut self, function: &str, status: fmi2Status) -> std::result::Result<(), String> {
+    fn check(&mut self, function: &str, status: fmi2Status) -> crate::Result<()> {
         match status {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
             s => {
-                self.mode = if s == fmi2Status::fmi2Fatal {
+                self.mode.set(if s == fmi2Status::fmi2Fatal {
                     Mode::Fatal
                 } else {
                     Mode::Failed
-                };
+                });
                 Err(self.failure(function, s))
             }
         }
     }
 
-    fn check_ref(&self, function: &str, status: fmi2Status) -> std::result::Result<(), String> {
+    fn check_ref(&self, function: &str, status: fmi2Status) -> crate::Result<()> {
         match status {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
             s => Err(self.failure(function, s)),
         }
     }
 
-    fn failure(&self, function: &str, s: fmi2Status) -> String {
-        let said = self.log.take_messages();
-        format!(
-            "FMU '{}' ({}): {function} returned {}{}",
-            self.instance_name,
-            self.md.model_name,
-            status_name(s),
-            if said.is_empty() {
-                String::new()
-            } else {
-                format!("; FMU said: {said}")
-            }
-        )
+    fn failure(&self, function: &str, s: fmi2Status) -> Error {
+        Error::Call {
+            instance: self.instance_name.clone(),
+            model: self.md.model_name.clone(),
+            function: function.to_string(),
+            status: status_name(s),
+            log: self.log.take_messages(),
+        }
     }
 
-    fn invalid(&self, reason: String) -> SubsystemError {
+    fn invalid(&self, reason: Error) -> SubsystemError {
         SubsystemError::InvalidValue {
             name: self.instance_name.clone(),
-            reason,
+            reason: reason.to_string(),
         }
     }
-}
-
-/// Unzip an FMU into a fresh temporary directory, or take an unpacked FMU directory as is.
-fn unpack(path: &Path) -> std::result::Result<(Option<tempfile::TempDir>, PathBuf), String> {
-    if path.is_dir() {
-        return Ok((None, path.to_path_buf()));
-    }
-    let file = std::fs::File::open(path)
-        .map_err(|e| format!("cannot open FMU {}: {e}", path.display()))?;
-    let mut zip = zip::ZipArchive::new(file)
-        .map_err(|e| format!("{}: not a valid FMU (zip) archive: {e}", path.display()))?;
-    let tmp = tempfile::Builder::new()
-        .prefix("curvebridge-fmu-")
-        .tempdir()
-        .map_err(|e| format!("cannot create a temporary directory: {e}"))?;
-    zip.extract(tmp.path())
-        .map_err(|e| format!("{}: cannot unzip: {e}", path.display()))?;
-    let dir = tmp.path().to_path_buf();
-    Ok((Some(tmp), dir))
-}
-
-/// `file:///abs/path` with every byte outside the URI unreserved set and `/` percent-encoded
-/// (FMI 2.0.5 §2.1.5: resourceLocation is a URI).
-pub fn resource_uri(dir: &Path) -> String {
-    let abs = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
-    let mut out = String::from("file://");
-    for &b in abs.as_os_str().as_encoded_bytes() {
-        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
-            out.push(b as char);
-        } else {
-            out.push_str(&format!("%{b:02X}"));
-        }
-    }
-    out
 }
 
 const TICKET_TAG: [u8; 4] = *b"FMUS";
@@ -343,8 +332,10 @@ impl Subsystem for FmuSubsystem {
         let owned: Vec<CString> = values
             .iter()
             .map(|s| {
-                CString::new(*s)
-                    .map_err(|_| self.invalid(format!("string '{s}' contains a NUL byte")))
+                CString::new(*s).map_err(|_| SubsystemError::InvalidValue {
+                    name: self.instance_name.clone(),
+                    reason: format!("string '{s}' contains a NUL byte"),
+                })
             })
             .collect::<Result<_>>()?;
         let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
@@ -372,7 +363,7 @@ impl Subsystem for FmuSubsystem {
     }
 
     fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
-        let init = |e| SubsystemError::Initialization(e);
+        let init = |e: Error| SubsystemError::Initialization(e.to_string());
         let s = unsafe {
             (self.api.setup_experiment)(
                 self.component,
@@ -390,19 +381,24 @@ impl Subsystem for FmuSubsystem {
         self.check("fmi2SetupExperiment", s).map_err(init)?;
         let s = unsafe { (self.api.enter_initialization_mode)(self.component) };
         self.check("fmi2EnterInitializationMode", s).map_err(init)?;
-        self.mode = Mode::Initialization;
+        self.mode.set(Mode::Initialization);
         Ok(())
     }
 
+    /// The FMU stays in initialization mode until its first step (or state call): the
+    /// master's initial exchange then reaches it while it still recomputes its outputs
+    /// from the inputs it is given (FMI 2.0.5 §3.2.3, §4.2.4), so the first step of every
+    /// unit starts from outputs consistent with the others' (the rails under the train's
+    /// initial chainages, not under default ones).
     fn initialize(&mut self) -> Result<()> {
-        let s = unsafe { (self.api.exit_initialization_mode)(self.component) };
-        self.check("fmi2ExitInitializationMode", s)
-            .map_err(SubsystemError::Initialization)?;
-        self.mode = Mode::StepComplete;
+        if self.mode.get() == Mode::Initialization {
+            self.exit_pending.set(true);
+        }
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        self.leave_initialization()?;
         let flag = if self.no_set_prior {
             fmi2True
         } else {
@@ -425,7 +421,7 @@ impl Subsystem for FmuSubsystem {
                 } else {
                     String::new()
                 };
-                self.mode = Mode::Failed;
+                self.mode.set(Mode::Failed);
                 Err(SubsystemError::Step {
                     t,
                     reason: format!("{}{reached} (h = {h} s)", self.failure("fmi2DoStep", s)),
@@ -433,17 +429,18 @@ impl Subsystem for FmuSubsystem {
             }
             s => {
                 let reason = format!("{} (h = {h} s)", self.failure("fmi2DoStep", s));
-                self.mode = if s == fmi2Status::fmi2Fatal {
+                self.mode.set(if s == fmi2Status::fmi2Fatal {
                     Mode::Fatal
                 } else {
                     Mode::Failed
-                };
+                });
                 Err(SubsystemError::Step { t, reason })
             }
         }
     }
 
     fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        self.leave_initialization()?;
         if !self.md.co_simulation.can_get_and_set_fmu_state {
             return Err(SubsystemError::Unsupported(format!(
                 "FMU '{}' ({}) cannot save its state (canGetAndSetFMUstate is not true in its \
@@ -461,14 +458,14 @@ impl Subsystem for FmuSubsystem {
             // SAFETY: `state` is a state this instance returned and nobody else holds.
             let s = unsafe { (self.api.free_fmu_state)(self.component, &mut state) };
             self.check_ref("fmi2FreeFMUstate", s)
-                .map_err(SubsystemError::State)?;
+                .map_err(|e| SubsystemError::State(e.to_string()))?;
         }
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: a null `state` asks the FMU to allocate a new one.
         let s = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
         self.saved.set(state);
         self.check_ref("fmi2GetFMUstate", s)
-            .map_err(SubsystemError::State)?;
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
         let g = self.generation.get() + 1;
         self.generation.set(g);
         StateWriter::new(out, TICKET_TAG, 1)
@@ -478,6 +475,7 @@ impl Subsystem for FmuSubsystem {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.leave_initialization()?;
         let mut r = StateReader::new(bytes, TICKET_TAG, 1)?;
         let (owner, g) = (r.u64()?, r.u64()?);
         r.finish()?;
@@ -490,22 +488,23 @@ impl Subsystem for FmuSubsystem {
         }
         let s = unsafe { (self.api.set_fmu_state)(self.component, self.saved.get()) };
         self.check("fmi2SetFMUstate", s)
-            .map_err(SubsystemError::State)?;
-        self.mode = Mode::StepComplete;
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
+        self.mode.set(Mode::StepComplete);
         Ok(())
     }
 
     fn reset(&mut self) -> Result<()> {
         let s = unsafe { (self.api.reset)(self.component) };
-        self.check("fmi2Reset", s).map_err(SubsystemError::State)?;
-        self.mode = Mode::Instantiated;
+        self.check("fmi2Reset", s)
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
+        self.mode.set(Mode::Instantiated);
         Ok(())
     }
 }
 
 impl Drop for FmuSubsystem {
     fn drop(&mut self) {
-        if self.mode == Mode::Fatal {
+        if self.mode.get() == Mode::Fatal {
             // FMI 2.0.5 §2.1.3: after fmi2Fatal no function may be called; leak it.
             return;
         }
@@ -514,7 +513,7 @@ impl Drop for FmuSubsystem {
             if !state.is_null() {
                 (self.api.free_fmu_state)(self.component, &mut state);
             }
-            if self.mode == Mode::StepComplete {
+            if self.mode.get() == Mode::StepComplete {
                 (self.api.terminate)(self.component);
             }
             (self.api.free_instance)(self.component);

@@ -6,9 +6,8 @@
 
 use std::path::{Path, PathBuf};
 
-#[path = "../../train/src/model.rs"]
-#[allow(dead_code)]
-mod train_model;
+use curvebridge_fmu_bridge_model as bridge_model;
+use curvebridge_fmu_train_model as train_model;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -19,23 +18,22 @@ fn default_xml(which: &str) -> String {
     let train = train_model::default_train_toml();
     let n = train_model::wheelsets(train, "default train", None).unwrap();
     let (files, model) = if which == "bridge" {
-        let bridges: Vec<_> = curvebridge_study::Inventory::embedded_default()
-            .rows()
-            .iter()
-            .map(|r| r.to_spec())
-            .collect();
-        let files = curvebridge_fmu_bridge::model::resources(
-            curvebridge_fmu_bridge::model::default_route_toml(),
+        let bridges = bridge_model::with_seed_case(
+            curvebridge_study::Inventory::embedded_default()
+                .rows()
+                .iter()
+                .map(|r| r.to_spec())
+                .collect(),
+        );
+        let files = bridge_model::resources(
+            bridge_model::default_route_toml(),
             "default route",
             &bridges,
-            curvebridge_fmu_bridge::model::DEFAULT_BRIDGE_ID,
+            bridge_model::DEFAULT_BRIDGE_ID,
             n,
         )
         .unwrap();
-        (
-            files,
-            curvebridge_fmu_bridge::model::build as curvebridge_fmi2::Constructor,
-        )
+        (files, bridge_model::build as curvebridge_fmi2::Constructor)
     } else {
         (
             train_model::resources(train, "default train", None).unwrap(),
