@@ -20,8 +20,14 @@ pub struct FmuContents<'a> {
     pub documentation: Vec<(String, Vec<u8>)>,
 }
 
-/// Write an `.fmu` archive.
+/// Write an `.fmu` archive (FMI 2.0: the binary in `binaries/linux64/`).
 pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<(), String> {
+    write_fmu_for(path, "linux64", c)
+}
+
+/// Write an `.fmu` archive with the binary in `binaries/<platform>/` (FMI 3.0 names the
+/// platform `x86_64-linux`).
+pub fn write_fmu_for(path: &Path, platform: &str, c: &FmuContents<'_>) -> Result<(), String> {
     let file = std::fs::File::create(path)
         .map_err(|e| format!("cannot create '{}': {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(std::io::BufWriter::new(file));
@@ -34,7 +40,7 @@ pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<(), String> {
             c.model_description.as_bytes(),
         ),
         (
-            format!("binaries/linux64/{}.so", c.model_identifier),
+            format!("binaries/{platform}/{}.so", c.model_identifier),
             c.binary,
         ),
     ];

@@ -1,0 +1,227 @@
+//! An FMI 3.0 co-simulation instance: the calling-sequence state machine (FMI 3.0 §4.3.1,
+//! the co-simulation states without event mode, clocks or configuration mode, which the
+//! FMUs do not declare), the logger and the per-variable "may it be set now" rule.
+
+use std::collections::HashSet;
+use std::ffi::CString;
+
+use curvebridge_cosim::{Causality, Initial, Subsystem, VarType, Variability, Variable};
+
+use crate::types::*;
+use crate::vars::{Fmi3Vars, Target};
+
+/// Where an instance is in the calling sequence. Each is one bit, so the states in
+/// which a function may be called are a [`Mask`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u8)]
+pub enum MachineState {
+    Instantiated = 1,
+    InitializationMode = 1 << 1,
+    StepMode = 1 << 2,
+    Terminated = 1 << 3,
+    Error = 1 << 4,
+    Fatal = 1 << 5,
+}
+
+impl MachineState {
+    pub(crate) fn from_code(code: u8) -> Option<Self> {
+        use MachineState::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepMode,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .into_iter()
+        .find(|s| *s as u8 == code)
+    }
+}
+
+/// A set of [`MachineState`]s.
+pub type Mask = u8;
+
+/// Allowed states per function (FMI 3.0 §4.3.1 co-simulation state machine).
+pub mod mask {
+    use super::MachineState::*;
+    use super::Mask;
+    pub const ALL_BUT_FATAL: Mask = Instantiated as u8
+        | InitializationMode as u8
+        | StepMode as u8
+        | Terminated as u8
+        | Error as u8;
+    pub const ENTER_INITIALIZATION_MODE: Mask = Instantiated as u8;
+    pub const EXIT_INITIALIZATION_MODE: Mask = InitializationMode as u8;
+    pub const TERMINATE: Mask = StepMode as u8;
+    pub const GET: Mask =
+        InitializationMode as u8 | StepMode as u8 | Terminated as u8 | Error as u8;
+    pub const SET: Mask = Instantiated as u8 | InitializationMode as u8 | StepMode as u8;
+    pub const GET_FMU_STATE: Mask =
+        Instantiated as u8 | InitializationMode as u8 | StepMode as u8 | Terminated as u8;
+    pub const DO_STEP: Mask = StepMode as u8;
+    /// Event, configuration and clock functions: the FMU has no events, structural
+    /// parameters or clocks, so there is no state in which they are legal.
+    pub const NEVER: Mask = 0;
+}
+
+/// The log categories every curvebridge FMI 3.0 FMU declares (`LogCategories`).
+pub const LOG_CATEGORIES: [(&str, &str); 5] = [
+    (
+        "logEvents",
+        "Instantiation, initialisation, termination and reset",
+    ),
+    ("logCalls", "Every FMI function call"),
+    ("logStatusWarning", "Calls that returned fmi3Warning"),
+    (
+        "logStatusError",
+        "Calls that returned fmi3Error (always logged)",
+    ),
+    (
+        "logStatusFatal",
+        "Calls that returned fmi3Fatal (always logged)",
+    ),
+];
+
+/// Index of a category in [`LOG_CATEGORIES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    Events = 0,
+    Calls = 1,
+    StatusWarning = 2,
+    StatusError = 3,
+    StatusFatal = 4,
+}
+
+/// The importer's logger and environment.
+#[derive(Clone, Copy)]
+pub struct Logger {
+    pub callback: fmi3LogMessageCallback,
+    pub environment: fmi3InstanceEnvironment,
+}
+
+impl Logger {
+    /// Send one message (FMI 3.0's logger takes the finished text: no format string).
+    pub fn send(&self, instance: &str, status: fmi3Status, cat: Category, msg: &str) {
+        let Some(cb) = self.callback else { return };
+        let category = CString::new(LOG_CATEGORIES[cat as usize].0).unwrap_or_default();
+        let text = CString::new(format!("[{instance}] {msg}").replace('\0', " "))
+            .unwrap_or_default();
+        // SAFETY: the importer gave this callback for this purpose; both strings are
+        // NUL-terminated and outlive the call.
+        unsafe { cb(self.environment, status, category.as_ptr(), text.as_ptr()) };
+    }
+}
+
+/// An FMU instance.
+pub struct Instance {
+    pub name: String,
+    pub token: String,
+    pub logger: Logger,
+    /// Enabled categories, bit i = `LOG_CATEGORIES[i]`.
+    pub enabled: u32,
+    pub state: MachineState,
+    pub model: Box<dyn Subsystem>,
+    pub vars: Fmi3Vars,
+    /// Per subsystem variable (same index): [`settable_states`].
+    pub settable: Vec<Mask>,
+    pub setup_done: bool,
+    /// `Subsystem::initialize` has run with the current inputs (lazily in initialization
+    /// mode, at the first output read after a set, at the latest on leaving it).
+    pub initialized: bool,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// Current communication point (s).
+    pub time: f64,
+    /// FMU states handed out and not yet freed.
+    pub states: HashSet<usize>,
+    /// Strings returned by `fmi3GetString`, valid until the next call.
+    pub strings: Vec<CString>,
+}
+
+// SAFETY: the raw pointers held (logger environment, FMU state addresses) are opaque
+// handles; FMI 3.0 allows an instance to move between threads, one call at a time.
+unsafe impl Send for Instance {}
+
+impl Instance {
+    pub fn is_enabled(&self, cat: Category) -> bool {
+        self.enabled & (1 << cat as u32) != 0
+    }
+
+    /// Log: errors and fatal always, the rest when their category is enabled.
+    pub fn log(&self, status: fmi3Status, cat: Category, msg: &str) {
+        let cat = match status {
+            fmi3Status::fmi3Error => Category::StatusError,
+            fmi3Status::fmi3Fatal => Category::StatusFatal,
+            _ => cat,
+        };
+        let always = matches!(cat, Category::StatusError | Category::StatusFatal);
+        if always || self.is_enabled(cat) {
+            self.logger.send(&self.name, status, cat, msg);
+        }
+    }
+
+    /// Log an error and return fmi3Error, moving to the error state (FMI 3.0 §2.2.3:
+    /// then only reset, set-state, get/serialise of states and free may follow).
+    pub fn error(&mut self, func: &str, msg: &str) -> fmi3Status {
+        self.log(
+            fmi3Status::fmi3Error,
+            Category::StatusError,
+            &format!("{func}: {msg}"),
+        );
+        if self.state != MachineState::Fatal {
+            self.state = MachineState::Error;
+        }
+        fmi3Status::fmi3Error
+    }
+
+    /// Check the calling sequence.
+    pub fn allow(&mut self, func: &str, allowed: Mask) -> Result<(), fmi3Status> {
+        if self.is_enabled(Category::Calls) {
+            self.log(fmi3Status::fmi3OK, Category::Calls, func);
+        }
+        if self.state as u8 & allowed != 0 {
+            Ok(())
+        } else {
+            let msg = format!(
+                "illegal call sequence (instance is in state {:?})",
+                self.state
+            );
+            Err(self.error(func, &msg))
+        }
+    }
+
+    /// The target of an FMI 3.0 reference if it is a variable of type `t` (`time` is a
+    /// Float64).
+    pub fn target(&self, t: VarType, vr: u32) -> Option<Target> {
+        match self.vars.target(vr)? {
+            Target::Time => (t == VarType::Real).then_some(Target::Time),
+            Target::Var(i) => (self.model.variables()[i].var_type == t).then_some(Target::Var(i)),
+        }
+    }
+}
+
+/// The states in which a variable may be set (FMI 3.0 §2.2.4 as for FMI 2.0): instantiated:
+/// non-constant with initial exact/approx, or inputs; initialization mode: initial exact
+/// or inputs; step mode: inputs and tunable parameters.
+pub fn settable_states(v: &Variable) -> Mask {
+    let initial = v.initial.or(match v.causality {
+        Causality::Parameter => Some(Initial::Exact),
+        Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
+        _ => None,
+    });
+    let input = v.causality == Causality::Input;
+    let mut m = 0;
+    if v.variability != Variability::Constant
+        && (input || matches!(initial, Some(Initial::Exact | Initial::Approx)))
+    {
+        m |= MachineState::Instantiated as u8;
+    }
+    if input || initial == Some(Initial::Exact) {
+        m |= MachineState::InitializationMode as u8;
+    }
+    if input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable) {
+        m |= MachineState::StepMode as u8;
+    }
+    m
+}
