@@ -72,5 +72,7 @@ pub fn index_html(
         info.model_identifier
     );
     let rest = exp_start.unwrap_or(b);
-    Ok(format!("{}{fmi}{}", &page[..a], &page[rest..]).replace("Real</td>", "Float64</td>").replace("Integer</td>", "Int32</td>"))
+    Ok(format!("{}{fmi}{}", &page[..a], &page[rest..])
+        .replace("Real</td>", "Float64</td>")
+        .replace("Integer</td>", "Int32</td>"))
 }

@@ -374,7 +374,9 @@ pub unsafe fn reset(c: fmi3Instance) -> fmi3Status {
     // SAFETY: per the function contract.
     unsafe {
         transition(c, f, allowed, next, |inst| {
-            inst.model.reset().map_err(|e| inst.error(f, &e.to_string()))?;
+            inst.model
+                .reset()
+                .map_err(|e| inst.error(f, &e.to_string()))?;
             inst.setup_done = false;
             inst.initialized = false;
             inst.start_time = 0.0;
@@ -471,3 +473,5 @@ pub const NO_STRUCTURAL: &str = "the FMU has no structural parameters";
 pub const NO_EVENTS: &str = "hasEventMode is false (the FMU has no events)";
 /// Why the clock functions answer fmi3Error.
 pub const NO_CLOCKS: &str = "the FMU has no clocks";
+/// Why the Model Exchange functions answer fmi3Error.
+pub const NO_ME: &str = "the FMU supports co-simulation only";

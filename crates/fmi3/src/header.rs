@@ -97,7 +97,9 @@ pub fn c_check() -> Result<String, String> {
                 "_Static_assert(__builtin_types_compatible_p({cb}, {ptr}), \"{cb}\");"
             );
         } else {
-            return Err(format!("types.rs: function type {name} ends neither in TYPE nor Fn"));
+            return Err(format!(
+                "types.rs: function type {name} ends neither in TYPE nor Fn"
+            ));
         }
     }
     Ok(out)
@@ -114,6 +116,6 @@ mod tests {
         for f in crate::types::FMI3_CS_FUNCTIONS {
             assert!(types.contains(f), "{f} has no fmi3…TYPE");
         }
-        assert_eq!(crate::types::FMI3_CS_FUNCTIONS.len(), 64);
+        assert_eq!(crate::types::FMI3_CS_FUNCTIONS.len(), 75);
     }
 }

@@ -105,8 +105,8 @@ impl Logger {
     pub fn send(&self, instance: &str, status: fmi3Status, cat: Category, msg: &str) {
         let Some(cb) = self.callback else { return };
         let category = CString::new(LOG_CATEGORIES[cat as usize].0).unwrap_or_default();
-        let text = CString::new(format!("[{instance}] {msg}").replace('\0', " "))
-            .unwrap_or_default();
+        let text =
+            CString::new(format!("[{instance}] {msg}").replace('\0', " ")).unwrap_or_default();
         // SAFETY: the importer gave this callback for this purpose; both strings are
         // NUL-terminated and outlive the call.
         unsafe { cb(self.environment, status, category.as_ptr(), text.as_ptr()) };

@@ -8,7 +8,8 @@
 //! curvebridge_fmi3::export_fmu3!(my_model::build);
 //! ```
 //!
-//! [`export_fmu3!`] emits the 64 common and co-simulation functions of FMI 3.0 with the
+//! [`export_fmu3!`] emits all 75 functions of FMI 3.0 (those of Model Exchange and
+//! Scheduled Execution answer fmi3Error) with the
 //! exact C ABI ([`types`], checked against the official headers by `tests/header.rs`);
 //! each forwards to the generic code in [`export`], which runs the co-simulation state
 //! machine ([`instance`]), logs through the importer's callback, maps the FMI 3.0 value
@@ -31,7 +32,7 @@ pub mod vars;
 pub use curvebridge_fmi2::{Constructor, DefaultExperiment, Model, ModelInfo};
 pub use model_description::ModelDescription;
 
-/// Emit the 64 `fmi3*` functions of an FMI 3.0 co-simulation FMU for a [`Constructor`].
+/// Emit the 75 `fmi3*` functions of an FMI 3.0 co-simulation FMU for a [`Constructor`].
 /// Invoke once, in the FMU's `cdylib` crate (it may sit beside an FMI 2.0 `export_fmu!`
 /// of the same constructor in another crate). Each function's type is checked at compile
 /// time against the function types of [`types`].
@@ -92,7 +93,14 @@ macro_rules! export_fmu3 {
             ) -> fmi3Instance {
                 unsafe {
                     x::instantiate_co_simulation(
-                        CONSTRUCT, name, token, res, log, event_mode_used, env, msg,
+                        CONSTRUCT,
+                        name,
+                        token,
+                        res,
+                        log,
+                        event_mode_used,
+                        env,
+                        msg,
                     )
                 }
             }
@@ -109,9 +117,7 @@ macro_rules! export_fmu3 {
                 _lock: fmi3LockPreemptionCallback,
                 _unlock: fmi3UnlockPreemptionCallback,
             ) -> fmi3Instance {
-                unsafe {
-                    x::instantiate_other("fmi3InstantiateScheduledExecution", name, env, msg)
-                }
+                unsafe { x::instantiate_other("fmi3InstantiateScheduledExecution", name, env, msg) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
@@ -300,7 +306,10 @@ macro_rules! export_fmu3 {
                 unsafe { x::get_fmu_state(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
+            pub unsafe extern "C" fn fmi3SetFMUState(
+                c: fmi3Instance,
+                s: fmi3FMUState,
+            ) -> fmi3Status {
                 unsafe { x::set_fmu_state(c, s) }
             }
             #[unsafe(no_mangle)]
@@ -348,7 +357,13 @@ macro_rules! export_fmu3 {
                 _sens: *mut fmi3Float64,
                 _nsens: usize,
             ) -> fmi3Status {
-                unsafe { x::unsupported(c, "fmi3GetDirectionalDerivative", "providesDirectionalDerivatives is false") }
+                unsafe {
+                    x::unsupported(
+                        c,
+                        "fmi3GetDirectionalDerivative",
+                        "providesDirectionalDerivatives is false",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetAdjointDerivative(
@@ -362,7 +377,13 @@ macro_rules! export_fmu3 {
                 _sens: *mut fmi3Float64,
                 _nsens: usize,
             ) -> fmi3Status {
-                unsafe { x::unsupported(c, "fmi3GetAdjointDerivative", "providesAdjointDerivatives is false") }
+                unsafe {
+                    x::unsupported(
+                        c,
+                        "fmi3GetAdjointDerivative",
+                        "providesAdjointDerivatives is false",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
@@ -389,7 +410,8 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier,
+                _i: *mut fmi3Float64,
+                _q: *mut fmi3IntervalQualifier,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3GetIntervalDecimal", x::NO_CLOCKS) }
             }
@@ -398,7 +420,9 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier,
+                _c: *mut fmi3UInt64,
+                _r: *mut fmi3UInt64,
+                _q: *mut fmi3IntervalQualifier,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3GetIntervalFraction", x::NO_CLOCKS) }
             }
@@ -416,7 +440,8 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *mut fmi3UInt64, _r: *mut fmi3UInt64,
+                _c: *mut fmi3UInt64,
+                _r: *mut fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3GetShiftFraction", x::NO_CLOCKS) }
             }
@@ -434,7 +459,8 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *const fmi3UInt64, _r: *const fmi3UInt64,
+                _c: *const fmi3UInt64,
+                _r: *const fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3SetIntervalFraction", x::NO_CLOCKS) }
             }
@@ -452,7 +478,8 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *const fmi3UInt64, _r: *const fmi3UInt64,
+                _c: *const fmi3UInt64,
+                _r: *const fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3SetShiftFraction", x::NO_CLOCKS) }
             }
@@ -478,8 +505,65 @@ macro_rules! export_fmu3 {
                 _nv: usize,
             ) -> fmi3Status {
                 unsafe {
-                    x::unsupported(c, "fmi3GetOutputDerivatives", "maxOutputDerivativeOrder is 0")
+                    x::unsupported(
+                        c,
+                        "fmi3GetOutputDerivatives",
+                        "maxOutputDerivativeOrder is 0",
+                    )
                 }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
+                unsafe { x::unsupported(c, "fmi3EnterContinuousTimeMode", x::NO_ME) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+                c: fmi3Instance,
+                _no_prior: fmi3Boolean,
+                _enter: *mut fmi3Boolean,
+                _term: *mut fmi3Boolean,
+            ) -> fmi3Status {
+                unsafe { x::unsupported(c, "fmi3CompletedIntegratorStep", x::NO_ME) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, _t: fmi3Float64) -> fmi3Status {
+                unsafe { x::unsupported(c, "fmi3SetTime", x::NO_ME) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SetContinuousStates(
+                c: fmi3Instance,
+                _x: *const fmi3Float64,
+                _n: usize,
+            ) -> fmi3Status {
+                unsafe { x::unsupported(c, "fmi3SetContinuousStates", x::NO_ME) }
+            }
+            $crate::__fmi3_me_arrays! {
+                fmi3GetContinuousStateDerivatives,
+                fmi3GetEventIndicators,
+                fmi3GetContinuousStates,
+                fmi3GetNominalsOfContinuousStates,
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+                c: fmi3Instance,
+                _n: *mut usize,
+            ) -> fmi3Status {
+                unsafe { x::unsupported(c, "fmi3GetNumberOfEventIndicators", x::NO_ME) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+                c: fmi3Instance,
+                _n: *mut usize,
+            ) -> fmi3Status {
+                unsafe { x::unsupported(c, "fmi3GetNumberOfContinuousStates", x::NO_ME) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3ActivateModelPartition(
+                c: fmi3Instance,
+                _clock: fmi3ValueReference,
+                _t: fmi3Float64,
+            ) -> fmi3Status {
+                unsafe { x::unsupported(c, "fmi3ActivateModelPartition", x::NO_CLOCKS) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3DoStep(
@@ -561,6 +645,17 @@ macro_rules! export_fmu3 {
                 fmi3EnterStepMode: fmi3EnterStepModeTYPE,
                 fmi3GetOutputDerivatives: fmi3GetOutputDerivativesTYPE,
                 fmi3DoStep: fmi3DoStepTYPE,
+                fmi3EnterContinuousTimeMode: fmi3EnterContinuousTimeModeTYPE,
+                fmi3CompletedIntegratorStep: fmi3CompletedIntegratorStepTYPE,
+                fmi3SetTime: fmi3SetTimeTYPE,
+                fmi3SetContinuousStates: fmi3SetContinuousStatesTYPE,
+                fmi3GetContinuousStateDerivatives: fmi3GetContinuousStateDerivativesTYPE,
+                fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE,
+                fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE,
+                fmi3GetNominalsOfContinuousStates: fmi3GetNominalsOfContinuousStatesTYPE,
+                fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE,
+                fmi3GetNumberOfContinuousStates: fmi3GetNumberOfContinuousStatesTYPE,
+                fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE,
             }
         }
     };
@@ -609,5 +704,19 @@ macro_rules! __fmi3_check_types {
         const _: () = {
             $(let _: $t = $f;)*
         };
+    };
+}
+
+/// The Model Exchange functions that fill an array of Float64 (used by [`export_fmu3!`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_me_arrays {
+    ($($f:ident,)*) => {
+        $(
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $f(c: fmi3Instance, _x: *mut fmi3Float64, _n: usize) -> fmi3Status {
+                unsafe { $crate::export::unsupported(c, stringify!($f), $crate::export::NO_ME) }
+            }
+        )*
     };
 }

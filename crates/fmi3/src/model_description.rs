@@ -65,7 +65,8 @@ pub fn generate_from(
     check_variables(vars)?;
     let valid_id = {
         let mut c = info.model_identifier.chars();
-        c.next().is_some_and(|f| f.is_ascii_alphabetic() || f == '_')
+        c.next()
+            .is_some_and(|f| f.is_ascii_alphabetic() || f == '_')
             && c.all(|x| x.is_ascii_alphanumeric() || x == '_')
     };
     if !valid_id {
@@ -134,7 +135,10 @@ fn effective_initial(v: &Variable) -> Option<Initial> {
 fn join(mut refs: Vec<u32>) -> String {
     refs.sort_unstable();
     refs.dedup();
-    refs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+    refs.iter()
+        .map(u32::to_string)
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 type XmlResult = std::io::Result<()>;
@@ -192,9 +196,8 @@ fn write_xml(info: &ModelInfo, model_name: &str, vars: &[Variable]) -> std::io::
                     ])
                     .write_empty()?;
             }
-            w.create_element("ModelVariables").write_inner_content(|w| {
-                vars.iter().try_for_each(|v| write_variable(w, v))
-            })?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| vars.iter().try_for_each(|v| write_variable(w, v)))?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| write_structure(w, vars))?;
             Ok(())
@@ -213,38 +216,36 @@ fn write_units<W: std::io::Write>(w: &mut Writer<W>, vars: &[Variable]) -> XmlRe
     if units.is_empty() {
         return Ok(());
     }
-    w.create_element("UnitDefinitions").write_inner_content(|w| {
-        for (name, b) in &units {
-            let labels = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-            let mut vals: Vec<(String, String)> = labels
-                .iter()
-                .zip(&b.exponents)
-                .filter(|(_, x)| **x != 0)
-                .map(|(l, x)| (l.to_string(), x.to_string()))
-                .collect();
-            if b.factor != 1.0 {
-                vals.push(("factor".into(), num(b.factor)));
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for (name, b) in &units {
+                let labels = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+                let mut vals: Vec<(String, String)> = labels
+                    .iter()
+                    .zip(&b.exponents)
+                    .filter(|(_, x)| **x != 0)
+                    .map(|(l, x)| (l.to_string(), x.to_string()))
+                    .collect();
+                if b.factor != 1.0 {
+                    vals.push(("factor".into(), num(b.factor)));
+                }
+                w.create_element("Unit")
+                    .with_attribute(("name", *name))
+                    .write_inner_content(|w| {
+                        w.create_element("BaseUnit")
+                            .with_attributes(vals.iter().map(|(l, x)| (l.as_str(), x.as_str())))
+                            .write_empty()?;
+                        Ok(())
+                    })?;
             }
-            w.create_element("Unit")
-                .with_attribute(("name", *name))
-                .write_inner_content(|w| {
-                    w.create_element("BaseUnit")
-                        .with_attributes(vals.iter().map(|(l, x)| (l.as_str(), x.as_str())))
-                        .write_empty()?;
-                    Ok(())
-                })?;
-        }
-        Ok(())
-    })?;
+            Ok(())
+        })?;
     Ok(())
 }
 
 fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> XmlResult {
     let vr = v.value_reference.to_string();
-    let mut attrs: Vec<(&str, String)> = vec![
-        ("name", v.name.clone()),
-        ("valueReference", vr),
-    ];
+    let mut attrs: Vec<(&str, String)> = vec![("name", v.name.clone()), ("valueReference", vr)];
     if !v.description.is_empty() {
         attrs.push(("description", v.description.clone()));
     }

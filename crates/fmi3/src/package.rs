@@ -105,7 +105,12 @@ pub unsafe extern "C" fn collect_messages(
         return;
     }
     // SAFETY: per the function contract.
-    let (log, text) = unsafe { (&*(env as *const Mutex<Vec<String>>), CStr::from_ptr(message)) };
+    let (log, text) = unsafe {
+        (
+            &*(env as *const Mutex<Vec<String>>),
+            CStr::from_ptr(message),
+        )
+    };
     if let Ok(mut l) = log.lock() {
         l.push(text.to_string_lossy().into_owned());
     }

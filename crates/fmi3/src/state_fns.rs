@@ -266,7 +266,10 @@ pub unsafe fn serialize_fmu_state(
             };
             let data = saved.to_bytes(&inst.token);
             if bytes.is_null() || size < data.len() {
-                let msg = format!("buffer is NULL or too small ({size} < {} bytes)", data.len());
+                let msg = format!(
+                    "buffer is NULL or too small ({size} < {} bytes)",
+                    data.len()
+                );
                 return inst.error(f, &msg);
             }
             std::ptr::copy_nonoverlapping(data.as_ptr(), bytes, data.len());

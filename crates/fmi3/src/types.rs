@@ -198,6 +198,18 @@ c_functions! {
         fmi3Instance, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean,
         *mut fmi3Boolean, *mut fmi3Float64) -> fmi3Status;
 
+    fmi3EnterContinuousTimeModeTYPE = fn(fmi3Instance) -> fmi3Status;
+    fmi3CompletedIntegratorStepTYPE = fn(
+        fmi3Instance, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean) -> fmi3Status;
+    fmi3SetTimeTYPE = fn(fmi3Instance, fmi3Float64) -> fmi3Status;
+    fmi3SetContinuousStatesTYPE = fn(fmi3Instance, *const fmi3Float64, usize) -> fmi3Status;
+    fmi3GetContinuousStateDerivativesTYPE = fn(fmi3Instance, *mut fmi3Float64, usize) -> fmi3Status;
+    fmi3GetEventIndicatorsTYPE = fn(fmi3Instance, *mut fmi3Float64, usize) -> fmi3Status;
+    fmi3GetContinuousStatesTYPE = fn(fmi3Instance, *mut fmi3Float64, usize) -> fmi3Status;
+    fmi3GetNominalsOfContinuousStatesTYPE = fn(fmi3Instance, *mut fmi3Float64, usize) -> fmi3Status;
+    fmi3GetNumberOfEventIndicatorsTYPE = fn(fmi3Instance, *mut usize) -> fmi3Status;
+    fmi3GetNumberOfContinuousStatesTYPE = fn(fmi3Instance, *mut usize) -> fmi3Status;
+
     fmi3EnterStepModeTYPE = fn(fmi3Instance) -> fmi3Status;
     fmi3GetOutputDerivativesTYPE = fn(
         fmi3Instance, *const fmi3ValueReference, usize, *const fmi3Int32, *mut fmi3Float64,
@@ -205,6 +217,8 @@ c_functions! {
     fmi3DoStepTYPE = fn(
         fmi3Instance, fmi3Float64, fmi3Float64, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean,
         *mut fmi3Boolean, *mut fmi3Float64) -> fmi3Status;
+
+    fmi3ActivateModelPartitionTYPE = fn(fmi3Instance, fmi3ValueReference, fmi3Float64) -> fmi3Status;
 }
 
 pub type fmi3LogMessageCallback = Option<fmi3LogMessageCallbackFn>;
@@ -213,9 +227,10 @@ pub type fmi3IntermediateUpdateCallback = Option<fmi3IntermediateUpdateCallbackF
 pub type fmi3LockPreemptionCallback = Option<fmi3LockPreemptionCallbackFn>;
 pub type fmi3UnlockPreemptionCallback = Option<fmi3UnlockPreemptionCallbackFn>;
 
-/// The functions a co-simulation FMU exports: the common ones and those of
-/// co-simulation (FMI 3.0 §2.3; `fmi3Functions.h`, without the Model Exchange and
-/// Scheduled Execution sections).
+/// The functions every curvebridge FMI 3.0 FMU exports: all of `fmi3Functions.h`. The
+/// standard asks a co-simulation FMU for the common and co-simulation ones; the Model
+/// Exchange and Scheduled Execution ones are exported too (answering fmi3Error), since
+/// importers such as fmpy resolve every function at load time.
 pub const FMI3_CS_FUNCTIONS: &[&str] = &[
     "fmi3GetVersion",
     "fmi3SetDebugLogging",
@@ -278,7 +293,18 @@ pub const FMI3_CS_FUNCTIONS: &[&str] = &[
     "fmi3SetShiftFraction",
     "fmi3EvaluateDiscreteStates",
     "fmi3UpdateDiscreteStates",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
     "fmi3EnterStepMode",
     "fmi3GetOutputDerivatives",
     "fmi3DoStep",
+    "fmi3ActivateModelPartition",
 ];

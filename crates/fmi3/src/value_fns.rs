@@ -45,7 +45,10 @@ unsafe fn refs<'a>(
         return Ok((&[], false));
     }
     if vr.is_null() || values_null {
-        return Err(inst.error(f, &format!("valueReferences or values is NULL with n = {n}")));
+        return Err(inst.error(
+            f,
+            &format!("valueReferences or values is NULL with n = {n}"),
+        ));
     }
     // SAFETY: per the function contract.
     let vrs = unsafe { std::slice::from_raw_parts(vr, n) };
@@ -385,7 +388,10 @@ pub unsafe fn set_string(
         set(c, f, VarType::String, vr, n, value, n_values, |i, r, v| {
             let mut s = Vec::with_capacity(v.len());
             for (k, &p) in v.iter().enumerate() {
-                s.push(c_str(p).ok_or_else(|| format!("string for vr {} is NULL or not UTF-8", r[k]))?);
+                s.push(
+                    c_str(p)
+                        .ok_or_else(|| format!("string for vr {} is NULL or not UTF-8", r[k]))?,
+                );
             }
             i.model.set_string(r, &s).map_err(|e| e.to_string())
         })
@@ -411,9 +417,7 @@ pub unsafe fn no_such_type(
                 return fmi3Status::fmi3OK;
             }
             let first = if vr.is_null() { None } else { Some(*vr) };
-            let msg = format!(
-                "value reference {first:?}: this FMU has no variable of this type"
-            );
+            let msg = format!("value reference {first:?}: this FMU has no variable of this type");
             inst.error(func, &msg)
         })
     }

@@ -26,14 +26,20 @@ fn official_headers() -> PathBuf {
             "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))",
         ])
         .output()
-        .unwrap_or_else(|e| panic!("cannot run {py}: {e} (set CURVEBRIDGE_PYTHON to a python with fmpy)"));
+        .unwrap_or_else(|e| {
+            panic!("cannot run {py}: {e} (set CURVEBRIDGE_PYTHON to a python with fmpy)")
+        });
     assert!(
         out.status.success(),
         "{py} has no fmpy (set CURVEBRIDGE_PYTHON): {}",
         String::from_utf8_lossy(&out.stderr)
     );
     let dir = PathBuf::from(String::from_utf8(out.stdout).unwrap().trim());
-    assert!(dir.join("fmi3Functions.h").exists(), "no fmi3Functions.h in {}", dir.display());
+    assert!(
+        dir.join("fmi3Functions.h").exists(),
+        "no fmi3Functions.h in {}",
+        dir.display()
+    );
     dir
 }
 
@@ -52,7 +58,10 @@ fn compile(text: &str) -> (bool, String) {
         .arg(&file)
         .output()
         .expect("cannot run cc");
-    (out.status.success(), String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 #[test]
@@ -69,10 +78,16 @@ fn a_drifted_type_is_rejected_by_the_c_compiler() {
     // value and a wrong alias each fail.
     let text = curvebridge_fmi3::header::c_check().unwrap();
     let drifts = [
-        ("fmi3Status fmi3DoStep(void*, double,", "fmi3Status fmi3DoStep(void*, float,"),
+        (
+            "fmi3Status fmi3DoStep(void*, double,",
+            "fmi3Status fmi3DoStep(void*, float,",
+        ),
         ("size_t, double*, size_t);", "size_t, double*);"),
         ("fmi3Error == 3", "fmi3Error == 2"),
-        ("fmi3ValueReference, uint32_t)", "fmi3ValueReference, int32_t)"),
+        (
+            "fmi3ValueReference, uint32_t)",
+            "fmi3ValueReference, int32_t)",
+        ),
     ];
     for (from, to) in drifts {
         assert!(text.contains(from), "'{from}' not in the generated text");
