@@ -5,7 +5,7 @@
 use std::collections::HashSet;
 use std::ffi::CString;
 
-use curvebridge_cosim::{Causality, Initial, Subsystem, VarType, Variability, Variable};
+use curvebridge_cosim::{Subsystem, VarType, Variable};
 
 use crate::types::*;
 use crate::vars::{Fmi3Vars, Target};
@@ -201,27 +201,19 @@ impl Instance {
     }
 }
 
-/// The states in which a variable may be set (FMI 3.0 §2.2.4 as for FMI 2.0): instantiated:
+/// The states in which a variable may be set: FMI 3.0 keeps FMI 2.0's rule (instantiated:
 /// non-constant with initial exact/approx, or inputs; initialization mode: initial exact
-/// or inputs; step mode: inputs and tunable parameters.
+/// or inputs; step mode — FMI 2.0's stepComplete — inputs and tunable parameters), so
+/// this is the FMI 2.0 layer's answer in FMI 3.0 states.
 pub fn settable_states(v: &Variable) -> Mask {
-    let initial = v.initial.or(match v.causality {
-        Causality::Parameter => Some(Initial::Exact),
-        Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
-        _ => None,
-    });
-    let input = v.causality == Causality::Input;
-    let mut m = 0;
-    if v.variability != Variability::Constant
-        && (input || matches!(initial, Some(Initial::Exact | Initial::Approx)))
-    {
-        m |= MachineState::Instantiated as u8;
-    }
-    if input || initial == Some(Initial::Exact) {
-        m |= MachineState::InitializationMode as u8;
-    }
-    if input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable) {
-        m |= MachineState::StepMode as u8;
-    }
-    m
+    use curvebridge_fmi2::instance::MachineState as Fmi2;
+    let m2 = curvebridge_fmi2::instance::settable_states(v);
+    [
+        (Fmi2::Instantiated, MachineState::Instantiated),
+        (Fmi2::InitializationMode, MachineState::InitializationMode),
+        (Fmi2::StepComplete, MachineState::StepMode),
+    ]
+    .into_iter()
+    .filter(|(a, _)| m2 & *a as u8 != 0)
+    .fold(0, |m, (_, b)| m | b as u8)
 }
