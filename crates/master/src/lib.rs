@@ -10,8 +10,11 @@
 
 pub mod api;
 pub mod fmu;
+pub mod fmu3;
+pub mod loaded;
 pub mod logger;
 pub mod model_description;
+pub mod model_description3;
 pub mod params;
 pub mod python;
 pub mod record;

@@ -59,6 +59,24 @@ impl LogEnv {
         text.join("; ")
     }
 
+    /// Keep one message, and print it when it is a warning or worse (`notable`) or the
+    /// log is verbose (also the FMI 3.0 importer's logger, which has no format string).
+    pub fn record(&self, instance: &str, status: &str, notable: bool, category: &str, message: &str) {
+        let line = if category.is_empty() {
+            format!("{status}: {message}")
+        } else {
+            format!("{status} [{category}]: {message}")
+        };
+        if notable || self.verbose {
+            if instance.is_empty() {
+                eprintln!("fmu: {line}");
+            } else {
+                eprintln!("fmu '{instance}': {line}");
+            }
+        }
+        self.push(line);
+    }
+
     fn push(&self, line: String) {
         let mut m = self.messages.lock().unwrap_or_else(|p| p.into_inner());
         if m.len() == KEEP {
@@ -106,15 +124,7 @@ unsafe extern "C" fn log_sink(
         // after fmi2FreeInstance.
         let env = unsafe { &*(env as *const LogEnv) };
         let (instance, category, message) = (text(instance), text(category), text(message));
-        let line = if category.is_empty() {
-            format!("{}: {message}", status_name(status))
-        } else {
-            format!("{} [{category}]: {message}", status_name(status))
-        };
-        if status >= 1 || env.verbose {
-            eprintln!("fmu '{instance}': {line}");
-        }
-        env.push(line);
+        env.record(&instance, status_name(status), status >= 1, &category, &message);
     });
 }
 
