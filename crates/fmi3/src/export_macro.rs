@@ -388,7 +388,7 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *mut fmi3UInt64,
+                _counters: *mut fmi3UInt64,
                 _r: *mut fmi3UInt64,
                 _q: *mut fmi3IntervalQualifier,
             ) -> fmi3Status {
@@ -408,7 +408,7 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *mut fmi3UInt64,
+                _counters: *mut fmi3UInt64,
                 _r: *mut fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3GetShiftFraction", x::NO_CLOCKS) }
@@ -427,7 +427,7 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *const fmi3UInt64,
+                _counters: *const fmi3UInt64,
                 _r: *const fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3SetIntervalFraction", x::NO_CLOCKS) }
@@ -446,7 +446,7 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _vr: *const fmi3ValueReference,
                 _n: usize,
-                _c: *const fmi3UInt64,
+                _counters: *const fmi3UInt64,
                 _r: *const fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { x::unsupported(c, "fmi3SetShiftFraction", x::NO_CLOCKS) }
@@ -456,7 +456,7 @@ macro_rules! export_fmu3 {
                 c: fmi3Instance,
                 _a: *mut fmi3Boolean,
                 _b: *mut fmi3Boolean,
-                _c: *mut fmi3Boolean,
+                _cd: *mut fmi3Boolean,
                 _d: *mut fmi3Boolean,
                 _e: *mut fmi3Boolean,
                 _t: *mut fmi3Float64,

@@ -149,10 +149,10 @@ fn read_split<T: Value>(
     if keep.len() < vrs.len() {
         let time = inst.time;
         for (k, &r) in vrs.iter().enumerate() {
-            if inst.vars.time_ref == Some(r) {
-                if let Some(x) = T::from_time(time) {
-                    out[k] = x;
-                }
+            if inst.vars.time_ref == Some(r)
+                && let Some(x) = T::from_time(time)
+            {
+                out[k] = x;
             }
         }
     }

@@ -11,8 +11,17 @@ use curvebridge_master::loaded::LoadedFmu;
 
 fn lag_fmu(dir: &std::path::Path) -> std::path::PathBuf {
     let exe = std::env::current_exe().unwrap();
-    let binary = exe.parent().unwrap().parent().unwrap().join("examples/liblag_fmu3.so");
-    assert!(binary.exists(), "{} not built (cargo test builds the examples)", binary.display());
+    let binary = exe
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("examples/liblag_fmu3.so");
+    assert!(
+        binary.exists(),
+        "{} not built (cargo test builds the examples)",
+        binary.display()
+    );
     curvebridge_fmi3::package::build_fmu(
         dir,
         lag::build,
@@ -29,7 +38,12 @@ fn the_master_runs_an_fmi3_fmu_to_its_closed_form_within_1e_12() {
     let dir = tempfile::tempdir().unwrap();
     let path = lag_fmu(dir.path());
     let entries = curvebridge_fmi2::package::list_entries(&path).unwrap();
-    assert!(entries.iter().any(|(n, _)| n == "binaries/x86_64-linux/lag.so"), "{entries:?}");
+    assert!(
+        entries
+            .iter()
+            .any(|(n, _)| n == "binaries/x86_64-linux/lag.so"),
+        "{entries:?}"
+    );
     let mut f = LoadedFmu::load(&path, "lag", &Default::default()).unwrap();
     assert!(matches!(f, LoadedFmu::Fmi3(_)));
     let md = f.model_description();
@@ -85,7 +99,10 @@ fn a_wrong_token_is_reported_with_the_fmus_own_words() {
     let err = LoadedFmu::load(unpacked.path(), "lag", &Default::default())
         .err()
         .expect("a wrong token must fail");
-    assert!(err.contains("fmi3InstantiateCoSimulation") && err.contains("does not match"), "{err}");
+    assert!(
+        err.contains("fmi3InstantiateCoSimulation") && err.contains("does not match"),
+        "{err}"
+    );
 }
 
 /// Unpack an FMU with the FMI 2.0 layer's archive reader.
@@ -93,6 +110,10 @@ fn unpack(fmu: &std::path::Path, to: &std::path::Path) {
     for (name, _) in curvebridge_fmi2::package::list_entries(fmu).unwrap() {
         let p = to.join(&name);
         std::fs::create_dir_all(p.parent().unwrap()).unwrap();
-        std::fs::write(&p, curvebridge_fmi2::package::read_entry(fmu, &name).unwrap()).unwrap();
+        std::fs::write(
+            &p,
+            curvebridge_fmi2::package::read_entry(fmu, &name).unwrap(),
+        )
+        .unwrap();
     }
 }

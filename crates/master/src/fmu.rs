@@ -238,7 +238,9 @@ impl FmuSubsystem {
 }
 
 /// Unzip an FMU into a fresh temporary directory, or take an unpacked FMU directory as is.
-pub(crate) fn unpack(path: &Path) -> std::result::Result<(Option<tempfile::TempDir>, PathBuf), String> {
+pub(crate) fn unpack(
+    path: &Path,
+) -> std::result::Result<(Option<tempfile::TempDir>, PathBuf), String> {
     if path.is_dir() {
         return Ok((None, path.to_path_buf()));
     }

@@ -133,7 +133,13 @@ unsafe extern "C" fn log_message(
         };
         // SAFETY: the environment is the `LogEnv` this importer passed at instantiation.
         let env = unsafe { &*(env as *const LogEnv) };
-        env.record("", status_name(status), status as i32 >= 1, &text(category), &text(message));
+        env.record(
+            "",
+            status_name(status),
+            status as i32 >= 1,
+            &text(category),
+            &text(message),
+        );
     });
 }
 
@@ -142,7 +148,7 @@ unsafe extern "C" fn log_message(
 enum Mode {
     Instantiated,
     Initialization,
-    StepMode,
+    Stepping,
     Failed,
     Fatal,
 }
@@ -331,9 +337,9 @@ impl Subsystem for Fmu3Subsystem {
         check_len("get_real", vr.len(), v.len())?;
         let n = vr.len();
         // SAFETY: as above.
-        let s =
-            unsafe { (self.api.get_float64)(self.instance, vr.as_ptr(), n, v.as_mut_ptr(), n) };
-        self.check_ref("fmi3GetFloat64", s).map_err(|e| self.invalid(e))
+        let s = unsafe { (self.api.get_float64)(self.instance, vr.as_ptr(), n, v.as_mut_ptr(), n) };
+        self.check_ref("fmi3GetFloat64", s)
+            .map_err(|e| self.invalid(e))
     }
 
     fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Result<()> {
@@ -349,7 +355,8 @@ impl Subsystem for Fmu3Subsystem {
         let n = vr.len();
         // SAFETY: as above.
         let s = unsafe { (self.api.get_int32)(self.instance, vr.as_ptr(), n, v.as_mut_ptr(), n) };
-        self.check_ref("fmi3GetInt32", s).map_err(|e| self.invalid(e))
+        self.check_ref("fmi3GetInt32", s)
+            .map_err(|e| self.invalid(e))
     }
 
     fn set_boolean(&mut self, vr: &[u32], v: &[bool]) -> Result<()> {
@@ -364,9 +371,9 @@ impl Subsystem for Fmu3Subsystem {
         check_len("get_boolean", vr.len(), v.len())?;
         let n = vr.len();
         // SAFETY: as above.
-        let s =
-            unsafe { (self.api.get_boolean)(self.instance, vr.as_ptr(), n, v.as_mut_ptr(), n) };
-        self.check_ref("fmi3GetBoolean", s).map_err(|e| self.invalid(e))
+        let s = unsafe { (self.api.get_boolean)(self.instance, vr.as_ptr(), n, v.as_mut_ptr(), n) };
+        self.check_ref("fmi3GetBoolean", s)
+            .map_err(|e| self.invalid(e))
     }
 
     fn set_string(&mut self, vr: &[u32], values: &[&str]) -> Result<()> {
@@ -392,7 +399,8 @@ impl Subsystem for Fmu3Subsystem {
         // SAFETY: as above.
         let s =
             unsafe { (self.api.get_string)(self.instance, vr.as_ptr(), n, ptrs.as_mut_ptr(), n) };
-        self.check_ref("fmi3GetString", s).map_err(|e| self.invalid(e))?;
+        self.check_ref("fmi3GetString", s)
+            .map_err(|e| self.invalid(e))?;
         for (o, p) in values.iter_mut().zip(ptrs) {
             *o = if p.is_null() {
                 String::new()
@@ -427,7 +435,7 @@ impl Subsystem for Fmu3Subsystem {
         let s = unsafe { (self.api.exit_initialization_mode)(self.instance) };
         self.check("fmi3ExitInitializationMode", s)
             .map_err(SubsystemError::Initialization)?;
-        self.mode = Mode::StepMode;
+        self.mode = Mode::Stepping;
         Ok(())
     }
 
@@ -489,13 +497,15 @@ impl Subsystem for Fmu3Subsystem {
         if !state.is_null() {
             // SAFETY: a state this instance returned, held by nobody else.
             let s = unsafe { (self.api.free_fmu_state)(self.instance, &mut state) };
-            self.check_ref("fmi3FreeFMUState", s).map_err(SubsystemError::State)?;
+            self.check_ref("fmi3FreeFMUState", s)
+                .map_err(SubsystemError::State)?;
         }
         let mut state: fmi3FMUState = std::ptr::null_mut();
         // SAFETY: a null state asks the FMU for a new one.
         let s = unsafe { (self.api.get_fmu_state)(self.instance, &mut state) };
         self.saved.set(state);
-        self.check_ref("fmi3GetFMUState", s).map_err(SubsystemError::State)?;
+        self.check_ref("fmi3GetFMUState", s)
+            .map_err(SubsystemError::State)?;
         let g = self.generation.get() + 1;
         self.generation.set(g);
         StateWriter::new(out, TICKET_TAG, 1)
@@ -517,8 +527,9 @@ impl Subsystem for Fmu3Subsystem {
         }
         // SAFETY: the saved state is live and belongs to this instance.
         let s = unsafe { (self.api.set_fmu_state)(self.instance, self.saved.get()) };
-        self.check("fmi3SetFMUState", s).map_err(SubsystemError::State)?;
-        self.mode = Mode::StepMode;
+        self.check("fmi3SetFMUState", s)
+            .map_err(SubsystemError::State)?;
+        self.mode = Mode::Stepping;
         Ok(())
     }
 
@@ -543,7 +554,7 @@ impl Drop for Fmu3Subsystem {
             if !state.is_null() {
                 (self.api.free_fmu_state)(self.instance, &mut state);
             }
-            if self.mode == Mode::StepMode {
+            if self.mode == Mode::Stepping {
                 (self.api.terminate)(self.instance);
             }
             (self.api.free_instance)(self.instance);

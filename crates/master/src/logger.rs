@@ -61,7 +61,14 @@ impl LogEnv {
 
     /// Keep one message, and print it when it is a warning or worse (`notable`) or the
     /// log is verbose (also the FMI 3.0 importer's logger, which has no format string).
-    pub fn record(&self, instance: &str, status: &str, notable: bool, category: &str, message: &str) {
+    pub fn record(
+        &self,
+        instance: &str,
+        status: &str,
+        notable: bool,
+        category: &str,
+        message: &str,
+    ) {
         let line = if category.is_empty() {
             format!("{status}: {message}")
         } else {
@@ -124,7 +131,13 @@ unsafe extern "C" fn log_sink(
         // after fmi2FreeInstance.
         let env = unsafe { &*(env as *const LogEnv) };
         let (instance, category, message) = (text(instance), text(category), text(message));
-        env.record(&instance, status_name(status), status >= 1, &category, &message);
+        env.record(
+            &instance,
+            status_name(status),
+            status >= 1,
+            &category,
+            &message,
+        );
     });
 }
 

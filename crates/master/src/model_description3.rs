@@ -23,7 +23,8 @@ pub fn is_fmi3(xml: &str) -> bool {
     };
     let rest = xml[at + "fmiVersion".len()..].trim_start();
     let rest = rest.strip_prefix('=').unwrap_or("").trim_start();
-    rest.strip_prefix(['"', '\'']).is_some_and(|r| r.starts_with("3."))
+    rest.strip_prefix(['"', '\''])
+        .is_some_and(|r| r.starts_with("3."))
 }
 
 /// Parse the text of an FMI 3.0 modelDescription.xml; `origin` names it in errors.
@@ -312,22 +313,38 @@ mod tests {
     #[test]
     fn reads_the_fmi3_variable_types_capabilities_and_experiment() {
         assert!(is_fmi3(TINY));
-        assert!(!is_fmi3(&TINY.replace("fmiVersion=\"3.0\"", "fmiVersion=\"2.0\"")));
+        assert!(!is_fmi3(
+            &TINY.replace("fmiVersion=\"3.0\"", "fmiVersion=\"2.0\"")
+        ));
         let md = parse(TINY, "tiny").unwrap();
-        assert_eq!((md.guid.as_str(), md.fmi_version.as_str()), ("{abc}", "3.0"));
+        assert_eq!(
+            (md.guid.as_str(), md.fmi_version.as_str()),
+            ("{abc}", "3.0")
+        );
         assert!(md.co_simulation.can_get_and_set_fmu_state);
         assert!(!md.co_simulation.can_serialize_fmu_state);
         assert_eq!(md.default_experiment.step_size, Some(0.01));
         let names: Vec<&str> = md.variables.iter().map(|v| v.name.as_str()).collect();
-        assert_eq!(names, ["time", "u", "y", "n", "on", "id"], "Float32 and arrays left out");
+        assert_eq!(
+            names,
+            ["time", "u", "y", "n", "on", "id"],
+            "Float32 and arrays left out"
+        );
         let u = md.variable("u").unwrap();
         assert_eq!(
             (u.var_type, u.variability, u.start.clone()),
-            (VarType::Real, Variability::Continuous, Some(Start::Real(0.5)))
+            (
+                VarType::Real,
+                Variability::Continuous,
+                Some(Start::Real(0.5))
+            )
         );
         assert_eq!(md.variable("y").unwrap().unit.as_deref(), Some("m"));
         let n = md.variable("n").unwrap();
-        assert_eq!((n.var_type, n.variability), (VarType::Integer, Variability::Fixed));
+        assert_eq!(
+            (n.var_type, n.variability),
+            (VarType::Integer, Variability::Fixed)
+        );
         assert_eq!(md.variable("on").unwrap().start, Some(Start::Boolean(true)));
         assert_eq!(
             md.variable("id").unwrap().start,
@@ -339,7 +356,10 @@ mod tests {
     fn bad_values_and_missing_co_simulation_are_named() {
         let bad = TINY.replace(r#"start="3""#, r#"start="three""#);
         let err = parse(&bad, "bad.fmu").unwrap_err();
-        assert!(err.contains("bad.fmu") && err.contains("'n'") && err.contains("three"), "{err}");
+        assert!(
+            err.contains("bad.fmu") && err.contains("'n'") && err.contains("three"),
+            "{err}"
+        );
         let me = TINY.replace("<CoSimulation ", "<ModelExchange ");
         let err = parse(&me, "me.fmu").unwrap_err();
         assert!(err.contains("CoSimulation"), "{err}");

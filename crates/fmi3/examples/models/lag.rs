@@ -108,7 +108,7 @@ impl Lag {
     }
 }
 
-fn one<T>(vr: &[u32], what: &'static str, n: usize) -> Result<()> {
+fn one(vr: &[u32], what: &'static str, n: usize) -> Result<()> {
     curvebridge_cosim::check_len(what, vr.len(), n)?;
     match vr.iter().find(|&&r| r != 0) {
         Some(&r) => Err(SubsystemError::UnknownValueReference(r)),
@@ -144,31 +144,31 @@ impl Subsystem for Lag {
         Ok(())
     }
     fn get_integer(&self, vr: &[u32], values: &mut [i32]) -> Result<()> {
-        one::<i32>(vr, "get_integer", values.len())?;
+        one(vr, "get_integer", values.len())?;
         values.fill(self.steps);
         Ok(())
     }
     fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
-        one::<bool>(vr, "set_boolean", values.len())?;
+        one(vr, "set_boolean", values.len())?;
         if let Some(&b) = values.last() {
             self.hold = b;
         }
         Ok(())
     }
     fn get_boolean(&self, vr: &[u32], values: &mut [bool]) -> Result<()> {
-        one::<bool>(vr, "get_boolean", values.len())?;
+        one(vr, "get_boolean", values.len())?;
         values.fill(self.hold);
         Ok(())
     }
     fn set_string(&mut self, vr: &[u32], values: &[&str]) -> Result<()> {
-        one::<&str>(vr, "set_string", values.len())?;
+        one(vr, "set_string", values.len())?;
         if let Some(s) = values.last() {
             self.label = s.to_string();
         }
         Ok(())
     }
     fn get_string(&self, vr: &[u32], values: &mut [String]) -> Result<()> {
-        one::<String>(vr, "get_string", values.len())?;
+        one(vr, "get_string", values.len())?;
         values.fill(self.label.clone());
         Ok(())
     }
