@@ -6,29 +6,32 @@
 //! An FMU crate (a `cdylib`) is a few lines:
 //!
 //! ```ignore
-//! fn build(resources: &std::path::Path) -> Result<curvebridge_fmi2::Model, String> { ... }
+//! fn build(resources: &std::path::Path) -> Result<curvebridge_fmi2::Model, curvebridge_fmi2::ModelError> { ... }
 //! curvebridge_fmi2::export_fmu!(build);
 //! ```
 //!
 //! [`export_fmu!`] emits the 34 FMI 2.0 common and co-simulation functions with the exact
 //! C ABI ([`types`]); each forwards to the generic code in [`export`], which runs the
-//! calling-sequence state machine ([`instance`]), logs through the importer's callback,
+//! calling-sequence state machine ([`state_machine`]), logs through the importer's callback,
 //! keeps every piece of mutable data in the instance (any number of instances per
 //! process), saves and restores FMU states ([`fmu_state`]) and catches every panic.
 
 pub mod documentation;
+pub mod error;
 pub mod export;
 pub mod fmu_state;
 pub mod header;
 pub mod host;
-pub mod instance;
 pub mod model_description;
 pub mod package;
+pub mod spelling;
 mod state_fns;
+pub mod state_machine;
 pub mod types;
 pub mod uri;
 mod value_fns;
 
+pub use error::{Error, Result};
 pub use model_description::{DefaultExperiment, ModelDescription, ModelInfo};
 
 /// A model ready to be exported: what the FMU says about itself and the subsystem.
@@ -38,9 +41,13 @@ pub struct Model {
 }
 
 /// Builds the model of one instance from the FMU's unpacked `resources/` directory
-/// (already decoded from the `fmuResourceLocation` URI). An `Err` text is logged and makes
+/// (already decoded from the `fmuResourceLocation` URI). An `Err` is logged and makes
 /// `fmi2Instantiate` return NULL.
-pub type Constructor = fn(&std::path::Path) -> Result<Model, String>;
+pub type Constructor = fn(&std::path::Path) -> std::result::Result<Model, ModelError>;
+
+/// The error of a model's [`Constructor`]: the model library's own error (any
+/// `std::error::Error`; a `String` converts with `?`).
+pub type ModelError = Box<dyn std::error::Error + Send + Sync>;
 
 /// Emit the 34 `fmi2*` functions of an FMI 2.0 co-simulation FMU for a [`Constructor`].
 /// Invoke once, in the FMU's `cdylib` crate. Each function's type is checked at compile
@@ -252,7 +259,7 @@ macro_rules! export_fmu {
                     x::unsupported(
                         c,
                         "fmi2GetDirectionalDerivative",
-                        $crate::instance::mask::DIRECTIONAL_DERIVATIVE,
+                        $crate::state_machine::mask::DIRECTIONAL_DERIVATIVE,
                         "providesDirectionalDerivative is false",
                     )
                 }
@@ -269,7 +276,7 @@ macro_rules! export_fmu {
                     x::unsupported(
                         c,
                         "fmi2SetRealInputDerivatives",
-                        $crate::instance::mask::SET_INPUT_DERIVATIVES,
+                        $crate::state_machine::mask::SET_INPUT_DERIVATIVES,
                         "canInterpolateInputs is false",
                     )
                 }
@@ -286,7 +293,7 @@ macro_rules! export_fmu {
                     x::unsupported(
                         c,
                         "fmi2GetRealOutputDerivatives",
-                        $crate::instance::mask::GET_OUTPUT_DERIVATIVES,
+                        $crate::state_machine::mask::GET_OUTPUT_DERIVATIVES,
                         "maxOutputDerivativeOrder is 0",
                     )
                 }

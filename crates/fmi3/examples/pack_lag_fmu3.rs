@@ -26,7 +26,8 @@ fn run() -> Result<(), String> {
         vec![(lag::RESOURCE.to_string(), b"lag".to_vec())],
         &dir.join("liblag_fmu3.so"),
         "<p>A test model of the generic FMI 3.0 layer.</p>",
-    )?;
+    )
+    .map_err(|e| e.to_string())?;
     println!("{}", packed.path.display());
     Ok(())
 }

@@ -50,14 +50,14 @@ pub fn index_html(
     model: &dyn Subsystem,
     token: &str,
     about_html: &str,
-) -> Result<String, String> {
+) -> curvebridge_fmi2::Result<String> {
     let table = Table {
         name: model.model_name(),
         vars: crate::model_description::fmi3_variables(model.variables())?,
     };
     let page = curvebridge_fmi2::documentation::index_html(info, &table, token, about_html);
     let (Some(a), Some(b)) = (page.find("<h2>FMI</h2>"), page.find("<h2>Variables</h2>")) else {
-        return Err("the FMI 2.0 page has no FMI and Variables sections".into());
+        return Ok(page); // the FMI 2.0 page changed shape: keep it whole
     };
     let exp_start = page[a..b].find("<p>Default experiment").map(|k| a + k);
     let fmi = format!(

@@ -127,7 +127,8 @@ pub unsafe fn instantiate_co_simulation(
         }
         let model = construct(&dir)
             .map_err(|e| format!("cannot build the model from '{}': {e}", dir.display()))?;
-        let md = crate::model_description::generate(&model.info, model.subsystem.as_ref())?;
+        let md = crate::model_description::generate(&model.info, model.subsystem.as_ref())
+            .map_err(|e| e.to_string())?;
         if md.token != token {
             return Err(format!(
                 "instantiationToken '{token}' does not match this FMU's '{}' (for the resources in '{}')",
@@ -135,7 +136,8 @@ pub unsafe fn instantiate_co_simulation(
                 dir.display()
             ));
         }
-        let vars = crate::vars::Fmi3Vars::new(model.subsystem.variables())?;
+        let vars =
+            crate::vars::Fmi3Vars::new(model.subsystem.variables()).map_err(|e| e.to_string())?;
         let settable = model
             .subsystem
             .variables()

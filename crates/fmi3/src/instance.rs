@@ -206,8 +206,8 @@ impl Instance {
 /// or inputs; step mode — FMI 2.0's stepComplete — inputs and tunable parameters), so
 /// this is the FMI 2.0 layer's answer in FMI 3.0 states.
 pub fn settable_states(v: &Variable) -> Mask {
-    use curvebridge_fmi2::instance::MachineState as Fmi2;
-    let m2 = curvebridge_fmi2::instance::settable_states(v);
+    use curvebridge_fmi2::state_machine::MachineState as Fmi2;
+    let m2 = curvebridge_fmi2::state_machine::settable_states(v);
     [
         (Fmi2::Instantiated, MachineState::Instantiated),
         (Fmi2::InitializationMode, MachineState::InitializationMode),

@@ -19,8 +19,9 @@
 use std::collections::BTreeMap;
 
 use curvebridge_cosim::{Causality, Initial, Start, Subsystem, VarType, Variable};
-use curvebridge_fmi2::ModelInfo;
+use curvebridge_fmi2::{Error, ModelInfo, Result};
 use curvebridge_fmi2::model_description::{BaseUnit, base_units, check_variables, guid_of};
+use curvebridge_fmi2::spelling::FmiName;
 use quick_xml::Writer;
 
 use crate::instance::LOG_CATEGORIES;
@@ -35,12 +36,12 @@ pub struct ModelDescription {
 }
 
 /// Generate the FMI 3.0 model description of a subsystem.
-pub fn generate(info: &ModelInfo, model: &dyn Subsystem) -> Result<ModelDescription, String> {
+pub fn generate(info: &ModelInfo, model: &dyn Subsystem) -> Result<ModelDescription> {
     generate_from(info, model.model_name(), model.variables())
 }
 
 /// The variables as FMI 3.0 sees them: FMI 3.0 references, and `time` when added.
-pub fn fmi3_variables(vars: &[Variable]) -> Result<Vec<Variable>, String> {
+pub fn fmi3_variables(vars: &[Variable]) -> Result<Vec<Variable>> {
     let m = Fmi3Vars::new(vars)?;
     let mut out: Vec<Variable> = vars
         .iter()
@@ -61,7 +62,7 @@ pub fn generate_from(
     info: &ModelInfo,
     model_name: &str,
     vars: &[Variable],
-) -> Result<ModelDescription, String> {
+) -> Result<ModelDescription> {
     check_variables(vars)?;
     let valid_id = {
         let mut c = info.model_identifier.chars();
@@ -70,13 +71,13 @@ pub fn generate_from(
             && c.all(|x| x.is_ascii_alphanumeric() || x == '_')
     };
     if !valid_id {
-        return Err(format!(
-            "modelIdentifier '{}' is not a C identifier",
-            info.model_identifier
-        ));
+        return Err(Error::Variable {
+            at: format!("modelIdentifier '{}'", info.model_identifier),
+            problem: "not a C identifier".into(),
+        });
     }
     let vars = fmi3_variables(vars)?;
-    let body = write_xml(info, model_name, &vars).map_err(|e| format!("writing XML: {e}"))?;
+    let body = write_xml(info, model_name, &vars).map_err(Error::Xml)?;
     let token = guid_of(&body);
     let xml = body.replacen(
         "instantiationToken=\"\"",
@@ -88,36 +89,6 @@ pub fn generate_from(
 
 fn num(x: f64) -> String {
     format!("{x:?}")
-}
-
-fn causality_str(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability_str(v: curvebridge_cosim::Variability) -> &'static str {
-    use curvebridge_cosim::Variability::*;
-    match v {
-        Constant => "constant",
-        Fixed => "fixed",
-        Tunable => "tunable",
-        Discrete => "discrete",
-        Continuous => "continuous",
-    }
-}
-
-fn initial_str(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
 }
 
 /// `initial` as written or as FMI defaults it for the causality/variability pair.
@@ -249,10 +220,10 @@ fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> XmlResu
     if !v.description.is_empty() {
         attrs.push(("description", v.description.clone()));
     }
-    attrs.push(("causality", causality_str(v.causality).into()));
-    attrs.push(("variability", variability_str(v.variability).into()));
+    attrs.push(("causality", v.causality.fmi_name().into()));
+    attrs.push(("variability", v.variability.fmi_name().into()));
     if let Some(i) = v.initial {
-        attrs.push(("initial", initial_str(i).into()));
+        attrs.push(("initial", i.fmi_name().into()));
     }
     if let Some(u) = &v.unit {
         attrs.push(("unit", u.clone()));

@@ -7,7 +7,7 @@ use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use curvebridge_fmi2::Constructor;
+use curvebridge_fmi2::{Constructor, Error, Result};
 use curvebridge_fmi2::package::{FmuContents, write_fmu_for};
 
 use crate::types::*;
@@ -33,18 +33,20 @@ pub fn build_fmu(
     resources: Vec<(String, Vec<u8>)>,
     binary_path: &Path,
     about_html: &str,
-) -> Result<Packed, String> {
+) -> Result<Packed> {
     let scratch = tempfile_dir()?;
     let result = (|| {
         for (name, bytes) in &resources {
             let p = scratch.join(name);
             if let Some(parent) = p.parent() {
-                std::fs::create_dir_all(parent)
-                    .map_err(|e| format!("{}: {e}", parent.display()))?;
+                std::fs::create_dir_all(parent).map_err(|e| Error::io("create", parent, e))?;
             }
-            std::fs::write(&p, bytes).map_err(|e| format!("{}: {e}", p.display()))?;
+            std::fs::write(&p, bytes).map_err(|e| Error::io("write", &p, e))?;
         }
-        let model = construct(&scratch)?;
+        let model = construct(&scratch).map_err(|source| Error::Model {
+            dir: scratch.clone(),
+            source,
+        })?;
         let md = crate::model_description::generate(&model.info, model.subsystem.as_ref())?;
         let doc = crate::documentation::index_html(
             &model.info,
@@ -53,8 +55,7 @@ pub fn build_fmu(
             about_html,
         )?;
         check_binary(binary_path, &md.token, &scratch)?;
-        let binary = std::fs::read(binary_path)
-            .map_err(|e| format!("cannot read '{}': {e}", binary_path.display()))?;
+        let binary = std::fs::read(binary_path).map_err(|e| Error::io("read", binary_path, e))?;
         let path = out_dir.join(format!("{}.fmu", model.info.model_identifier));
         write_fmu_for(
             &path,
@@ -76,7 +77,7 @@ pub fn build_fmu(
     result
 }
 
-fn tempfile_dir() -> Result<PathBuf, String> {
+fn tempfile_dir() -> Result<PathBuf> {
     let d = std::env::temp_dir().join(format!(
         "curvebridge-fmu3-{}-{}",
         std::process::id(),
@@ -85,7 +86,7 @@ fn tempfile_dir() -> Result<PathBuf, String> {
             .map(|d| d.as_nanos())
             .unwrap_or(0)
     ));
-    std::fs::create_dir_all(&d).map_err(|e| format!("{}: {e}", d.display()))?;
+    std::fs::create_dir_all(&d).map_err(|e| Error::io("create", &d, e))?;
     Ok(d)
 }
 
@@ -118,9 +119,12 @@ pub unsafe extern "C" fn collect_messages(
 
 /// Load a built FMI 3.0 binary and instantiate it once with `token` and `resources`:
 /// catches a stale binary before it is shipped. The logged reason is returned.
-pub fn check_binary(binary: &Path, token: &str, resources: &Path) -> Result<(), String> {
+pub fn check_binary(binary: &Path, token: &str, resources: &Path) -> Result<()> {
     let messages: Mutex<Vec<String>> = Mutex::new(Vec::new());
-    let fail = |what: String| format!("'{}': {what}", binary.display());
+    let fail = |problem: String| Error::Binary {
+        path: binary.to_path_buf(),
+        problem,
+    };
     // SAFETY: loading an FMU binary runs no initialisers beyond Rust's std.
     let lib = unsafe { libloading::Library::new(binary) }.map_err(|e| fail(e.to_string()))?;
     // SAFETY: the symbols have the FMI 3.0 types (checked by the header test).
@@ -131,8 +135,8 @@ pub fn check_binary(binary: &Path, token: &str, resources: &Path) -> Result<(), 
         let free: libloading::Symbol<fmi3FreeInstanceTYPE> = lib
             .get(b"fmi3FreeInstance\0")
             .map_err(|e| fail(e.to_string()))?;
-        let t = CString::new(token).map_err(|e| e.to_string())?;
-        let dir = CString::new(resource_path(resources)).map_err(|e| e.to_string())?;
+        let t = CString::new(token).map_err(|e| fail(e.to_string()))?;
+        let dir = CString::new(resource_path(resources)).map_err(|e| fail(e.to_string()))?;
         let c = inst(
             c"check".as_ptr(),
             t.as_ptr(),

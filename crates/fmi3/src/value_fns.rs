@@ -6,10 +6,10 @@
 
 use std::ffi::CString;
 
-use curvebridge_cosim::VarType;
+use curvebridge_cosim::{Causality, VarType};
 
 use crate::export::{c_str, ensure_initialized, guarded};
-use crate::instance::{Instance, MachineState, mask};
+use crate::instance::{Category, Instance, MachineState, mask};
 use crate::types::*;
 use crate::vars::Target;
 
@@ -64,11 +64,6 @@ unsafe fn refs<'a>(
         }
     }
     Ok((vrs, time))
-}
-
-/// The subsystem references of FMI 3.0 references of type `t` (Float64 keeps them).
-fn local(inst: &Instance, t: VarType, vrs: &[u32]) -> Vec<u32> {
-    vrs.iter().map(|&r| inst.vars.local(t, r)).collect()
 }
 
 /// Shared body of the getters: state, initialisation, references, then `read` with the
@@ -159,10 +154,13 @@ fn read_split<T: Value>(
     Ok(())
 }
 
-/// Shared body of the setters: state, references, settability, then `write` with the
-/// subsystem references.
+/// Shared body of the setters: state, references, parameters set to the value they
+/// already hold (a logged no-op in every state, as in the FMI 2.0 layer: libcosim
+/// re-applies a system's parameter values after initialisation), settability of the
+/// rest, then `write` with the subsystem references. `holds(inst, subsystem vr, value)`
+/// tells whether a variable holds a value already.
 #[allow(clippy::too_many_arguments)]
-unsafe fn set<T>(
+unsafe fn set<T: Copy>(
     c: fmi3Instance,
     f: &str,
     t: VarType,
@@ -170,6 +168,7 @@ unsafe fn set<T>(
     n: usize,
     value: *const T,
     n_values: usize,
+    holds: impl Fn(&Instance, u32, &T) -> bool,
     write: impl FnOnce(&mut Instance, &[u32], &[T]) -> Result<(), String>,
 ) -> fmi3Status {
     // SAFETY: per the callers' contracts.
@@ -182,12 +181,25 @@ unsafe fn set<T>(
             if time {
                 return inst.error(f, "the independent variable 'time' cannot be set");
             }
+            if n == 0 {
+                return fmi3Status::fmi3OK;
+            }
+            let vals = std::slice::from_raw_parts(value, n);
             let state = inst.state as u8;
-            for &r in vrs {
-                if let Some(Target::Var(i)) = inst.vars.target(r)
-                    && inst.settable[i] & state == 0
+            let mut keep = Vec::with_capacity(n);
+            let mut unchanged = Vec::new();
+            for (k, &r) in vrs.iter().enumerate() {
+                let Some(Target::Var(i)) = inst.vars.target(r) else {
+                    continue;
+                };
+                let v = &inst.model.variables()[i];
+                if inst.settable[i] & state != 0 {
+                    keep.push(k);
+                } else if v.causality == Causality::Parameter
+                    && holds(inst, inst.vars.local(t, r), &vals[k])
                 {
-                    let v = &inst.model.variables()[i];
+                    unchanged.push(v.name.clone());
+                } else {
                     let msg = format!(
                         "variable '{}' ({:?}, {:?}) cannot be set in state {:?}",
                         v.name, v.causality, v.variability, inst.state
@@ -195,16 +207,22 @@ unsafe fn set<T>(
                     return inst.error(f, &msg);
                 }
             }
-            if n == 0 {
+            if !unchanged.is_empty() {
+                let msg = format!(
+                    "{f}: {} already hold(s) the value set; nothing changes (state {:?})",
+                    unchanged.join(", "),
+                    inst.state
+                );
+                inst.log(fmi3Status::fmi3OK, Category::Events, &msg);
+            }
+            let (sub, vals): (Vec<u32>, Vec<T>) = keep
+                .iter()
+                .map(|&k| (inst.vars.local(t, vrs[k]), vals[k]))
+                .unzip();
+            if sub.is_empty() {
                 return fmi3Status::fmi3OK;
             }
-            let vals = std::slice::from_raw_parts(value, n);
-            let sub = if t == VarType::Real {
-                vrs.to_vec()
-            } else {
-                local(inst, t, vrs)
-            };
-            match write(inst, &sub, vals) {
+            match write(inst, &sub, &vals) {
                 Ok(()) => {
                     if inst.state == MachineState::InitializationMode {
                         inst.initialized = false; // outputs read next reflect these values
@@ -215,6 +233,16 @@ unsafe fn set<T>(
             }
         })
     }
+}
+
+/// Whether the subsystem's variable `vr` of a type read by `get` holds `x` already.
+fn holds_value<T: PartialEq + Clone + Default>(
+    get: impl Fn(&[u32], &mut [T]) -> curvebridge_cosim::Result<()>,
+    vr: u32,
+    x: &T,
+) -> bool {
+    let mut out = [T::default()];
+    get(&[vr], &mut out).is_ok() && out[0] == *x
 }
 
 /// `fmi3GetFloat64` (the subsystem's Real variables and `time`).
@@ -320,7 +348,8 @@ pub unsafe fn set_float64(
     let f = "fmi3SetFloat64";
     // SAFETY: per the function contract.
     unsafe {
-        set(c, f, VarType::Real, vr, n, value, n_values, |i, r, v| {
+        let holds = |i: &Instance, r, x: &f64| holds_value(|a, b| i.model.get_real(a, b), r, x);
+        set(c, f, VarType::Real, vr, n, value, n_values, holds, |i, r, v| {
             if !curvebridge_cosim::all_finite(v)
                 && let Some(k) = v.iter().position(|x| !x.is_finite())
             {
@@ -345,7 +374,8 @@ pub unsafe fn set_int32(
     let f = "fmi3SetInt32";
     // SAFETY: per the function contract.
     unsafe {
-        set(c, f, VarType::Integer, vr, n, value, n_values, |i, r, v| {
+        let holds = |i: &Instance, r, x: &i32| holds_value(|a, b| i.model.get_integer(a, b), r, x);
+        set(c, f, VarType::Integer, vr, n, value, n_values, holds, |i, r, v| {
             i.model.set_integer(r, v).map_err(|e| e.to_string())
         })
     }
@@ -365,7 +395,8 @@ pub unsafe fn set_boolean(
     let f = "fmi3SetBoolean";
     // SAFETY: per the function contract.
     unsafe {
-        set(c, f, VarType::Boolean, vr, n, value, n_values, |i, r, v| {
+        let holds = |i: &Instance, r, x: &bool| holds_value(|a, b| i.model.get_boolean(a, b), r, x);
+        set(c, f, VarType::Boolean, vr, n, value, n_values, holds, |i, r, v| {
             i.model.set_boolean(r, v).map_err(|e| e.to_string())
         })
     }
@@ -385,7 +416,11 @@ pub unsafe fn set_string(
     let f = "fmi3SetString";
     // SAFETY: per the function contract.
     unsafe {
-        set(c, f, VarType::String, vr, n, value, n_values, |i, r, v| {
+        let holds = |i: &Instance, r, x: &fmi3String| {
+            let x = c_str(*x).map(str::to_string);
+            x.is_some_and(|x| holds_value(|a, b| i.model.get_string(a, b), r, &x))
+        };
+        set(c, f, VarType::String, vr, n, value, n_values, holds, |i, r, v| {
             let mut s = Vec::with_capacity(v.len());
             for (k, &p) in v.iter().enumerate() {
                 s.push(

@@ -45,7 +45,7 @@ const MAX_REFS: u64 = 1 << 24;
 
 impl Fmi3Vars {
     /// Number the table; `Err` names a variable whose reference is too large.
-    pub fn new(vars: &[Variable]) -> Result<Self, String> {
+    pub fn new(vars: &[Variable]) -> curvebridge_fmi2::Result<Self> {
         let mut end = [0u64; 4];
         for v in vars {
             let e = &mut end[slot(v.var_type)];
@@ -57,10 +57,10 @@ impl Fmi3Vars {
             base[t] = next as u32;
             next += end[t];
             if next > MAX_REFS {
-                return Err(format!(
-                    "value references span more than {MAX_REFS} (FMI 3.0 numbering of the {} types)",
-                    t + 1
-                ));
+                return Err(curvebridge_fmi2::Error::Variable {
+                    at: format!("the variable table (types 1 to {})", t + 1),
+                    problem: format!("value references span more than {MAX_REFS} in FMI 3.0 numbering"),
+                });
             }
         }
         let has_independent = vars.iter().any(|v| v.causality == Causality::Independent);

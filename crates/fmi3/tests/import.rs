@@ -98,7 +98,8 @@ fn a_wrong_token_is_reported_with_the_fmus_own_words() {
     std::fs::write(&md, bad).unwrap();
     let err = LoadedFmu::load(unpacked.path(), "lag", &Default::default())
         .err()
-        .expect("a wrong token must fail");
+        .expect("a wrong token must fail")
+        .to_string();
     assert!(
         err.contains("fmi3InstantiateCoSimulation") && err.contains("does not match"),
         "{err}"

@@ -27,6 +27,7 @@ use curvebridge_cosim::{Result, Subsystem, SubsystemError, Variable, check_len};
 use curvebridge_fmi3::types::*;
 use libloading::Library;
 
+use crate::Error;
 use crate::fmu::LoadOptions;
 use crate::logger::LogEnv;
 use crate::model_description::ModelDescription;
@@ -184,19 +185,22 @@ impl Fmu3Subsystem {
         md: ModelDescription,
         instance_name: &str,
         options: &LoadOptions,
-    ) -> std::result::Result<Self, String> {
+    ) -> crate::Result<Self> {
         let id = &md.co_simulation.model_identifier;
         let platform = curvebridge_fmi3::package::PLATFORM;
         let binary = dir.join("binaries").join(platform).join(format!("{id}.so"));
         if !binary.is_file() {
-            return Err(format!(
+            return Err(Error::Load(format!(
                 "{}: no binary for this platform (expected binaries/{platform}/{id}.so)",
                 origin.display()
-            ));
+            )));
         }
-        let api = Api3::load(&binary).map_err(|e| format!("{}: {e}", origin.display()))?;
+        let api = Api3::load(&binary)
+            .map_err(|e| Error::Load(format!("{}: {e}", origin.display())))?;
         let log = LogEnv::new(options.debug_logging);
-        let nul = |what: &str| format!("{}: {what} contains a NUL byte", origin.display());
+        let nul = |what: &str| {
+            Error::Load(format!("{}: {what} contains a NUL byte", origin.display()))
+        };
         let c_name = CString::new(instance_name).map_err(|_| nul("the instance name"))?;
         let c_token = CString::new(md.guid.clone()).map_err(|_| nul("instantiationToken"))?;
         let res = curvebridge_fmi3::package::resource_path(&dir.join("resources"));
@@ -220,7 +224,7 @@ impl Fmu3Subsystem {
         };
         if instance.is_null() {
             let said = log.take_messages();
-            return Err(format!(
+            return Err(Error::Load(format!(
                 "{}: fmi3InstantiateCoSimulation of '{instance_name}' failed{}",
                 origin.display(),
                 if said.is_empty() {
@@ -228,7 +232,7 @@ impl Fmu3Subsystem {
                 } else {
                     format!(" (FMU said: {said})")
                 }
-            ));
+            )));
         }
         Ok(Fmu3Subsystem {
             instance_name: instance_name.to_string(),
@@ -272,24 +276,19 @@ impl Fmu3Subsystem {
         self.no_set_prior = promise;
     }
 
-    fn failure(&self, function: &str, s: fmi3Status) -> String {
-        let said = self.log.take_messages();
-        format!(
-            "FMU '{}' ({}): {function} returned {}{}",
-            self.instance_name,
-            self.md.model_name,
-            status_name(s),
-            if said.is_empty() {
-                String::new()
-            } else {
-                format!("; FMU said: {said}")
-            }
-        )
+    fn failure(&self, function: &str, s: fmi3Status) -> Error {
+        Error::Call {
+            instance: self.instance_name.clone(),
+            model: self.md.model_name.clone(),
+            function: function.to_string(),
+            status: status_name(s),
+            log: self.log.take_messages(),
+        }
     }
 
     /// A status as a result (warnings pass: the logger printed them); an error moves the
-    /// mode on when `track` is set.
-    fn check(&mut self, function: &str, s: fmi3Status) -> std::result::Result<(), String> {
+    /// mode to failed or fatal.
+    fn check(&mut self, function: &str, s: fmi3Status) -> crate::Result<()> {
         self.check_ref(function, s).inspect_err(|_| {
             self.mode = if s == fmi3Status::fmi3Fatal {
                 Mode::Fatal
@@ -299,17 +298,17 @@ impl Fmu3Subsystem {
         })
     }
 
-    fn check_ref(&self, function: &str, s: fmi3Status) -> std::result::Result<(), String> {
+    fn check_ref(&self, function: &str, s: fmi3Status) -> crate::Result<()> {
         match s {
             fmi3Status::fmi3OK | fmi3Status::fmi3Warning => Ok(()),
             s => Err(self.failure(function, s)),
         }
     }
 
-    fn invalid(&self, reason: String) -> SubsystemError {
+    fn invalid(&self, reason: Error) -> SubsystemError {
         SubsystemError::InvalidValue {
             name: self.instance_name.clone(),
-            reason,
+            reason: reason.to_string(),
         }
     }
 }
@@ -381,8 +380,10 @@ impl Subsystem for Fmu3Subsystem {
         let owned: Vec<CString> = values
             .iter()
             .map(|s| {
-                CString::new(*s)
-                    .map_err(|_| self.invalid(format!("string '{s}' contains a NUL byte")))
+                CString::new(*s).map_err(|_| SubsystemError::InvalidValue {
+                    name: self.instance_name.clone(),
+                    reason: format!("string '{s}' contains a NUL byte"),
+                })
             })
             .collect::<Result<_>>()?;
         let ptrs: Vec<fmi3String> = owned.iter().map(|c| c.as_ptr()).collect();
@@ -425,7 +426,7 @@ impl Subsystem for Fmu3Subsystem {
             )
         };
         self.check("fmi3EnterInitializationMode", s)
-            .map_err(SubsystemError::Initialization)?;
+            .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
         self.mode = Mode::Initialization;
         Ok(())
     }
@@ -434,7 +435,7 @@ impl Subsystem for Fmu3Subsystem {
         // SAFETY: the instance is alive.
         let s = unsafe { (self.api.exit_initialization_mode)(self.instance) };
         self.check("fmi3ExitInitializationMode", s)
-            .map_err(SubsystemError::Initialization)?;
+            .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
         self.mode = Mode::Stepping;
         Ok(())
     }
@@ -498,14 +499,14 @@ impl Subsystem for Fmu3Subsystem {
             // SAFETY: a state this instance returned, held by nobody else.
             let s = unsafe { (self.api.free_fmu_state)(self.instance, &mut state) };
             self.check_ref("fmi3FreeFMUState", s)
-                .map_err(SubsystemError::State)?;
+                .map_err(|e| SubsystemError::State(e.to_string()))?;
         }
         let mut state: fmi3FMUState = std::ptr::null_mut();
         // SAFETY: a null state asks the FMU for a new one.
         let s = unsafe { (self.api.get_fmu_state)(self.instance, &mut state) };
         self.saved.set(state);
         self.check_ref("fmi3GetFMUState", s)
-            .map_err(SubsystemError::State)?;
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
         let g = self.generation.get() + 1;
         self.generation.set(g);
         StateWriter::new(out, TICKET_TAG, 1)
@@ -528,7 +529,7 @@ impl Subsystem for Fmu3Subsystem {
         // SAFETY: the saved state is live and belongs to this instance.
         let s = unsafe { (self.api.set_fmu_state)(self.instance, self.saved.get()) };
         self.check("fmi3SetFMUState", s)
-            .map_err(SubsystemError::State)?;
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
         self.mode = Mode::Stepping;
         Ok(())
     }
@@ -536,7 +537,7 @@ impl Subsystem for Fmu3Subsystem {
     fn reset(&mut self) -> Result<()> {
         // SAFETY: the instance is alive.
         let s = unsafe { (self.api.reset)(self.instance) };
-        self.check("fmi3Reset", s).map_err(SubsystemError::State)?;
+        self.check("fmi3Reset", s).map_err(|e| SubsystemError::State(e.to_string()))?;
         self.mode = Mode::Instantiated;
         Ok(())
     }

@@ -7,43 +7,41 @@ use std::path::Path;
 
 use curvebridge_cosim::{Result, Subsystem, Variable};
 
-use crate::fmu::{FmuSubsystem, LoadOptions, unpack};
+use crate::Error;
+use crate::fmu::{FmuSubsystem, LoadOptions};
 use crate::fmu3::Fmu3Subsystem;
 use crate::model_description::ModelDescription;
 
 /// A loaded FMU, FMI 2.0 or FMI 3.0.
 pub enum LoadedFmu {
-    /// An FMI 2.0 unit, with the temporary directory it was unzipped into (removed after it).
-    Fmi2(FmuSubsystem, Option<tempfile::TempDir>),
+    Fmi2(FmuSubsystem),
     Fmi3(Fmu3Subsystem),
 }
 
 impl LoadedFmu {
     /// Unzip (or use the unpacked directory), read, load and instantiate an FMU of either
     /// FMI version.
-    pub fn load(
-        path: &Path,
-        instance_name: &str,
-        options: &LoadOptions,
-    ) -> std::result::Result<Self, String> {
-        let (unpacked, dir) = unpack(path)?;
-        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
-            .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", path.display()))?;
-        if crate::model_description3::is_fmi3(&xml) {
-            let md = crate::model_description3::parse(&xml, &path.display().to_string())?;
-            Fmu3Subsystem::open(path, dir, unpacked, md, instance_name, options).map(Self::Fmi3)
+    pub fn load(path: &Path, instance_name: &str, options: &LoadOptions) -> crate::Result<Self> {
+        let origin = path.display().to_string();
+        let xml = if path.is_dir() {
+            std::fs::read(path.join("modelDescription.xml"))
+                .map_err(|e| Error::Load(format!("{origin}: cannot read modelDescription.xml: {e}")))?
         } else {
-            // The FMI 2.0 importer takes the directory already unpacked here.
-            let f = FmuSubsystem::load(&dir, instance_name, options)
-                .map_err(|e| e.replace(&dir.display().to_string(), &path.display().to_string()))?;
-            Ok(Self::Fmi2(f, unpacked))
+            curvebridge_fmi2::package::read_entry(path, "modelDescription.xml")?
+        };
+        let xml = String::from_utf8_lossy(&xml);
+        if !crate::model_description3::is_fmi3(&xml) {
+            return FmuSubsystem::load(path, instance_name, options).map(Self::Fmi2);
         }
+        let md = crate::model_description3::parse(&xml, &origin)?;
+        let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu3-")?;
+        Fmu3Subsystem::open(path, dir, unpacked, md, instance_name, options).map(Self::Fmi3)
     }
 
     /// The FMU's model description (FMI 3.0 ones read into the common form).
     pub fn model_description(&self) -> &ModelDescription {
         match self {
-            Self::Fmi2(f, _) => f.model_description(),
+            Self::Fmi2(f) => f.model_description(),
             Self::Fmi3(f) => f.model_description(),
         }
     }
@@ -51,21 +49,21 @@ impl LoadedFmu {
     /// Promise that no earlier state will be restored (non-iterative runs).
     pub fn set_no_rollback(&mut self, promise: bool) {
         match self {
-            Self::Fmi2(f, _) => f.set_no_rollback(promise),
+            Self::Fmi2(f) => f.set_no_rollback(promise),
             Self::Fmi3(f) => f.set_no_rollback(promise),
         }
     }
 
     fn inner(&self) -> &dyn Subsystem {
         match self {
-            Self::Fmi2(f, _) => f,
+            Self::Fmi2(f) => f,
             Self::Fmi3(f) => f,
         }
     }
 
     fn inner_mut(&mut self) -> &mut dyn Subsystem {
         match self {
-            Self::Fmi2(f, _) => f,
+            Self::Fmi2(f) => f,
             Self::Fmi3(f) => f,
         }
     }

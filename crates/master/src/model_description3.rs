@@ -12,6 +12,7 @@
 //! and the value.
 
 use curvebridge_cosim::{Causality, Initial, Start, VarType, Variability, Variable};
+use curvebridge_fmi2::spelling::FmiName;
 use serde::Deserialize;
 
 use crate::model_description::{CoSimulation, DefaultExperiment, ModelDescription};
@@ -28,7 +29,11 @@ pub fn is_fmi3(xml: &str) -> bool {
 }
 
 /// Parse the text of an FMI 3.0 modelDescription.xml; `origin` names it in errors.
-pub fn parse(xml: &str, origin: &str) -> Result<ModelDescription, String> {
+pub fn parse(xml: &str, origin: &str) -> crate::Result<ModelDescription> {
+    parse_text(xml, origin).map_err(crate::Error::ModelDescription)
+}
+
+fn parse_text(xml: &str, origin: &str) -> Result<ModelDescription, String> {
     let raw: Raw = quick_xml::de::from_str(xml)
         .map_err(|e| format!("{origin}: not a valid FMI 3.0 modelDescription: {e}"))?;
     if !raw.fmi_version.starts_with("3.") {
@@ -224,14 +229,11 @@ impl RawTyped {
 impl Untyped {
     fn into_variable(self, var_type: VarType) -> Result<Variable, String> {
         let name = self.name;
+        let unknown = |what: &str, v: &str| format!("variable '{name}': unknown {what} '{v}'");
         let causality = match self.causality.as_deref().unwrap_or("local") {
-            "parameter" | "structuralParameter" => Causality::Parameter,
-            "calculatedParameter" => Causality::CalculatedParameter,
-            "input" => Causality::Input,
-            "output" => Causality::Output,
-            "local" => Causality::Local,
-            "independent" => Causality::Independent,
-            other => return Err(format!("variable '{name}': unknown causality '{other}'")),
+            // A structural parameter is a parameter to an importer that never reconfigures.
+            "structuralParameter" => Causality::Parameter,
+            c => Causality::from_fmi_name(c).ok_or_else(|| unknown("causality", c))?,
         };
         // FMI 3.0 defaults: parameters fixed, other Float64 continuous, the rest discrete.
         let default_variability = match (causality, var_type) {
@@ -239,20 +241,11 @@ impl Untyped {
             (_, VarType::Real) => "continuous",
             _ => "discrete",
         };
-        let variability = match self.variability.as_deref().unwrap_or(default_variability) {
-            "constant" => Variability::Constant,
-            "fixed" => Variability::Fixed,
-            "tunable" => Variability::Tunable,
-            "discrete" => Variability::Discrete,
-            "continuous" => Variability::Continuous,
-            other => return Err(format!("variable '{name}': unknown variability '{other}'")),
-        };
+        let v = self.variability.as_deref().unwrap_or(default_variability);
+        let variability = Variability::from_fmi_name(v).ok_or_else(|| unknown("variability", v))?;
         let initial = match self.initial.as_deref() {
             None => None,
-            Some("exact") => Some(Initial::Exact),
-            Some("approx") => Some(Initial::Approx),
-            Some("calculated") => Some(Initial::Calculated),
-            Some(other) => return Err(format!("variable '{name}': unknown initial '{other}'")),
+            Some(i) => Some(Initial::from_fmi_name(i).ok_or_else(|| unknown("initial", i))?),
         };
         let bad = |s: &str| format!("variable '{name}': start value '{s}' is not a {var_type:?}");
         let start = match self.start {
@@ -355,15 +348,15 @@ mod tests {
     #[test]
     fn bad_values_and_missing_co_simulation_are_named() {
         let bad = TINY.replace(r#"start="3""#, r#"start="three""#);
-        let err = parse(&bad, "bad.fmu").unwrap_err();
+        let err = parse(&bad, "bad.fmu").unwrap_err().to_string();
         assert!(
             err.contains("bad.fmu") && err.contains("'n'") && err.contains("three"),
             "{err}"
         );
         let me = TINY.replace("<CoSimulation ", "<ModelExchange ");
-        let err = parse(&me, "me.fmu").unwrap_err();
+        let err = parse(&me, "me.fmu").unwrap_err().to_string();
         assert!(err.contains("CoSimulation"), "{err}");
-        let err = parse("<fmiModelDescription", "cut.fmu").unwrap_err();
+        let err = parse("<fmiModelDescription", "cut.fmu").unwrap_err().to_string();
         assert!(err.contains("cut.fmu"), "{err}");
     }
 }

@@ -242,7 +242,7 @@ pub fn from_label(label: &str) -> Model {
 }
 
 /// The constructor: reads `lag.txt` from the resources.
-pub fn build(dir: &std::path::Path) -> std::result::Result<Model, String> {
+pub fn build(dir: &std::path::Path) -> std::result::Result<Model, curvebridge_fmi2::ModelError> {
     let p = dir.join(RESOURCE);
     let text = std::fs::read_to_string(&p)
         .map_err(|e| format!("cannot read resource '{}': {e}", p.display()))?;
