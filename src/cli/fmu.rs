@@ -1,4 +1,5 @@
-//! `curvebridge fmu`: write `bridge.fmu` and `train.fmu` (FMI 2.0 co-simulation).
+//! `curvebridge fmu`: write `bridge.fmu` and `train.fmu` (FMI 2.0 co-simulation, or
+//! FMI 3.0 with `--fmi-version 3`).
 //!
 //! Each FMU is the built cdylib of its crate (`fmu/bridge`, `fmu/train`) plus its
 //! resources, its modelDescription.xml and its documentation. The model description is
@@ -24,7 +25,8 @@ use curvebridge_fmu_train_model as train_model;
 #[command(after_help = "Examples:\n  \
     curvebridge fmu --out build/fmu\n  \
     curvebridge fmu --train my_train.toml --bridge B17 --out build/fmu\n  \
-    curvebridge fmu --inventory my_bridges.csv --route my_route.toml --bridge X1\n\n\
+    curvebridge fmu --inventory my_bridges.csv --route my_route.toml --bridge X1\n  \
+    curvebridge fmu --fmi-version 3 --out build/fmu3\n\n\
     The FMUs load in any FMI 2.0 co-simulation master (fmpy, libcosim, OMSimulator...);\n\
     examples/fmpy_cosim.py couples them with fmpy.")]
 pub struct Args {
@@ -56,6 +58,10 @@ pub struct Args {
     /// Print a JSON summary (paths, GUIDs, variable counts).
     #[arg(long)]
     pub json: bool,
+    /// FMI version of the FMUs: 2 (FMI 2.0 co-simulation) or 3 (FMI 3.0 co-simulation,
+    /// the cdylibs of `fmu/bridge3`, `fmu/train3`; the same models).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    pub fmi_version: u8,
 }
 
 /// One written FMU.
@@ -136,32 +142,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     .map_err(anyhow::Error::msg)?;
 
     let mut written = Vec::new();
-    for (lib, krate, construct, resources, about) in [
+    for (name, construct, resources, about) in [
         (
-            "libcurvebridge_fmu_bridge.so",
-            "curvebridge-fmu-bridge",
+            "bridge",
             bridge_model::build as curvebridge_fmi2::Constructor,
             bridge_resources,
             bridge_model::about_html(),
         ),
         (
-            "libcurvebridge_fmu_train.so",
-            "curvebridge-fmu-train",
+            "train",
             train_model::build as curvebridge_fmi2::Constructor,
             train_resources,
             train_model::about_html(),
         ),
     ] {
-        let so = find_or_build(&lib_dir, lib, krate)?;
-        let packed =
-            curvebridge_fmi2::package::build_fmu(&args.out, construct, resources, &so, &about)
-                .map_err(anyhow::Error::msg)
-                .with_context(|| format!("building the FMU of {krate}"))?;
-        written.push(Written {
-            path: packed.path,
-            guid: packed.model_description.guid,
-            model_identifier: krate.trim_start_matches("curvebridge-fmu-").to_string(),
-        });
+        let packed = package(&args, &lib_dir, name, construct, resources, &about)?;
+        written.push(packed);
     }
     // system.ssp: both FMUs, every output connected to the input of the same name, every
     // parameter at its default (curvebridge-master) but those of `simulate`'s run over the
@@ -237,6 +233,41 @@ fn standard_case(
         })
         .collect();
     (params, Some((0.0, stop)))
+}
+
+/// Build one FMU of `args.fmi_version` from its cdylib (`curvebridge-fmu-<name>` for
+/// FMI 2.0, `curvebridge-fmu-<name>3` for FMI 3.0) and the model's constructor. `guid` of
+/// an FMI 3.0 FMU is its instantiation token.
+fn package(
+    args: &Args,
+    lib_dir: &Path,
+    name: &str,
+    construct: curvebridge_fmi2::Constructor,
+    resources: Vec<(String, Vec<u8>)>,
+    about: &str,
+) -> anyhow::Result<Written> {
+    let suffix = if args.fmi_version == 3 { "3" } else { "" };
+    let krate = format!("curvebridge-fmu-{name}{suffix}");
+    let so = find_or_build(
+        lib_dir,
+        &format!("libcurvebridge_fmu_{name}{suffix}.so"),
+        &krate,
+    )?;
+    let context = || format!("building the FMU of {krate}");
+    let (path, guid) = if args.fmi_version == 3 {
+        let p = curvebridge_fmi3::package::build_fmu(&args.out, construct, resources, &so, about)
+            .with_context(context)?;
+        (p.path, p.model_description.token)
+    } else {
+        let p = curvebridge_fmi2::package::build_fmu(&args.out, construct, resources, &so, about)
+            .with_context(context)?;
+        (p.path, p.model_description.guid)
+    };
+    Ok(Written {
+        path,
+        guid,
+        model_identifier: name.to_string(),
+    })
 }
 
 fn origin(path: &Option<PathBuf>, what: &str) -> String {

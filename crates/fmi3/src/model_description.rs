@@ -19,9 +19,9 @@
 use std::collections::BTreeMap;
 
 use curvebridge_cosim::{Causality, Initial, Start, Subsystem, VarType, Variable};
-use curvebridge_fmi2::{Error, ModelInfo, Result};
 use curvebridge_fmi2::model_description::{BaseUnit, base_units, check_variables, guid_of};
 use curvebridge_fmi2::spelling::FmiName;
+use curvebridge_fmi2::{Error, ModelInfo, Result};
 use quick_xml::Writer;
 
 use crate::instance::LOG_CATEGORIES;

@@ -7,8 +7,8 @@ use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use curvebridge_fmi2::{Constructor, Error, Result};
 use curvebridge_fmi2::package::{FmuContents, write_fmu_for};
+use curvebridge_fmi2::{Constructor, Error, Result};
 
 use crate::types::*;
 

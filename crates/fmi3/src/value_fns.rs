@@ -349,14 +349,24 @@ pub unsafe fn set_float64(
     // SAFETY: per the function contract.
     unsafe {
         let holds = |i: &Instance, r, x: &f64| holds_value(|a, b| i.model.get_real(a, b), r, x);
-        set(c, f, VarType::Real, vr, n, value, n_values, holds, |i, r, v| {
-            if !curvebridge_cosim::all_finite(v)
-                && let Some(k) = v.iter().position(|x| !x.is_finite())
-            {
-                return Err(format!("value {} for vr {} is not finite", v[k], r[k]));
-            }
-            i.model.set_real(r, v).map_err(|e| e.to_string())
-        })
+        set(
+            c,
+            f,
+            VarType::Real,
+            vr,
+            n,
+            value,
+            n_values,
+            holds,
+            |i, r, v| {
+                if !curvebridge_cosim::all_finite(v)
+                    && let Some(k) = v.iter().position(|x| !x.is_finite())
+                {
+                    return Err(format!("value {} for vr {} is not finite", v[k], r[k]));
+                }
+                i.model.set_real(r, v).map_err(|e| e.to_string())
+            },
+        )
     }
 }
 
@@ -375,9 +385,17 @@ pub unsafe fn set_int32(
     // SAFETY: per the function contract.
     unsafe {
         let holds = |i: &Instance, r, x: &i32| holds_value(|a, b| i.model.get_integer(a, b), r, x);
-        set(c, f, VarType::Integer, vr, n, value, n_values, holds, |i, r, v| {
-            i.model.set_integer(r, v).map_err(|e| e.to_string())
-        })
+        set(
+            c,
+            f,
+            VarType::Integer,
+            vr,
+            n,
+            value,
+            n_values,
+            holds,
+            |i, r, v| i.model.set_integer(r, v).map_err(|e| e.to_string()),
+        )
     }
 }
 
@@ -396,9 +414,17 @@ pub unsafe fn set_boolean(
     // SAFETY: per the function contract.
     unsafe {
         let holds = |i: &Instance, r, x: &bool| holds_value(|a, b| i.model.get_boolean(a, b), r, x);
-        set(c, f, VarType::Boolean, vr, n, value, n_values, holds, |i, r, v| {
-            i.model.set_boolean(r, v).map_err(|e| e.to_string())
-        })
+        set(
+            c,
+            f,
+            VarType::Boolean,
+            vr,
+            n,
+            value,
+            n_values,
+            holds,
+            |i, r, v| i.model.set_boolean(r, v).map_err(|e| e.to_string()),
+        )
     }
 }
 
@@ -420,16 +446,27 @@ pub unsafe fn set_string(
             let x = c_str(*x).map(str::to_string);
             x.is_some_and(|x| holds_value(|a, b| i.model.get_string(a, b), r, &x))
         };
-        set(c, f, VarType::String, vr, n, value, n_values, holds, |i, r, v| {
-            let mut s = Vec::with_capacity(v.len());
-            for (k, &p) in v.iter().enumerate() {
-                s.push(
-                    c_str(p)
-                        .ok_or_else(|| format!("string for vr {} is NULL or not UTF-8", r[k]))?,
-                );
-            }
-            i.model.set_string(r, &s).map_err(|e| e.to_string())
-        })
+        set(
+            c,
+            f,
+            VarType::String,
+            vr,
+            n,
+            value,
+            n_values,
+            holds,
+            |i, r, v| {
+                let mut s = Vec::with_capacity(v.len());
+                for (k, &p) in v.iter().enumerate() {
+                    s.push(
+                        c_str(p).ok_or_else(|| {
+                            format!("string for vr {} is NULL or not UTF-8", r[k])
+                        })?,
+                    );
+                }
+                i.model.set_string(r, &s).map_err(|e| e.to_string())
+            },
+        )
     }
 }
 

@@ -59,7 +59,9 @@ impl Fmi3Vars {
             if next > MAX_REFS {
                 return Err(curvebridge_fmi2::Error::Variable {
                     at: format!("the variable table (types 1 to {})", t + 1),
-                    problem: format!("value references span more than {MAX_REFS} in FMI 3.0 numbering"),
+                    problem: format!(
+                        "value references span more than {MAX_REFS} in FMI 3.0 numbering"
+                    ),
                 });
             }
         }

@@ -195,12 +195,11 @@ impl Fmu3Subsystem {
                 origin.display()
             )));
         }
-        let api = Api3::load(&binary)
-            .map_err(|e| Error::Load(format!("{}: {e}", origin.display())))?;
+        let api =
+            Api3::load(&binary).map_err(|e| Error::Load(format!("{}: {e}", origin.display())))?;
         let log = LogEnv::new(options.debug_logging);
-        let nul = |what: &str| {
-            Error::Load(format!("{}: {what} contains a NUL byte", origin.display()))
-        };
+        let nul =
+            |what: &str| Error::Load(format!("{}: {what} contains a NUL byte", origin.display()));
         let c_name = CString::new(instance_name).map_err(|_| nul("the instance name"))?;
         let c_token = CString::new(md.guid.clone()).map_err(|_| nul("instantiationToken"))?;
         let res = curvebridge_fmi3::package::resource_path(&dir.join("resources"));
@@ -537,7 +536,8 @@ impl Subsystem for Fmu3Subsystem {
     fn reset(&mut self) -> Result<()> {
         // SAFETY: the instance is alive.
         let s = unsafe { (self.api.reset)(self.instance) };
-        self.check("fmi3Reset", s).map_err(|e| SubsystemError::State(e.to_string()))?;
+        self.check("fmi3Reset", s)
+            .map_err(|e| SubsystemError::State(e.to_string()))?;
         self.mode = Mode::Instantiated;
         Ok(())
     }

@@ -7,7 +7,6 @@ use std::path::Path;
 
 use curvebridge_cosim::{Result, Subsystem, Variable};
 
-use crate::Error;
 use crate::fmu::{FmuSubsystem, LoadOptions};
 use crate::fmu3::Fmu3Subsystem;
 use crate::model_description::ModelDescription;
@@ -22,18 +21,10 @@ impl LoadedFmu {
     /// Unzip (or use the unpacked directory), read, load and instantiate an FMU of either
     /// FMI version.
     pub fn load(path: &Path, instance_name: &str, options: &LoadOptions) -> crate::Result<Self> {
-        let origin = path.display().to_string();
-        let xml = if path.is_dir() {
-            std::fs::read(path.join("modelDescription.xml"))
-                .map_err(|e| Error::Load(format!("{origin}: cannot read modelDescription.xml: {e}")))?
-        } else {
-            curvebridge_fmi2::package::read_entry(path, "modelDescription.xml")?
-        };
-        let xml = String::from_utf8_lossy(&xml);
-        if !crate::model_description3::is_fmi3(&xml) {
+        let md = ModelDescription::from_fmu(path)?;
+        if !md.fmi_version.starts_with("3.") {
             return FmuSubsystem::load(path, instance_name, options).map(Self::Fmi2);
         }
-        let md = crate::model_description3::parse(&xml, &origin)?;
         let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu3-")?;
         Fmu3Subsystem::open(path, dir, unpacked, md, instance_name, options).map(Self::Fmi3)
     }

@@ -103,6 +103,7 @@ impl ModelDescription {
     }
 
     /// Read modelDescription.xml from an `.fmu` archive (or an unpacked FMU directory).
+    /// An FMI 3.0 description is read by [`crate::model_description3`] into this same form.
     pub fn from_fmu(path: &std::path::Path) -> crate::Result<Self> {
         let origin = path.display().to_string();
         let xml = if path.is_dir() {
@@ -115,6 +116,9 @@ impl ModelDescription {
                 Error::ModelDescription(format!("{origin}: modelDescription.xml is not UTF-8"))
             })?
         };
+        if crate::model_description3::is_fmi3(&xml) {
+            return crate::model_description3::parse(&xml, &origin);
+        }
         Self::parse(&xml, &origin)
     }
 

@@ -356,7 +356,9 @@ mod tests {
         let me = TINY.replace("<CoSimulation ", "<ModelExchange ");
         let err = parse(&me, "me.fmu").unwrap_err().to_string();
         assert!(err.contains("CoSimulation"), "{err}");
-        let err = parse("<fmiModelDescription", "cut.fmu").unwrap_err().to_string();
+        let err = parse("<fmiModelDescription", "cut.fmu")
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("cut.fmu"), "{err}");
     }
 }

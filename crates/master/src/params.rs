@@ -4,7 +4,7 @@
 //! the FMU is instantiated, before fmi2SetupExperiment (FMI 2.0.5 §4.2.4).
 
 use crate::error::Error;
-use crate::fmu::FmuSubsystem;
+use crate::loaded::LoadedFmu;
 use crate::ssp::SspParameter;
 use curvebridge_cosim::{Causality, Start, Subsystem, VarType};
 use curvebridge_fmi2::spelling::FmiName;
@@ -24,7 +24,7 @@ pub fn component_of(name: &str, components: &[String]) -> Option<usize> {
 /// Parse `<component>.<variable>=<value>`, the value read as the variable's type.
 pub fn parse_set(
     text: &str,
-    fmus: &[FmuSubsystem],
+    fmus: &[LoadedFmu],
     components: &[String],
 ) -> crate::Result<SspParameter> {
     let (name, value) = text.split_once('=').ok_or_else(|| {
@@ -74,7 +74,7 @@ pub fn parse_set(
 
 /// Set every value on its FMU, in order (a later value for a variable wins).
 pub fn apply(
-    fmus: &mut [FmuSubsystem],
+    fmus: &mut [LoadedFmu],
     components: &[String],
     values: &[SspParameter],
 ) -> crate::Result<()> {

@@ -3,7 +3,7 @@
 //! in each column name, and summarised by their extremes.
 
 use crate::error::Error;
-use crate::fmu::FmuSubsystem;
+use crate::loaded::LoadedFmu;
 use curvebridge_cosim::{Causality, Subsystem, VarType, Variable};
 
 /// A recorded column.
@@ -104,7 +104,7 @@ pub(crate) type Probes = (Vec<(usize, u32)>, Vec<Column>);
 /// Resolve `<component>.<variable>` names (longest component-name match), or take every
 /// Real output when `names` is empty.
 pub(crate) fn probes(
-    fmus: &[FmuSubsystem],
+    fmus: &[LoadedFmu],
     components: &[String],
     names: &[String],
 ) -> crate::Result<Probes> {

@@ -1,7 +1,8 @@
-//! Running an SSP system: load every FMU of the description as an [`FmuSubsystem`], check
-//! each connection and parameter against the FMUs' modelDescription.xml, apply the
-//! parameter values, and step the system with a `curvebridge_cosim::master` algorithm at a
-//! fixed communication step, recording chosen variables at an output interval.
+//! Running an SSP system: load every FMU of the description (FMI 2.0 or 3.0) as a
+//! [`LoadedFmu`], check each connection and parameter against the FMUs'
+//! modelDescription.xml, apply the parameter values, and step the system with a
+//! `curvebridge_cosim::master` algorithm at a fixed communication step, recording chosen
+//! variables at an output interval.
 //!
 //! Communication points are `t_k = start + k·h` (computed, not accumulated, so no drift
 //! reaches the FMUs). Any failure — a missing FMU, an unknown connector, a type or
@@ -9,7 +10,8 @@
 //! for steps, the time and status; dropping the [`CoSimulation`] frees every instance.
 
 use crate::error::Error;
-use crate::fmu::{FmuSubsystem, LoadOptions};
+use crate::fmu::LoadOptions;
+use crate::loaded::LoadedFmu;
 use crate::record::{self, Column, Recording};
 use crate::ssp::SspSystem;
 use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
@@ -130,7 +132,7 @@ impl CoSimulation {
                     c.source.display()
                 )));
             }
-            let mut f = FmuSubsystem::load(&c.source, &c.name, &settings.load)
+            let mut f = LoadedFmu::load(&c.source, &c.name, &settings.load)
                 .map_err(|e| Error::System(format!("component '{}': {e}", c.name)))?;
             if iterative
                 && !f
