@@ -51,7 +51,8 @@ def test_fmpy_validates_both_fmi3_fmus(fmi3):
         assert validate_fmu(str(fmu)) == [], name
         md = read_model_description(str(fmu))
         assert md.fmiVersion == "3.0" and md.coSimulation is not None
-        assert md.coSimulation.canGetAndSetFMUState and md.coSimulation.canSerializeFMUState
+        # fmpy keeps the FMI 2.0 attribute names, filled from the FMI 3.0 ones.
+        assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
         with zipfile.ZipFile(fmu) as z:
             assert f"binaries/x86_64-linux/{name}.so" in z.namelist()
 
