@@ -144,6 +144,9 @@ pub unsafe fn instantiate_co_simulation(
             .iter()
             .map(crate::instance::settable_states)
             .collect();
+        let index = curvebridge_fmi2::state_machine::VarIndex::new(model.subsystem.variables());
+        let real_runs =
+            curvebridge_fmi2::state_machine::RealRuns::new(model.subsystem.variables(), &index);
         let inst = Box::new(Instance {
             name: name.to_string(),
             token: md.token,
@@ -157,6 +160,7 @@ pub unsafe fn instantiate_co_simulation(
             model: model.subsystem,
             vars,
             settable,
+            real_runs,
             setup_done: false,
             initialized: false,
             start_time: 0.0,

@@ -125,6 +125,9 @@ pub struct Instance {
     pub vars: Fmi3Vars,
     /// Per subsystem variable (same index): [`settable_states`].
     pub settable: Vec<Mask>,
+    /// The FMI 2.0 layer's runs of consecutive Real references (Float64 keep the
+    /// subsystem's references): a coupling batch is checked in O(1).
+    pub real_runs: curvebridge_fmi2::state_machine::RealRuns,
     pub setup_done: bool,
     /// `Subsystem::initialize` has run with the current inputs (lazily in initialization
     /// mode, at the first output read after a set, at the latest on leaving it).
@@ -191,6 +194,14 @@ impl Instance {
         }
     }
 
+    /// Whether `vrs` is one run of Float64 variables (no `time`) settable in the current
+    /// state when `set`, or readable: the per-step path of a coupling batch.
+    pub fn real_block(&self, vrs: &[u32], set: bool) -> bool {
+        curvebridge_cosim::consecutive_run(vrs)
+            .and_then(|first| self.real_runs.block(first, vrs.len()))
+            .is_some_and(|m| !set || from_fmi2(m) & self.state as u8 != 0)
+    }
+
     /// The target of an FMI 3.0 reference if it is a variable of type `t` (`time` is a
     /// Float64).
     pub fn target(&self, t: VarType, vr: u32) -> Option<Target> {
@@ -206,8 +217,12 @@ impl Instance {
 /// or inputs; step mode — FMI 2.0's stepComplete — inputs and tunable parameters), so
 /// this is the FMI 2.0 layer's answer in FMI 3.0 states.
 pub fn settable_states(v: &Variable) -> Mask {
+    from_fmi2(curvebridge_fmi2::state_machine::settable_states(v))
+}
+
+/// An FMI 2.0 layer mask of settable states in FMI 3.0 states.
+pub fn from_fmi2(m2: curvebridge_fmi2::state_machine::Mask) -> Mask {
     use curvebridge_fmi2::state_machine::MachineState as Fmi2;
-    let m2 = curvebridge_fmi2::state_machine::settable_states(v);
     [
         (Fmi2::Instantiated, MachineState::Instantiated),
         (Fmi2::InitializationMode, MachineState::InitializationMode),

@@ -52,6 +52,9 @@ unsafe fn refs<'a>(
     }
     // SAFETY: per the function contract.
     let vrs = unsafe { std::slice::from_raw_parts(vr, n) };
+    if t == VarType::Real && inst.real_block(vrs, false) {
+        return Ok((vrs, false));
+    }
     let mut time = false;
     for &r in vrs {
         match inst.target(t, r) {
@@ -185,6 +188,11 @@ unsafe fn set<T: Copy>(
                 return fmi3Status::fmi3OK;
             }
             let vals = std::slice::from_raw_parts(value, n);
+            if t == VarType::Real && inst.real_block(vrs, true) {
+                // Float64 references are the subsystem's: the batch goes through as is.
+                let written = write(inst, vrs, vals);
+                return after_write(inst, f, written);
+            }
             let state = inst.state as u8;
             let mut keep = Vec::with_capacity(n);
             let mut unchanged = Vec::new();
@@ -222,16 +230,22 @@ unsafe fn set<T: Copy>(
             if sub.is_empty() {
                 return fmi3Status::fmi3OK;
             }
-            match write(inst, &sub, &vals) {
-                Ok(()) => {
-                    if inst.state == MachineState::InitializationMode {
-                        inst.initialized = false; // outputs read next reflect these values
-                    }
-                    fmi3Status::fmi3OK
-                }
-                Err(e) => inst.error(f, &e),
-            }
+            let written = write(inst, &sub, &vals);
+            after_write(inst, f, written)
         })
+    }
+}
+
+/// The status of a write; in initialization mode the outputs read next reflect it.
+fn after_write(inst: &mut Instance, f: &str, written: Result<(), String>) -> fmi3Status {
+    match written {
+        Ok(()) => {
+            if inst.state == MachineState::InitializationMode {
+                inst.initialized = false;
+            }
+            fmi3Status::fmi3OK
+        }
+        Err(e) => inst.error(f, &e),
     }
 }
 
