@@ -22,8 +22,14 @@ pub struct FmuContents<'a> {
     pub documentation: Vec<(String, Vec<u8>)>,
 }
 
-/// Write an `.fmu` archive.
+/// Write an `.fmu` archive (FMI 2.0: the binary in `binaries/linux64/`).
 pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<()> {
+    write_fmu_for(path, "linux64", c)
+}
+
+/// Write an `.fmu` archive with the binary in `binaries/<platform>/` (FMI 3.0 names the
+/// platform `x86_64-linux`).
+pub fn write_fmu_for(path: &Path, platform: &str, c: &FmuContents<'_>) -> Result<()> {
     let file = std::fs::File::create(path).map_err(|e| Error::io("create", path, e))?;
     let mut zip = zip::ZipWriter::new(std::io::BufWriter::new(file));
     let deflate = SimpleFileOptions::default()
@@ -35,7 +41,7 @@ pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<()> {
             c.model_description.as_bytes(),
         ),
         (
-            format!("binaries/linux64/{}.so", c.model_identifier),
+            format!("binaries/{platform}/{}.so", c.model_identifier),
             c.binary,
         ),
     ];
