@@ -11,10 +11,11 @@ use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use curvebridge_bridge::FEATURE_NAMES;
+use curvebridge_learn::Dataset;
 use curvebridge_learn::model::Predictor;
 use curvebridge_learn::run::{LearnConfig, learn_dataset, train_final};
 use curvebridge_learn::scaler::Scaler;
-use curvebridge_learn::{Dataset, kernel, ovr, smo};
+use curvebridge_learn::svm::{kernel, smo};
 
 fn fixture() -> Dataset {
     let names: Vec<String> = FEATURE_NAMES.iter().map(|s| s.to_string()).collect();
@@ -67,7 +68,16 @@ fn bench_binary(c: &mut Criterion) {
         })
     });
     g.bench_function("linfa_svm", |b| {
-        b.iter(|| black_box(ovr::fit_binary_linfa(z.view(), &y, cc, gamma, 1e-3)))
+        b.iter(|| {
+            use linfa::prelude::*;
+            let ds = linfa::Dataset::new(z.clone(), ndarray::Array1::from(y.clone()));
+            let params = linfa_svm::Svm::<f64, bool>::params()
+                .gaussian_kernel(1.0 / gamma)
+                .pos_neg_weights(cc, cc)
+                .eps(1e-3)
+                .shrinking(false);
+            black_box(params.fit(&ds).expect("linfa-svm fit"))
+        })
     });
     g.finish();
 }

@@ -22,7 +22,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{LearnError, Result};
-use crate::{kernel, ovr, smo};
+use crate::svm::{kernel, ovr, smo};
 
 /// Cross-validation settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -4,8 +4,8 @@
 //! - [`dataset`]: reading the labelled `dataset.csv` (feature names are a parameter);
 //! - [`fisher`]: Fisher score (seed eq. 13) and ranking;
 //! - [`scaler`]: standardisation on a training set;
-//! - [`kernel`], [`smo`], [`ovr`]: the RBF one-vs-rest SVM (own SMO on a shared kernel
-//!   matrix, checked against linfa-svm);
+//! - [`svm`]: the RBF one-vs-rest SVM (`svm::kernel`, `svm::smo`, `svm::ovr`: own SMO on a
+//!   shared kernel matrix, checked against linfa-svm in the tests);
 //! - [`cv`]: stratified k-fold cross-validation over a logarithmic C–γ grid;
 //! - [`tasks`]: the six tasks of seed Table 2 and accuracy against the number of features;
 //! - [`model`]: the model file and the fast predictor;
@@ -16,12 +16,10 @@ pub mod dataset;
 pub mod error;
 pub mod fisher;
 pub mod input;
-pub mod kernel;
 pub mod model;
-pub mod ovr;
 pub mod run;
 pub mod scaler;
-pub mod smo;
+pub mod svm;
 pub mod synthetic;
 pub mod tasks;
 

@@ -10,8 +10,8 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{LearnError, Result, io_err};
-use crate::ovr::{SvmModel, argmax_class};
 use crate::scaler::Scaler;
+use crate::svm::ovr::{SvmModel, argmax_class};
 
 /// Schema name written in every model file.
 pub const MODEL_SCHEMA: &str = "curvebridge-learn-model";

@@ -27,10 +27,11 @@ use curvebridge_plot::{BarChart, BarGroup, Figure, Heatmap, LinePlot, Series};
 use crate::cv::{self, CvConfig};
 use crate::dataset::Dataset;
 use crate::error::{LearnError, Result, io_err};
+use crate::fisher;
 use crate::model::{MODEL_SCHEMA, MODEL_SCHEMA_VERSION, ModelFile, TrainingInfo};
 use crate::scaler::Scaler;
+use crate::svm::{kernel, ovr};
 use crate::tasks::{self, SEED_BEST_ACCURACY_PCT, TaskResult};
-use crate::{fisher, kernel, ovr};
 
 /// Settings of the learning stage.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -20,8 +20,9 @@ use serde::Serialize;
 use crate::cv::{self, CvChoice, CvConfig};
 use crate::dataset::Dataset;
 use crate::error::{LearnError, Result};
+use crate::fisher;
 use crate::scaler::Scaler;
-use crate::{fisher, kernel, ovr};
+use crate::svm::{kernel, ovr};
 
 /// Test speed of tasks 1–5 (km/h), seed Table 2.
 pub const LEAVE_OUT_SPEEDS_KMH: [f64; 5] = [80.0, 70.0, 60.0, 50.0, 40.0];

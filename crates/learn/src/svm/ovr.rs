@@ -4,10 +4,10 @@
 //!
 //! A class with no sample in a training set gets no classifier and is never predicted.
 
-use ndarray::{Array1, ArrayView2};
+use ndarray::ArrayView2;
 use serde::{Deserialize, Serialize};
 
-use crate::smo::{self, BinarySolution};
+use super::smo::{self, BinarySolution};
 
 /// A one-vs-rest fit on a precomputed kernel matrix of its training samples.
 #[derive(Debug, Clone)]
@@ -136,68 +136,11 @@ pub(crate) fn argmax_class(classes: &[u32], f: &[f64]) -> u32 {
     best.1
 }
 
-/// Train one binary RBF C-SVC with linfa-svm's SMO (eps = 1/γ, tolerance `tol`, no
-/// shrinking: see numerics.md) and return it in this crate's form: signed coefficients
-/// per training sample and ρ. Used as the reference implementation in tests and benches.
-pub fn fit_binary_linfa(
-    z: ArrayView2<f64>,
-    y: &[bool],
-    c: f64,
-    gamma: f64,
-    tol: f64,
-) -> BinarySolution {
-    use linfa::prelude::*;
-    use linfa_svm::Svm;
-    let ds = linfa::Dataset::new(z.to_owned(), Array1::from(y.to_vec()));
-    let svm = Svm::<f64, bool>::params()
-        .gaussian_kernel(1.0 / gamma)
-        .pos_neg_weights(c, c)
-        .eps(tol)
-        .shrinking(false)
-        .fit(&ds)
-        .expect("linfa-svm fit with valid parameters");
-    let thr = 100.0 * f64::EPSILON;
-    BinarySolution {
-        coef: svm
-            .alpha
-            .iter()
-            .map(|a| if a.abs() > thr { *a } else { 0.0 })
-            .collect(),
-        rho: svm.rho,
-        iterations: 0,
-    }
-}
-
-/// linfa-svm's own decision value (`weighted_sum − rho`) of `x` for a model fitted like
-/// [`fit_binary_linfa`]; for tests.
-pub fn linfa_decision(
-    z: ArrayView2<f64>,
-    y: &[bool],
-    c: f64,
-    gamma: f64,
-    tol: f64,
-    x: ArrayView2<f64>,
-) -> Vec<f64> {
-    use linfa::prelude::*;
-    use linfa_svm::Svm;
-    let ds = linfa::Dataset::new(z.to_owned(), Array1::from(y.to_vec()));
-    let svm = Svm::<f64, bool>::params()
-        .gaussian_kernel(1.0 / gamma)
-        .pos_neg_weights(c, c)
-        .eps(tol)
-        .shrinking(false)
-        .fit(&ds)
-        .expect("linfa-svm fit with valid parameters");
-    x.rows()
-        .into_iter()
-        .map(|r| svm.weighted_sum(&r) - svm.rho)
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel;
+    use crate::svm::kernel;
+    use crate::svm::linfa_ref::{fit_binary_linfa, linfa_decision};
     use crate::synthetic;
 
     fn small() -> (ndarray::Array2<f64>, Vec<u32>) {
