@@ -12,3 +12,5 @@ pub mod kernel;
 mod linfa_ref;
 pub mod ovr;
 pub mod smo;
+#[cfg(test)]
+mod smo_reference;

@@ -10,13 +10,27 @@
 //! gradient is rebuilt before the final optimality check (libsvm's shrinking heuristic,
 //! Joachims 1999; it changes the path, not the optimum).
 //!
+//! How it is fast without changing a bit of the result (`smo_reference` holds the plain
+//! form; the tests require equal iterations, coefficients and ρ):
+//! - it keeps G = y∇ (y = ±1, so every product by y is an exact sign change);
+//! - the active variables are packed in a contiguous working set (ascending index, the plain
+//!   form's order) with their own copy of the kernel block, rebuilt only when shrinking
+//!   changes the set, so the per-iteration loops run over contiguous slices;
+//! - the first index i of the working pair is found by a lane-wise arg-max (the last
+//!   maximal index, as the plain loop's `>=`), and the second only among the candidates
+//!   with a positive gain b = max + G_t (gathered without branches), in index order with
+//!   the plain form's comparisons.
+//!
 //! Why not linfa-svm's SMO for training: it recomputes the kernel matrix for every fit and
-//! has no way to share it, while the grid search fits 5 one-vs-rest classifiers × 5 folds ×
+//! has no way to share it, while the grid search fits one-vs-rest classifiers × folds ×
 //! every C on the same kernel matrix. This solver is checked against linfa-svm's decision
 //! values in the tests (`ovr::tests`), and `benches/learning.rs` compares their speed.
 
 /// Kernel value clipped below this in the quadratic coefficient (libsvm's TAU).
-const TAU: f64 = 1e-12;
+pub(super) const TAU: f64 = 1e-12;
+
+/// Lanes of the arg-max in the working-pair selection.
+const LANES: usize = 4;
 
 /// Solution of one binary problem.
 #[derive(Debug, Clone)]
@@ -35,6 +49,396 @@ pub fn solve(k: &[f64], y: &[bool], c: f64, tol: f64) -> BinarySolution {
     solve_from(k, y, c, tol, None)
 }
 
+/// ±1 labels.
+pub(super) fn signs(y: &[bool]) -> Vec<f64> {
+    y.iter().map(|&p| if p { 1.0 } else { -1.0 }).collect()
+}
+
+/// The starting multipliers: `start` if it is feasible for this C (0 ≤ α ≤ C, yᵀα = 0),
+/// else zero.
+pub(super) fn start_alpha(start: Option<&[f64]>, ys: &[f64], c: f64) -> Vec<f64> {
+    let n = ys.len();
+    let feasible = |a: &[f64]| {
+        a.len() == n
+            && a.iter().all(|v| (0.0..=c).contains(v))
+            && a.iter().zip(ys).map(|(a, y)| a * y).sum::<f64>().abs()
+                <= 1e-9 * (1.0 + c * n as f64)
+    };
+    match start {
+        Some(a) if feasible(a) => a.to_vec(),
+        _ => vec![0.0; n],
+    }
+}
+
+/// ρ from the final y∇: mean of y∇ over free vectors, else the middle of the feasible
+/// interval (libsvm's `calculate_rho`).
+pub(super) fn rho_of(alpha: &[f64], yg: impl Fn(usize) -> f64, ys: &[f64], c: f64) -> f64 {
+    let (mut ub, mut lb) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut sum_free, mut n_free) = (0.0, 0usize);
+    for t in 0..ys.len() {
+        let v = yg(t);
+        if alpha[t] >= c {
+            if ys[t] < 0.0 {
+                ub = ub.min(v);
+            } else {
+                lb = lb.max(v);
+            }
+        } else if alpha[t] <= 0.0 {
+            if ys[t] > 0.0 {
+                ub = ub.min(v);
+            } else {
+                lb = lb.max(v);
+            }
+        } else {
+            n_free += 1;
+            sum_free += v;
+        }
+    }
+    if n_free > 0 {
+        sum_free / n_free as f64
+    } else {
+        0.5 * (ub + lb)
+    }
+}
+
+/// Whether variable t is in I_up (it may move up along y) and in I_low.
+fn up_low(a: f64, y: f64, c: f64) -> (bool, bool) {
+    (
+        (y > 0.0 && a < c) || (y < 0.0 && a > 0.0),
+        (y > 0.0 && a > 0.0) || (y < 0.0 && a < c),
+    )
+}
+
+/// The state of one solve: full-index arrays and the packed working set.
+struct Solver<'a> {
+    k: &'a [f64],
+    n: usize,
+    c: f64,
+    ys: Vec<f64>,
+    /// α, full index.
+    alpha: Vec<f64>,
+    /// G = y∇, full index (up to date on the active set only between [`Solver::sync`]s).
+    yg: Vec<f64>,
+    /// y Ḡ with Ḡ_t = Σ_{s: α_s = C} C Q_ts (to rebuild shrunk gradients).
+    ygbar: Vec<f64>,
+    /// Active variables, ascending.
+    active: Vec<usize>,
+    /// Packed working set: G, α, y, K_tt, I_up, I_low per active position.
+    w_yg: Vec<f64>,
+    w_alpha: Vec<f64>,
+    w_ys: Vec<f64>,
+    w_diag: Vec<f64>,
+    w_up: Vec<bool>,
+    w_low: Vec<bool>,
+    /// Kernel block of the active set (empty when every variable is active: `k` serves).
+    w_k: Vec<f64>,
+    /// Candidate positions of the second index (scratch).
+    cand: Vec<usize>,
+}
+
+impl<'a> Solver<'a> {
+    fn new(k: &'a [f64], y: &[bool], c: f64, start: Option<&[f64]>) -> Solver<'a> {
+        let n = y.len();
+        let ys = signs(y);
+        let alpha = start_alpha(start, &ys, c);
+        // G = y(Qα − e): −y, plus Σ_s y_s α_s K_s· (Q_ts = y_t y_s K_ts).
+        let mut yg: Vec<f64> = ys.iter().map(|y| -y).collect();
+        let mut ygbar = vec![0.0; n];
+        for s in 0..n {
+            let ks = &k[s * n..(s + 1) * n];
+            if alpha[s] != 0.0 {
+                let w = ys[s] * alpha[s];
+                for (g, kv) in yg.iter_mut().zip(ks) {
+                    *g += w * kv;
+                }
+            }
+        }
+        for s in 0..n {
+            if alpha[s] >= c {
+                let ks = &k[s * n..(s + 1) * n];
+                let w = ys[s] * c;
+                for (g, kv) in ygbar.iter_mut().zip(ks) {
+                    *g += w * kv;
+                }
+            }
+        }
+        let mut s = Solver {
+            k,
+            n,
+            c,
+            ys,
+            alpha,
+            yg,
+            ygbar,
+            active: (0..n).collect(),
+            w_yg: Vec::with_capacity(n),
+            w_alpha: Vec::with_capacity(n),
+            w_ys: Vec::with_capacity(n),
+            w_diag: Vec::with_capacity(n),
+            w_up: Vec::with_capacity(n),
+            w_low: Vec::with_capacity(n),
+            w_k: Vec::new(),
+            cand: vec![0; n],
+        };
+        s.pack();
+        s
+    }
+
+    /// Copy the active variables into the working set (and their kernel block).
+    fn pack(&mut self) {
+        let (n, c) = (self.n, self.c);
+        self.w_yg.clear();
+        self.w_alpha.clear();
+        self.w_ys.clear();
+        self.w_diag.clear();
+        self.w_up.clear();
+        self.w_low.clear();
+        for &t in &self.active {
+            let (a, y) = (self.alpha[t], self.ys[t]);
+            self.w_yg.push(self.yg[t]);
+            self.w_alpha.push(a);
+            self.w_ys.push(y);
+            self.w_diag.push(self.k[t * n + t]);
+            let (u, l) = up_low(a, y, c);
+            self.w_up.push(u);
+            self.w_low.push(l);
+        }
+        self.w_k.clear();
+        if self.active.len() < n {
+            for &s in &self.active {
+                let row = &self.k[s * n..(s + 1) * n];
+                self.w_k.extend(self.active.iter().map(|&t| row[t]));
+            }
+        }
+    }
+
+    /// Write the working set's α and G back to the full arrays.
+    fn sync(&mut self) {
+        for (p, &t) in self.active.iter().enumerate() {
+            self.alpha[t] = self.w_alpha[p];
+            self.yg[t] = self.w_yg[p];
+        }
+    }
+
+    /// Kernel row of active position p over the active positions.
+    fn w_row(&self, p: usize) -> &[f64] {
+        let a = self.active.len();
+        if a == self.n {
+            &self.k[p * a..(p + 1) * a]
+        } else {
+            &self.w_k[p * a..(p + 1) * a]
+        }
+    }
+
+    /// (max over I_up of −G, max over I_low of G) on the working set.
+    fn max_violations(&self) -> (f64, f64) {
+        let (mut g1, mut g2) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for p in 0..self.w_yg.len() {
+            let v = self.w_yg[p];
+            if self.w_up[p] {
+                g1 = g1.max(-v);
+            }
+            if self.w_low[p] {
+                g2 = g2.max(v);
+            }
+        }
+        (g1, g2)
+    }
+
+    /// Rebuild G of the variables outside the active set (all at a bound):
+    /// yḠ − y + Σ_{free s} y_s α_s K_s·. Needs [`Solver::sync`] first.
+    fn reconstruct_gradient(&mut self) {
+        let n = self.n;
+        if self.active.len() == n {
+            return;
+        }
+        let mut is_active = vec![false; n];
+        for &t in &self.active {
+            is_active[t] = true;
+        }
+        let inactive: Vec<usize> = (0..n).filter(|&t| !is_active[t]).collect();
+        for &t in &inactive {
+            self.yg[t] = self.ygbar[t] - self.ys[t];
+        }
+        for &s in &self.active {
+            if self.alpha[s] > 0.0 && self.alpha[s] < self.c {
+                let ks = &self.k[s * n..(s + 1) * n];
+                let w = self.ys[s] * self.alpha[s];
+                for &t in &inactive {
+                    self.yg[t] += w * ks[t];
+                }
+            }
+        }
+    }
+
+    /// Make every variable active again (rebuilding the shrunk gradients).
+    fn unshrink(&mut self) {
+        self.sync();
+        self.reconstruct_gradient();
+        self.active = (0..self.n).collect();
+        self.pack();
+    }
+
+    /// The shrinking step: unshrink once near the optimum, then drop the variables that
+    /// cannot enter the next working set.
+    fn shrink(&mut self, unshrunk: &mut bool, tol: f64) {
+        let (g1, g2) = self.max_violations();
+        if !*unshrunk && g1 + g2 <= 10.0 * tol {
+            *unshrunk = true;
+            self.unshrink();
+        }
+        let before = self.active.len();
+        let keep: Vec<bool> = (0..before)
+            .map(|p| {
+                let g = self.w_ys[p] * self.w_yg[p];
+                !shrinkable(self.w_alpha[p], self.w_ys[p], g, g1, g2, self.c)
+            })
+            .collect();
+        if keep.iter().all(|&k| k) {
+            return;
+        }
+        self.sync();
+        let mut p = 0;
+        self.active.retain(|_| {
+            p += 1;
+            keep[p - 1]
+        });
+        self.pack();
+    }
+
+    /// Position of the working pair's first index: the last maximiser of −G over I_up.
+    fn select_i(&self) -> Option<usize> {
+        let yg = &self.w_yg[..];
+        let up = &self.w_up[..yg.len()];
+        let a = yg.len();
+        let mut m = [f64::NEG_INFINITY; LANES];
+        let mut id = [usize::MAX; LANES];
+        let chunks = a / LANES;
+        for ch in 0..chunks {
+            for l in 0..LANES {
+                let p = ch * LANES + l;
+                let v = -yg[p];
+                let take = up[p] & (v >= m[l]);
+                m[l] = if take { v } else { m[l] };
+                id[l] = if take { p } else { id[l] };
+            }
+        }
+        let mut best = (f64::NEG_INFINITY, usize::MAX);
+        for l in 0..LANES {
+            if id[l] != usize::MAX
+                && (best.1 == usize::MAX || m[l] > best.0 || (m[l] == best.0 && id[l] > best.1))
+            {
+                best = (m[l], id[l]);
+            }
+        }
+        for p in chunks * LANES..a {
+            let v = -yg[p];
+            if up[p] && (best.1 == usize::MAX || v >= best.0) {
+                best = (v, p);
+            }
+        }
+        (best.1 != usize::MAX).then_some(best.1)
+    }
+
+    /// Working-set selection (Fan et al. 2005, WSS 2) on the working set: positions (i, j),
+    /// `None` when the maximal violation is below `tol`.
+    fn select_pair(&mut self, tol: f64) -> Option<(usize, usize)> {
+        let i = self.select_i()?;
+        let gmax = -self.w_yg[i];
+        let a = self.w_yg.len();
+        // Candidates: I_low with a positive gain b = gmax + G_t (branch-free compaction).
+        let mut cnt = 0;
+        for (p, (&v, &low)) in self.w_yg.iter().zip(&self.w_low[..a]).enumerate() {
+            self.cand[cnt] = p;
+            cnt += (low & (gmax + v > 0.0)) as usize;
+        }
+        if cnt == 0 {
+            return None;
+        }
+        let ki = self.w_row(i);
+        let kii = ki[i];
+        let mut gmax2 = f64::NEG_INFINITY;
+        let mut j = usize::MAX;
+        // Maximise b²/q (the objective decrease) without dividing: b²·q_best ≥ b_best²·q.
+        let (mut bb_best, mut q_best) = (0.0f64, 1.0f64);
+        for &p in &self.cand[..cnt] {
+            // Every I_low value above −gmax is a candidate, so their maximum is M(α).
+            let v = self.w_yg[p];
+            if v >= gmax2 {
+                gmax2 = v;
+            }
+            let b = gmax + v;
+            let mut q = kii + self.w_diag[p] - 2.0 * ki[p];
+            if q <= 0.0 {
+                q = TAU;
+            }
+            let bb = b * b;
+            if bb * q_best >= bb_best * q {
+                bb_best = bb;
+                q_best = q;
+                j = p;
+            }
+        }
+        if gmax + gmax2 < tol || j == usize::MAX {
+            return None;
+        }
+        Some((i, j))
+    }
+
+    /// The analytic step on the pair at positions (i, j) and the gradient update.
+    fn step(&mut self, i: usize, j: usize) {
+        let (c, n) = (self.c, self.n);
+        let a = self.w_yg.len();
+        let (yi, yj) = (self.w_ys[i], self.w_ys[j]);
+        let (ai_old, aj_old) = (self.w_alpha[i], self.w_alpha[j]);
+        let (ai, aj) = {
+            let (ki, kj) = (self.w_row(i), self.w_row(j));
+            pair_update(
+                ai_old,
+                aj_old,
+                yi != yj,
+                yi * self.w_yg[i],
+                yj * self.w_yg[j],
+                ki[i] + kj[j] - 2.0 * ki[j],
+                c,
+            )
+        };
+        self.w_alpha[i] = ai;
+        self.w_alpha[j] = aj;
+        for (p, alpha) in [(i, ai), (j, aj)] {
+            let (u, l) = up_low(alpha, self.w_ys[p], c);
+            self.w_up[p] = u;
+            self.w_low[p] = l;
+        }
+        // G_t += K_ti y_i Δα_i + K_tj y_j Δα_j on the working set.
+        let di = yi * (ai - ai_old);
+        let dj = yj * (aj - aj_old);
+        {
+            let full = a == n;
+            let (ki, kj) = if full {
+                (&self.k[i * a..(i + 1) * a], &self.k[j * a..(j + 1) * a])
+            } else {
+                (&self.w_k[i * a..(i + 1) * a], &self.w_k[j * a..(j + 1) * a])
+            };
+            for ((g, x), z) in self.w_yg[..a].iter_mut().zip(ki).zip(kj) {
+                *g += x * di + z * dj;
+            }
+        }
+        // Ḡ follows the changes of upper-bound membership (full rows).
+        for (p, old, new) in [(i, ai_old, ai), (j, aj_old, aj)] {
+            let (was, is) = (old >= c, new >= c);
+            if was != is {
+                let t = self.active[p];
+                let w = if is { c } else { -c } * self.ys[t];
+                let row = &self.k[t * n..(t + 1) * n];
+                for (g, kv) in self.ygbar.iter_mut().zip(row) {
+                    *g += w * kv;
+                }
+            }
+        }
+    }
+}
+
 /// As [`solve`], starting from the multipliers `start` (α ≥ 0, one per sample, e.g. the
 /// solution of a neighbouring problem on the same samples and labels). A start that is not
 /// feasible for this C (some α > C or yᵀα ≠ 0) is ignored. The optimum is the same; only
@@ -48,63 +452,23 @@ pub fn solve_from(
 ) -> BinarySolution {
     let n = y.len();
     assert_eq!(k.len(), n * n, "kernel matrix is n×n");
-    let ys: Vec<f64> = y.iter().map(|&p| if p { 1.0 } else { -1.0 }).collect();
-    let feasible = |a: &[f64]| {
-        a.len() == n
-            && a.iter().all(|v| (0.0..=c).contains(v))
-            && a.iter().zip(&ys).map(|(a, y)| a * y).sum::<f64>().abs()
-                <= 1e-9 * (1.0 + c * n as f64)
-    };
-    let mut alpha = match start {
-        Some(a) if feasible(a) => a.to_vec(),
-        _ => vec![0.0; n],
-    };
-    // ∇ = Qα − e.
-    let mut grad = vec![-1.0; n];
-    for s in 0..n {
-        if alpha[s] != 0.0 {
-            let ks = &k[s * n..(s + 1) * n];
-            let w = ys[s] * alpha[s];
-            for t in 0..n {
-                grad[t] += ys[t] * w * ks[t];
-            }
-        }
-    }
-    // Ḡ_t = Σ_{s: α_s = C} C Q_ts, to rebuild the gradient of shrunk variables.
-    let mut gbar = vec![0.0; n];
-    for s in 0..n {
-        if alpha[s] >= c {
-            let ks = &k[s * n..(s + 1) * n];
-            for t in 0..n {
-                gbar[t] += ys[t] * ys[s] * c * ks[t];
-            }
-        }
-    }
+    let mut s = Solver::new(k, y, c, start);
     let max_iter = (100 * n).max(10_000_000);
-    let diag: Vec<f64> = (0..n).map(|t| k[t * n + t]).collect();
     let mut iterations = 0;
-    let mut active: Vec<usize> = (0..n).collect();
     let mut unshrunk = false;
     let mut counter = n.min(1000) + 1;
     while iterations < max_iter {
         counter -= 1;
         if counter == 0 {
             counter = n.min(1000);
-            let (g1, g2) = max_violations(&active, &alpha, &grad, &ys, c);
-            if !unshrunk && g1 + g2 <= 10.0 * tol {
-                unshrunk = true;
-                reconstruct_gradient(k, &ys, &alpha, &gbar, &mut grad, &active, c);
-                active = (0..n).collect();
-            }
-            active.retain(|&t| !shrinkable(alpha[t], ys[t], grad[t], g1, g2, c));
+            s.shrink(&mut unshrunk, tol);
         }
-        let (i, j) = match select_pair(k, &diag, &active, &alpha, &grad, &ys, c, tol) {
+        let (i, j) = match s.select_pair(tol) {
             Some(p) => p,
-            None if active.len() < n => {
+            None if s.active.len() < n => {
                 // Optimal on the active set: check on all variables.
-                reconstruct_gradient(k, &ys, &alpha, &gbar, &mut grad, &active, c);
-                active = (0..n).collect();
-                match select_pair(k, &diag, &active, &alpha, &grad, &ys, c, tol) {
+                s.unshrink();
+                match s.select_pair(tol) {
                     Some(p) => {
                         counter = 1;
                         p
@@ -115,69 +479,15 @@ pub fn solve_from(
             None => break,
         };
         iterations += 1;
-        let ki = &k[i * n..(i + 1) * n];
-        let kj = &k[j * n..(j + 1) * n];
-        let (ai_old, aj_old) = (alpha[i], alpha[j]);
-        let (ai, aj) = pair_update(
-            ai_old,
-            aj_old,
-            ys[i] != ys[j],
-            grad[i],
-            grad[j],
-            ki[i] + kj[j] - 2.0 * ki[j],
-            c,
-        );
-        alpha[i] = ai;
-        alpha[j] = aj;
-        // ∇_t += Q_ti Δα_i + Q_tj Δα_j with Q_ti = y_t y_i K_ti, on the active set.
-        let di = ys[i] * (ai - ai_old);
-        let dj = ys[j] * (aj - aj_old);
-        for &t in &active {
-            grad[t] += ys[t] * (ki[t] * di + kj[t] * dj);
-        }
-        // Ḡ follows the changes of upper-bound membership.
-        for (idx, old, new, row) in [(i, ai_old, ai, ki), (j, aj_old, aj, kj)] {
-            let (was, is) = (old >= c, new >= c);
-            if was != is {
-                let w = if is { c } else { -c } * ys[idx];
-                for t in 0..n {
-                    gbar[t] += ys[t] * w * row[t];
-                }
-            }
-        }
+        s.step(i, j);
     }
-    if active.len() < n {
-        reconstruct_gradient(k, &ys, &alpha, &gbar, &mut grad, &active, c);
+    s.sync();
+    if s.active.len() < n {
+        s.reconstruct_gradient();
     }
-    // ρ: mean of y∇ over free vectors, else the middle of the feasible interval.
-    let (mut ub, mut lb) = (f64::INFINITY, f64::NEG_INFINITY);
-    let (mut sum_free, mut n_free) = (0.0, 0usize);
-    for t in 0..n {
-        let yg = ys[t] * grad[t];
-        if alpha[t] >= c {
-            if ys[t] < 0.0 {
-                ub = ub.min(yg);
-            } else {
-                lb = lb.max(yg);
-            }
-        } else if alpha[t] <= 0.0 {
-            if ys[t] > 0.0 {
-                ub = ub.min(yg);
-            } else {
-                lb = lb.max(yg);
-            }
-        } else {
-            n_free += 1;
-            sum_free += yg;
-        }
-    }
-    let rho = if n_free > 0 {
-        sum_free / n_free as f64
-    } else {
-        0.5 * (ub + lb)
-    };
+    let rho = rho_of(&s.alpha, |t| s.yg[t], &s.ys, c);
     BinarySolution {
-        coef: alpha.iter().zip(&ys).map(|(a, y)| a * y).collect(),
+        coef: s.alpha.iter().zip(&s.ys).map(|(a, y)| a * y).collect(),
         rho,
         iterations,
     }
@@ -185,7 +495,7 @@ pub fn solve_from(
 
 /// The new (α_i, α_j) of the analytic two-variable step (libsvm's update, clipped to the
 /// box); `opposite` when y_i ≠ y_j, `quad` = K_ii + K_jj − 2K_ij.
-fn pair_update(
+pub(super) fn pair_update(
     ai_old: f64,
     aj_old: f64,
     opposite: bool,
@@ -246,23 +556,8 @@ fn pair_update(
     (ai, aj)
 }
 
-/// (max over I_up of −y∇, max over I_low of y∇) on the active set.
-fn max_violations(active: &[usize], alpha: &[f64], grad: &[f64], ys: &[f64], c: f64) -> (f64, f64) {
-    let (mut g1, mut g2) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
-    for &t in active {
-        let v = ys[t] * grad[t];
-        if (ys[t] > 0.0 && alpha[t] < c) || (ys[t] < 0.0 && alpha[t] > 0.0) {
-            g1 = g1.max(-v);
-        }
-        if (ys[t] > 0.0 && alpha[t] > 0.0) || (ys[t] < 0.0 && alpha[t] < c) {
-            g2 = g2.max(v);
-        }
-    }
-    (g1, g2)
-}
-
 /// libsvm's `be_shrunk`: a bounded variable that cannot enter the next working set.
-fn shrinkable(a: f64, y: f64, g: f64, g1: f64, g2: f64, c: f64) -> bool {
+pub(super) fn shrinkable(a: f64, y: f64, g: f64, g1: f64, g2: f64, c: f64) -> bool {
     if a >= c {
         if y > 0.0 { -g > g1 } else { -g > g2 }
     } else if a <= 0.0 {
@@ -270,99 +565,6 @@ fn shrinkable(a: f64, y: f64, g: f64, g1: f64, g2: f64, c: f64) -> bool {
     } else {
         false
     }
-}
-
-/// Rebuild ∇ of the variables outside `active` (all at a bound): Ḡ − 1 + Σ_free α_s Q_s·.
-fn reconstruct_gradient(
-    k: &[f64],
-    ys: &[f64],
-    alpha: &[f64],
-    gbar: &[f64],
-    grad: &mut [f64],
-    active: &[usize],
-    c: f64,
-) {
-    let n = ys.len();
-    if active.len() == n {
-        return;
-    }
-    let mut is_active = vec![false; n];
-    for &t in active {
-        is_active[t] = true;
-    }
-    let inactive: Vec<usize> = (0..n).filter(|&t| !is_active[t]).collect();
-    for &t in &inactive {
-        grad[t] = gbar[t] - 1.0;
-    }
-    for &s in active {
-        if alpha[s] > 0.0 && alpha[s] < c {
-            let ks = &k[s * n..(s + 1) * n];
-            let w = ys[s] * alpha[s];
-            for &t in &inactive {
-                grad[t] += ys[t] * w * ks[t];
-            }
-        }
-    }
-}
-
-/// Working-set selection (Fan et al. 2005, WSS 2) on the active set; `None` when the
-/// maximal violation is below `tol`.
-#[allow(clippy::too_many_arguments)]
-fn select_pair(
-    k: &[f64],
-    diag: &[f64],
-    active: &[usize],
-    alpha: &[f64],
-    grad: &[f64],
-    ys: &[f64],
-    c: f64,
-    tol: f64,
-) -> Option<(usize, usize)> {
-    let mut gmax = f64::NEG_INFINITY;
-    let mut i = usize::MAX;
-    for &t in active {
-        if (ys[t] > 0.0 && alpha[t] < c) || (ys[t] < 0.0 && alpha[t] > 0.0) {
-            let v = -ys[t] * grad[t];
-            if v >= gmax {
-                gmax = v;
-                i = t;
-            }
-        }
-    }
-    if i == usize::MAX {
-        return None;
-    }
-    let n = diag.len();
-    let ki = &k[i * n..(i + 1) * n];
-    let mut gmax2 = f64::NEG_INFINITY;
-    let mut j = usize::MAX;
-    // Maximise b²/a (the objective decrease) without dividing: b²·a_best ≥ b_best²·a.
-    let (mut bb_best, mut a_best) = (0.0f64, 1.0f64);
-    for &t in active {
-        if (ys[t] > 0.0 && alpha[t] > 0.0) || (ys[t] < 0.0 && alpha[t] < c) {
-            let v = ys[t] * grad[t];
-            if v >= gmax2 {
-                gmax2 = v;
-            }
-            let b = gmax + v;
-            if b > 0.0 {
-                let mut a = ki[i] + diag[t] - 2.0 * ki[t];
-                if a <= 0.0 {
-                    a = TAU;
-                }
-                let bb = b * b;
-                if bb * a_best >= bb_best * a {
-                    bb_best = bb;
-                    a_best = a;
-                    j = t;
-                }
-            }
-        }
-    }
-    if gmax + gmax2 < tol || j == usize::MAX {
-        return None;
-    }
-    Some((i, j))
 }
 
 #[cfg(test)]
@@ -390,5 +592,47 @@ mod tests {
         let k: Vec<f64> = (0..4).map(|p| x[p / 2] * x[p % 2]).collect();
         let s = solve(&k, &[true, false], 0.1, 1e-10);
         assert!((s.coef[0] - 0.1).abs() < 1e-12 && (s.coef[1] + 0.1).abs() < 1e-12);
+    }
+
+    /// The packed solver against the plain form (`smo_reference`), bit for bit: equal
+    /// iterations, coefficients and ρ, cold and warm-started, over C from 0.1 to 1000 (the
+    /// large C shrink, unshrink and re-check the full set many times).
+    #[test]
+    fn packed_solver_equals_plain_form_bit_for_bit() {
+        use crate::svm::{kernel, smo_reference};
+        let ds = crate::synthetic::dataset(150, 5, 4, 11);
+        let z = crate::scaler::Scaler::fit(ds.x.view()).transform(ds.x.view());
+        let d2 = kernel::sq_dists(z.view());
+        let mut shrunk_runs = 0;
+        for gamma in [0.01, 0.3, 3.0] {
+            let k = kernel::rbf(&d2, gamma);
+            for cl in 0..4u32 {
+                let y: Vec<bool> = ds.levels.iter().map(|&l| l == cl).collect();
+                let mut prev: Option<Vec<f64>> = None;
+                for c in [0.1, 1.0, 10.0, 100.0, 1000.0] {
+                    let start = prev.as_deref();
+                    let fast = solve_from(&k, &y, c, 1e-3, start);
+                    let plain = smo_reference::solve_from(&k, &y, c, 1e-3, start);
+                    assert_eq!(
+                        fast.iterations, plain.iterations,
+                        "γ={gamma} C={c} class {cl}"
+                    );
+                    assert_eq!(fast.rho.to_bits(), plain.rho.to_bits(), "γ={gamma} C={c}");
+                    assert!(
+                        fast.coef
+                            .iter()
+                            .zip(&plain.coef)
+                            .all(|(a, b)| a.to_bits() == b.to_bits()),
+                        "γ={gamma} C={c} class {cl}: coefficients differ"
+                    );
+                    shrunk_runs += usize::from(fast.iterations > 150);
+                    prev = Some(fast.coef.iter().map(|a| a.abs()).collect());
+                }
+            }
+        }
+        assert!(
+            shrunk_runs > 5,
+            "only {shrunk_runs} runs long enough to shrink"
+        );
     }
 }
