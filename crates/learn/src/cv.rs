@@ -22,6 +22,9 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{LearnError, Result};
+use rayon::prelude::*;
+
+use crate::svm::smo::BinarySolution;
 use crate::svm::{kernel, ovr, smo};
 
 /// Cross-validation settings.
@@ -125,92 +128,124 @@ pub fn stratified_folds(labels: &[u32], folds: usize, seed: u64, what: &str) -> 
     Ok(fold)
 }
 
-/// Correct out-of-fold predictions of fold `f`, for each k in `ks` (ascending) using the
-/// first k columns of `z`, as `counts[k index][C index][γ index]`.
+/// Correct out-of-fold predictions summed over the folds, for each k in `ks` (ascending)
+/// using the first k columns of `z`, as `counts[k index][C index][γ index]`; `on_k` is
+/// called after each k (progress).
 ///
-/// The squared distances grow column by column, and each SMO starts from the solution of
-/// the same class, C and γ at the previous k (or, at the first k, at the previous C): the
-/// problems differ little, so this saves most iterations without changing the optimum.
-pub fn fold_counts(
+/// One squared-distance matrix of all the samples grows column by column; per k and γ one
+/// kernel matrix serves every fold (its training block and validation rows), class and C.
+/// Each SMO starts from the solution of the same fold, class, C and γ at the previous k
+/// (or, at the first k, at the previous C): the problems differ little, so this saves most
+/// iterations without changing the optimum. The binary problems of a k run in parallel
+/// (rayon); each is deterministic and the counts are gathered in a fixed order, so the
+/// result does not depend on the thread count.
+#[allow(clippy::too_many_arguments)]
+pub fn cv_counts(
     z: ArrayView2<f64>,
     labels: &[u32],
     classes: &[u32],
     fold: &[usize],
-    f: usize,
     ks: &[usize],
     cfg: &CvConfig,
+    on_k: &(dyn Fn() + Sync),
 ) -> Vec<Vec<Vec<usize>>> {
     let n = labels.len();
-    let tr: Vec<usize> = (0..n).filter(|&i| fold[i] != f).collect();
-    let va: Vec<usize> = (0..n).filter(|&i| fold[i] == f).collect();
-    let ltr: Vec<u32> = tr.iter().map(|&i| labels[i]).collect();
-    let ys: Vec<Vec<bool>> = classes
-        .iter()
-        .map(|&c| ltr.iter().map(|&l| l == c).collect())
-        .collect();
     let (ng, nc) = (cfg.gamma_grid.len(), cfg.c_grid.len());
-    let ntr = tr.len();
-    // Squared distances: training block (ntr×ntr) and validation×training (nva×ntr).
-    let mut d_tr = vec![0.0; ntr * ntr];
-    let mut d_va = vec![0.0; va.len() * ntr];
+    let parts: Vec<(Vec<usize>, Vec<usize>)> = (0..cfg.folds)
+        .map(|f| {
+            let tr = (0..n).filter(|&i| fold[i] != f).collect();
+            let va = (0..n).filter(|&i| fold[i] == f).collect();
+            (tr, va)
+        })
+        .collect();
+    // Labels of each fold's training part per class.
+    let ys: Vec<Vec<Vec<bool>>> = parts
+        .iter()
+        .map(|(tr, _)| {
+            classes
+                .iter()
+                .map(|&c| tr.iter().map(|&i| labels[i] == c).collect())
+                .collect()
+        })
+        .collect();
+    let mut d = vec![0.0; n * n];
     let mut cols_done = 0;
-    // prev[gi][ci][class] = α of the previous k.
-    let mut prev: Vec<Vec<Vec<Option<Vec<f64>>>>> = vec![vec![vec![None; classes.len()]; nc]; ng];
+    // state[γ index * folds + fold][class][C index] = α of the previous k.
+    let mut state: Vec<Vec<Vec<Option<Vec<f64>>>>> =
+        vec![vec![vec![None; nc]; classes.len()]; ng * cfg.folds];
     let mut out = Vec::with_capacity(ks.len());
     for &k in ks {
         for col in cols_done..k {
             let zc = z.column(col);
-            for (a, &i) in tr.iter().enumerate() {
+            for i in 0..n {
                 let zi = zc[i];
-                let row = &mut d_tr[a * ntr..(a + 1) * ntr];
-                for (b, &j) in tr.iter().enumerate() {
-                    let d = zi - zc[j];
-                    row[b] += d * d;
-                }
-            }
-            for (a, &i) in va.iter().enumerate() {
-                let zi = zc[i];
-                let row = &mut d_va[a * ntr..(a + 1) * ntr];
-                for (b, &j) in tr.iter().enumerate() {
-                    let d = zi - zc[j];
-                    row[b] += d * d;
+                for (dij, zj) in d[i * n..(i + 1) * n].iter_mut().zip(zc.iter()) {
+                    let t = zi - zj;
+                    *dij += t * t;
                 }
             }
         }
         cols_done = k;
+        let kmats: Vec<Vec<f64>> = cfg
+            .gamma_grid
+            .par_iter()
+            .map(|&g| kernel::rbf(&d, g))
+            .collect();
+        // counts[γ index * folds + fold][C index]
+        let cell_counts: Vec<Vec<usize>> = state
+            .par_iter_mut()
+            .enumerate()
+            .map(|(job, st)| {
+                let (gi, f) = (job / cfg.folds, job % cfg.folds);
+                let (tr, va) = &parts[f];
+                let kfull = &kmats[gi];
+                let k_tr = kernel::sub_matrix(kfull, n, tr);
+                let fits: Vec<Vec<Option<BinarySolution>>> = st
+                    .par_iter_mut()
+                    .zip(&ys[f])
+                    .map(|(prev, y)| {
+                        if !y.iter().any(|&p| p) {
+                            return vec![None; nc];
+                        }
+                        let mut sols: Vec<Option<BinarySolution>> = Vec::with_capacity(nc);
+                        for (ci, &c) in cfg.c_grid.iter().enumerate() {
+                            let own = prev[ci].take();
+                            let start = match (&own, ci) {
+                                (Some(a), _) => Some(a.as_slice()),
+                                (None, 0) => None,
+                                (None, _) => prev[ci - 1].as_deref(),
+                            };
+                            let sol = smo::solve_from(&k_tr, y, c, cfg.tol, start);
+                            prev[ci] = Some(sol.coef.iter().map(|a| a.abs()).collect());
+                            sols.push(Some(sol));
+                        }
+                        sols
+                    })
+                    .collect();
+                (0..nc)
+                    .map(|ci| {
+                        let fit = ovr::OvrFit {
+                            classes: classes.to_vec(),
+                            binaries: fits.iter().map(|b| b[ci].clone()).collect(),
+                        };
+                        va.iter()
+                            .filter(|&&v| {
+                                let row = &kfull[v * n..(v + 1) * n];
+                                fit.predict_with(|b| row[tr[b]]) == labels[v]
+                            })
+                            .count()
+                    })
+                    .collect()
+            })
+            .collect();
         let mut counts = vec![vec![0usize; ng]; nc];
-        for (gi, &gamma) in cfg.gamma_grid.iter().enumerate() {
-            let k_tr = kernel::rbf(&d_tr, gamma);
-            let k_va = kernel::rbf(&d_va, gamma);
-            for (ci, &c) in cfg.c_grid.iter().enumerate() {
-                let mut binaries = Vec::with_capacity(classes.len());
-                for (cl, y) in ys.iter().enumerate() {
-                    if !y.iter().any(|&p| p) {
-                        binaries.push(None);
-                        continue;
-                    }
-                    let own = prev[gi][ci][cl].take();
-                    let start = match (&own, ci) {
-                        (Some(a), _) => Some(a.as_slice()),
-                        (None, 0) => None,
-                        (None, _) => prev[gi][ci - 1][cl].as_deref(),
-                    };
-                    let sol = smo::solve_from(&k_tr, y, c, cfg.tol, start);
-                    prev[gi][ci][cl] = Some(sol.coef.iter().map(|a| a.abs()).collect());
-                    binaries.push(Some(sol));
-                }
-                let fit = ovr::OvrFit {
-                    classes: classes.to_vec(),
-                    binaries,
-                };
-                counts[ci][gi] = va
-                    .iter()
-                    .enumerate()
-                    .filter(|&(a, &v)| fit.predict_with(|b| k_va[a * ntr + b]) == labels[v])
-                    .count();
+        for (job, cc) in cell_counts.iter().enumerate() {
+            for (ci, &cnt) in cc.iter().enumerate() {
+                counts[ci][job / cfg.folds] += cnt;
             }
         }
         out.push(counts);
+        on_k();
     }
     out
 }
@@ -245,21 +280,8 @@ pub fn grid_search(
 ) -> Result<CvChoice> {
     let classes = classes_of(labels, what)?;
     let fold = stratified_folds(labels, cfg.folds, cfg.seed, what)?;
-    let mut total = vec![vec![0usize; cfg.gamma_grid.len()]; cfg.c_grid.len()];
-    for f in 0..cfg.folds {
-        let c = fold_counts(z, labels, &classes, &fold, f, &[z.ncols()], cfg);
-        add_counts(&mut total, &c[0]);
-    }
-    Ok(choose(&total, cfg, labels.len()))
-}
-
-/// total += c, element-wise.
-pub fn add_counts(total: &mut [Vec<usize>], c: &[Vec<usize>]) {
-    for (t, r) in total.iter_mut().zip(c) {
-        for (a, b) in t.iter_mut().zip(r) {
-            *a += b;
-        }
-    }
+    let total = cv_counts(z, labels, &classes, &fold, &[z.ncols()], cfg, &|| {});
+    Ok(choose(&total[0], cfg, labels.len()))
 }
 
 #[cfg(test)]

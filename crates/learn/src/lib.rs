@@ -9,7 +9,7 @@
 //! - [`cv`]: stratified k-fold cross-validation over a logarithmic C–γ grid;
 //! - [`tasks`]: the six tasks of seed Table 2 and accuracy against the number of features;
 //! - [`model`]: the model file and the fast predictor;
-//! - [`run`]: `run_learning`, the outputs (CSV, figures, model) and the summary.
+//! - [`run`]: `run_learning` and the summary; `outputs` writes the CSVs, figures and model.
 
 pub mod cv;
 pub mod dataset;
@@ -17,6 +17,7 @@ pub mod error;
 pub mod fisher;
 pub mod input;
 pub mod model;
+mod outputs;
 pub mod run;
 pub mod scaler;
 pub mod svm;

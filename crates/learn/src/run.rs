@@ -16,13 +16,11 @@
 //! and C, γ chosen by cross-validation on all samples.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use ndarray::Axis;
 use serde::{Deserialize, Serialize};
-
-use curvebridge_plot::{BarChart, BarGroup, Figure, Heatmap, LinePlot, Series};
 
 use crate::cv::{self, CvConfig};
 use crate::dataset::Dataset;
@@ -84,15 +82,32 @@ pub struct Learned {
 
 /// Run the six tasks and train the final model on `ds`.
 pub fn learn_dataset(ds: &Dataset, cfg: &LearnConfig) -> Result<Learned> {
+    learn_dataset_with(ds, cfg, &|_, _| {})
+}
+
+/// As [`learn_dataset`], reporting `progress(done, total)`: one step per task and k of the
+/// cross-validation, and the final model as the last step.
+pub fn learn_dataset_with(
+    ds: &Dataset,
+    cfg: &LearnConfig,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Learned> {
     let task_list = tasks::seed_tasks(ds, &cfg.speed_feature, cfg.test_fraction, cfg.split_seed)?;
-    let results = tasks::run_tasks(ds, &task_list, &cfg.cv, cfg.threads)?;
+    let steps = task_list.len() * ds.feature_names.len() + 1;
+    let on_step = |done: usize, _: usize| progress(done, steps);
+    let results = tasks::run_tasks(ds, &task_list, &cfg.cv, cfg.threads, &on_step)?;
     let k = results
         .last()
         .map(|r| r.best().k)
         .unwrap_or(ds.feature_names.len());
     let fisher_all = fisher::fisher_scores(ds.x.view(), &ds.levels);
     let ranking = fisher::ranking(&fisher_all);
-    let model = train_final(ds, &ranking[..k], &cfg.cv)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(cfg.threads)
+        .build()
+        .map_err(|e| LearnError::Config(format!("thread pool: {e}")))?;
+    let model = pool.install(|| train_final(ds, &ranking[..k], &cfg.cv))?;
+    progress(steps, steps);
     Ok(Learned {
         tasks: results,
         fisher_all,
@@ -270,13 +285,23 @@ pub fn run_learning(
     out_dir: &Path,
     cfg: &LearnConfig,
 ) -> Result<LearnSummary> {
+    run_learning_with(dataset_path, out_dir, cfg, &|_, _| {})
+}
+
+/// As [`run_learning`], reporting progress as [`learn_dataset_with`] does.
+pub fn run_learning_with(
+    dataset_path: &Path,
+    out_dir: &Path,
+    cfg: &LearnConfig,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<LearnSummary> {
     let ds = Dataset::from_csv_path(dataset_path, &cfg.feature_names)?;
     std::fs::create_dir_all(out_dir).map_err(io_err(out_dir))?;
     let t0 = Instant::now();
-    let learned = learn_dataset(&ds, cfg)?;
+    let learned = learn_dataset_with(&ds, cfg, progress)?;
     let learning_time_s = t0.elapsed().as_secs_f64();
     let mut files = Vec::new();
-    write_outputs(&ds, &learned, out_dir, cfg, &mut files)?;
+    crate::outputs::write_outputs(&ds, &learned, out_dir, cfg, &mut files)?;
     let summary = summarise(
         &ds,
         &learned,
@@ -296,7 +321,7 @@ pub fn run_learning(
     Ok(summary)
 }
 
-fn mean_fisher(learned: &Learned) -> Vec<f64> {
+pub(crate) fn mean_fisher(learned: &Learned) -> Vec<f64> {
     let d = learned.fisher_all.len();
     let nt = learned.tasks.len().max(1) as f64;
     (0..d)
@@ -362,219 +387,4 @@ fn summarise(
         learning_time_s,
         files,
     }
-}
-
-struct Out<'a> {
-    dir: &'a Path,
-    files: &'a mut Vec<String>,
-}
-
-impl Out<'_> {
-    fn csv(&mut self, name: &str, header: &[String], rows: &[Vec<String>]) -> Result<()> {
-        let path = self.dir.join(name);
-        let err = |e: csv::Error| LearnError::Csv {
-            path: path.clone(),
-            message: e.to_string(),
-        };
-        let mut w = csv::Writer::from_path(&path).map_err(err)?;
-        w.write_record(header).map_err(err)?;
-        for r in rows {
-            w.write_record(r).map_err(err)?;
-        }
-        w.flush().map_err(io_err(&path))?;
-        self.files.push(path.display().to_string());
-        Ok(())
-    }
-
-    fn figure(&mut self, stem: &str, fig: &Figure, size: (u32, u32)) -> Result<()> {
-        for ext in ["svg", "png"] {
-            let path: PathBuf = self.dir.join(format!("{stem}.{ext}"));
-            curvebridge_plot::save(fig, &path, size)?;
-            self.files.push(path.display().to_string());
-        }
-        Ok(())
-    }
-}
-
-fn strings<T: ToString>(v: impl IntoIterator<Item = T>) -> Vec<String> {
-    v.into_iter().map(|x| x.to_string()).collect()
-}
-
-fn write_outputs(
-    ds: &Dataset,
-    learned: &Learned,
-    dir: &Path,
-    cfg: &LearnConfig,
-    files: &mut Vec<String>,
-) -> Result<()> {
-    let mut out = Out { dir, files };
-    let names = &ds.feature_names;
-    let tasks = &learned.tasks;
-    let mean = mean_fisher(learned);
-    let rank = fisher::ranking(&mean);
-
-    // fisher.csv
-    let mut header = strings(["feature_number", "feature"]);
-    header.extend(tasks.iter().map(|t| format!("task_{}", t.task.id)));
-    header.extend(strings(["mean", "rank_of_mean", "all_samples"]));
-    let rows: Vec<Vec<String>> = (0..names.len())
-        .map(|j| {
-            let mut r = vec![(j + 1).to_string(), names[j].clone()];
-            r.extend(tasks.iter().map(|t| t.fisher[j].to_string()));
-            r.push(mean[j].to_string());
-            r.push((rank.iter().position(|&x| x == j).unwrap_or(0) + 1).to_string());
-            r.push(learned.fisher_all[j].to_string());
-            r
-        })
-        .collect();
-    out.csv("fisher.csv", &header, &rows)?;
-
-    // tasks.csv
-    let header = strings([
-        "task",
-        "test_speed_kmh",
-        "k",
-        "features",
-        "c",
-        "gamma",
-        "cv_accuracy",
-        "test_accuracy",
-        "n_train",
-        "n_test",
-        "best_for_task",
-    ]);
-    let mut rows = Vec::new();
-    for t in tasks {
-        let best_k = t.best().k;
-        for r in &t.per_k {
-            rows.push(vec![
-                t.task.id.to_string(),
-                t.task
-                    .test_speed_kmh
-                    .map(|v| v.to_string())
-                    .unwrap_or_default(),
-                r.k.to_string(),
-                r.features
-                    .iter()
-                    .map(|&j| names[j].as_str())
-                    .collect::<Vec<_>>()
-                    .join(";"),
-                r.choice.c.to_string(),
-                r.choice.gamma.to_string(),
-                format!("{:.6}", r.choice.cv_accuracy),
-                format!("{:.6}", r.test_accuracy),
-                t.task.train.len().to_string(),
-                t.task.test.len().to_string(),
-                (r.k == best_k).to_string(),
-            ]);
-        }
-    }
-    out.csv("tasks.csv", &header, &rows)?;
-
-    // splits.csv
-    let mut header = strings(["row", "bridge_id", "level"]);
-    header.extend(tasks.iter().map(|t| format!("task_{}", t.task.id)));
-    let rows: Vec<Vec<String>> = (0..ds.len())
-        .map(|i| {
-            let mut r = vec![
-                (i + 1).to_string(),
-                ds.bridge_ids[i].clone(),
-                ds.levels[i].to_string(),
-            ];
-            r.extend(tasks.iter().map(|t| {
-                if t.task.test.binary_search(&i).is_ok() {
-                    "test"
-                } else {
-                    "train"
-                }
-                .to_string()
-            }));
-            r
-        })
-        .collect();
-    out.csv("splits.csv", &header, &rows)?;
-
-    // Confusion matrices.
-    let classes = ds.classes();
-    let mut heatmaps = Vec::new();
-    for t in tasks {
-        let b = t.best();
-        let truth: Vec<u32> = t.task.test.iter().map(|&i| ds.levels[i]).collect();
-        let m = tasks::confusion(&classes, &truth, &b.predictions);
-        let mut header = vec!["true_level".to_string()];
-        header.extend(classes.iter().map(|c| format!("predicted_{c}")));
-        let rows: Vec<Vec<String>> = classes
-            .iter()
-            .zip(&m)
-            .map(|(c, row)| {
-                let mut r = vec![c.to_string()];
-                r.extend(strings(row));
-                r
-            })
-            .collect();
-        out.csv(&format!("confusion_task_{}.csv", t.task.id), &header, &rows)?;
-        heatmaps.push(Figure::Heatmap(Heatmap {
-            title: format!(
-                "Task {} (k = {}, {:.1} %)",
-                t.task.id,
-                b.k,
-                100.0 * b.test_accuracy
-            ),
-            x_label: "predicted level".into(),
-            y_label: "true level".into(),
-            columns: strings(&classes),
-            rows: strings(&classes),
-            values: m
-                .iter()
-                .map(|r| r.iter().map(|&v| v as f64).collect())
-                .collect(),
-            decimals: 0,
-        }));
-    }
-
-    let model_path = dir.join("model.json");
-    learned.model.save(&model_path)?;
-    out.files.push(model_path.display().to_string());
-
-    if cfg.figures {
-        let mut chart = BarChart::new(
-            "Fisher score per feature (seed Fig. 15)",
-            "feature",
-            "Fisher score (-)",
-            names.clone(),
-        );
-        for t in tasks {
-            chart = chart.with_group(BarGroup::new(
-                format!("task {}", t.task.id),
-                t.fisher.clone(),
-            ));
-        }
-        chart = chart.with_group(BarGroup::new("mean", mean.clone()));
-        out.figure("fisher", &chart.into(), (1400, 700))?;
-
-        let mut plot = LinePlot::new(
-            "Test accuracy against the number of Fisher-ranked features (seed Fig. 16)",
-            "number of features k",
-            "test accuracy (%)",
-        );
-        plot.markers = true;
-        plot.x_range = Some((0.5, names.len() as f64 + 0.5));
-        for t in tasks {
-            let pts = t
-                .per_k
-                .iter()
-                .map(|r| (r.k as f64, 100.0 * r.test_accuracy))
-                .collect();
-            plot = plot.with_series(Series::new(format!("task {}", t.task.id), pts));
-        }
-        out.figure("accuracy", &plot.into(), (1000, 650))?;
-
-        let panels = Figure::Panels {
-            title: "Confusion matrices of each task's best model".into(),
-            columns: 3,
-            panels: heatmaps,
-        };
-        out.figure("confusion", &panels, (1350, 850))?;
-    }
-    Ok(())
 }

@@ -7,13 +7,16 @@
 //! class stays in training). For each task the Fisher scores are computed on its training
 //! set; for k = 1…d the top-k features are standardised on the training set, C and γ chosen
 //! by cross-validation ([`crate::cv`]), the model fitted on the whole training set and
-//! scored on the test set. The (task, k) jobs run on a local rayon pool; every job is
-//! deterministic, so results do not depend on the thread count.
+//! scored on the test set. The work runs on a local rayon pool; every binary problem is
+//! deterministic and results are gathered in a fixed order, so they do not depend on the
+//! thread count.
 
 use ndarray::{Array2, Axis};
 use rand::SeedableRng;
 use rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -211,15 +214,18 @@ fn final_k(
     }
 }
 
-/// Run every task for k = 1…d on a local pool of `threads` threads (0: one per core).
+/// Run every task for k = 1…d on a local pool of `threads` threads (0: one per core);
+/// `progress(done, total)` is called after each (task, k) of the cross-validation.
 ///
-/// Three parallel phases: cross-validation counts per (task, fold) for every k and grid
-/// cell; the choice of C, γ per (task, k); the final fit and test per (task, k).
+/// Two parallel phases: the cross-validation counts of every task, k and grid cell
+/// ([`cv::cv_counts`]: tasks in parallel, and within a task the binary problems of each k),
+/// then the final fit and test per (task, k) with the chosen C, γ.
 pub fn run_tasks(
     ds: &Dataset,
     tasks: &[Task],
     cfg: &CvConfig,
     threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<TaskResult>> {
     cfg.validate()?;
     let d = ds.feature_names.len();
@@ -232,37 +238,30 @@ pub fn run_tasks(
         .num_threads(threads)
         .build()
         .map_err(|e| LearnError::Config(format!("thread pool: {e}")))?;
-    let fold_jobs: Vec<(usize, usize)> = (0..tasks.len())
-        .flat_map(|t| (0..cfg.folds).map(move |f| (t, f)))
-        .collect();
-    let counts: Vec<Vec<Vec<Vec<usize>>>> = pool.install(|| {
-        fold_jobs
+    let done = AtomicUsize::new(0);
+    let total = tasks.len() * d;
+    let on_k = || progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+    let choices: Vec<Vec<CvChoice>> = pool.install(|| {
+        prepared
             .par_iter()
-            .map(|&(t, f)| {
-                let p = &prepared[t];
-                cv::fold_counts(
+            .zip(tasks)
+            .map(|(p, t)| {
+                let counts = cv::cv_counts(
                     p.z_train.view(),
                     &p.y_train,
                     &p.classes,
                     &p.fold,
-                    f,
                     &ks,
                     cfg,
-                )
+                    &on_k,
+                );
+                counts
+                    .iter()
+                    .map(|c| cv::choose(c, cfg, t.train.len()))
+                    .collect()
             })
             .collect()
     });
-    let mut choices = vec![Vec::with_capacity(d); tasks.len()];
-    for (t, ch) in choices.iter_mut().enumerate() {
-        let task_counts = &counts[t * cfg.folds..(t + 1) * cfg.folds];
-        for ki in 0..d {
-            let mut total = vec![vec![0usize; cfg.gamma_grid.len()]; cfg.c_grid.len()];
-            for fold in task_counts {
-                cv::add_counts(&mut total, &fold[ki]);
-            }
-            ch.push(cv::choose(&total, cfg, tasks[t].train.len()));
-        }
-    }
     let k_jobs: Vec<(usize, usize)> = (0..tasks.len())
         .flat_map(|t| (1..=d).map(move |k| (t, k)))
         .collect();
