@@ -1,11 +1,13 @@
 //! `curvebridge learn`: Fisher ranking, RBF SVM one-vs-rest with 5-fold CV on the six
 //! tasks of seed Table 2, and the predictor model file (see `curvebridge_learn::run`).
 
-use std::path::PathBuf;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use curvebridge_bridge::FEATURE_NAMES;
-use curvebridge_learn::run::{LearnConfig, run_learning};
+use curvebridge_learn::LearnSummary;
+use curvebridge_learn::run::{LearnConfig, run_learning_with};
 
 /// Arguments of `curvebridge learn`.
 #[derive(clap::Args, Debug)]
@@ -53,7 +55,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     cfg.split_seed = args.seed;
     cfg.threads = args.threads;
     cfg.figures = !args.no_figures;
-    let summary = run_learning(&args.dataset, &args.out, &cfg).context("learn")?;
+    let summary = run_learning_with_bar(&args.dataset, &args.out, &cfg).context("learn")?;
     if args.json {
         crate::cli::print_json(&summary)?;
     } else {
@@ -61,4 +63,35 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("\nOutputs in {}", args.out.display());
     }
     Ok(())
+}
+
+/// `run_learning` with a progress bar on stderr when it is a terminal (steps = tasks × k
+/// of the cross-validation, then the final model).
+pub fn run_learning_with_bar(
+    dataset: &Path,
+    out: &Path,
+    cfg: &LearnConfig,
+) -> curvebridge_learn::Result<LearnSummary> {
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(0);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "learning {elapsed_precise} [{bar:40}] {pos}/{len} task×k steps  ETA {eta}",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        bar
+    });
+    let progress = |done: usize, total: usize| {
+        if let Some(b) = &bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+        }
+    };
+    let summary = run_learning_with(dataset, out, cfg, &progress);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    summary
 }

@@ -90,7 +90,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let bar = indicatif::ProgressBar::new(0);
         bar.set_style(
             indicatif::ProgressStyle::with_template(
-                "{elapsed_precise} [{bar:40}] {pos}/{len} cases  ETA {eta}  {msg}",
+                "{elapsed_precise} [{bar:40}] {pos}/{len} cases  {per_sec}  ETA {eta}  {msg}",
             )
             .expect("valid template")
             .progress_chars("=> "),
@@ -192,7 +192,8 @@ pub fn learning_stage(results: &StudyResults, out: &Path, enabled: bool) -> Stri
     let learn_dir = out.join("learn");
     let cfg = curvebridge_learn::LearnConfig::new(&curvebridge_bridge::FEATURE_NAMES);
     match written.map_err(|e| e.to_string()).and_then(|_| {
-        curvebridge_learn::run_learning(&dataset, &learn_dir, &cfg).map_err(|e| e.to_string())
+        crate::cli::learn::run_learning_with_bar(&dataset, &learn_dir, &cfg)
+            .map_err(|e| e.to_string())
     }) {
         Ok(summary) => format!(
             "\n{}\nSeed (Fig. 16): best accuracies 76.3, 79.2, 80.6, 81.1, 75.0 and 86.9 % for tasks 1–6. Outputs in `learn/`.\n",
