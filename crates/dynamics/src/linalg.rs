@@ -1,6 +1,8 @@
 //! Small dense linear algebra for the per-vehicle systems (tens of unknowns): LU with
-//! partial pivoting and an explicit inverse, row-major storage. Allocation happens only at
-//! set-up; the step loop uses [`matvec_add`] on preallocated buffers.
+//! partial pivoting and an explicit inverse, row-major storage; the register-blocked
+//! row panels ([`Panels`]) that apply a vehicle's Newmark operator, and the coordinate
+//! list ([`Sparse`]) of its couplings to the prescribed wheelset motion. Allocation
+//! happens only at set-up; the step loop works on preallocated buffers.
 
 /// A dense square matrix, row-major.
 #[derive(Debug, Clone, PartialEq)]
@@ -86,6 +88,122 @@ pub fn matvec_add(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &mut [f64],
             acc += aij * xj;
         }
         *yi += s * acc;
+    }
+}
+
+/// A dense r × c matrix stored as panels of rows, each panel column-major (the rows of a
+/// panel contiguous for every column). Panel heights are 16, 8, 4 or 2 rows (greedy, the
+/// last zero-padded to an even height). The product sums every row over the columns in
+/// ascending order, as a dot product would, with one accumulator per panel row that the
+/// compiler keeps in vector registers.
+#[derive(Debug, Clone)]
+pub struct Panels {
+    cols: usize,
+    /// (first row, height, offset into `v`) per panel.
+    panels: Vec<(usize, usize, usize)>,
+    rows: usize,
+    v: Vec<f64>,
+}
+
+impl Panels {
+    pub fn new(rows: usize, cols: usize, at: impl Fn(usize, usize) -> f64) -> Panels {
+        let mut panels = Vec::new();
+        let mut v = Vec::new();
+        let mut r0 = 0;
+        while r0 < rows {
+            let left = (rows - r0).next_multiple_of(2);
+            let p = [16, 8, 4, 2].into_iter().find(|&p| p <= left).unwrap_or(2);
+            panels.push((r0, p, v.len()));
+            for k in 0..cols {
+                for i in r0..r0 + p {
+                    v.push(if i < rows { at(i, k) } else { 0.0 });
+                }
+            }
+            r0 += p;
+        }
+        Panels {
+            cols,
+            panels,
+            rows,
+            v,
+        }
+    }
+
+    #[inline(always)]
+    fn panel<const P: usize>(v: &[f64], x: &[f64]) -> [f64; P] {
+        let mut acc = [0.0f64; P];
+        for (col, &xk) in v.chunks_exact(P).zip(x) {
+            for (a, c) in acc.iter_mut().zip(col) {
+                *a += c * xk;
+            }
+        }
+        acc
+    }
+
+    /// y = A x (`x.len() == cols`, `y.len() == rows`). On x86-64 with AVX2 the same code
+    /// is compiled for 4-wide registers (plain multiplies and adds, no fused
+    /// multiply-add: bit-identical to the SSE2 build).
+    #[inline]
+    pub fn mul(&self, x: &[f64], y: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            unsafe { self.mul_avx2(x, y) };
+            return;
+        }
+        self.mul_portable(x, y);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn mul_avx2(&self, x: &[f64], y: &mut [f64]) {
+        self.mul_portable(x, y);
+    }
+
+    #[inline(always)]
+    fn mul_portable(&self, x: &[f64], y: &mut [f64]) {
+        let x = &x[..self.cols];
+        for &(r0, p, off) in &self.panels {
+            let v = &self.v[off..off + p * self.cols];
+            let m = (self.rows - r0).min(p);
+            let out = &mut y[r0..r0 + m];
+            match p {
+                16 => out.copy_from_slice(&Self::panel::<16>(v, x)[..m]),
+                8 => out.copy_from_slice(&Self::panel::<8>(v, x)[..m]),
+                4 => out.copy_from_slice(&Self::panel::<4>(v, x)[..m]),
+                _ => out.copy_from_slice(&Self::panel::<2>(v, x)[..m]),
+            }
+        }
+    }
+}
+
+/// Non-zeros of a row-major matrix, (row, column, value).
+#[derive(Debug, Clone)]
+pub struct Sparse(Vec<(u16, u16, f64)>);
+
+impl Sparse {
+    pub fn new(a: &[f64], cols: usize) -> Sparse {
+        Sparse(
+            a.iter()
+                .enumerate()
+                .filter(|(_, v)| **v != 0.0)
+                .map(|(k, &v)| ((k / cols) as u16, (k % cols) as u16, v))
+                .collect(),
+        )
+    }
+    /// y += A x.
+    #[inline]
+    pub fn add_to(&self, x: &[f64], y: &mut [f64]) {
+        for &(i, j, v) in &self.0 {
+            y[i as usize] += v * x[j as usize];
+        }
+    }
+    /// y −= A x.
+    #[inline]
+    pub fn sub_from(&self, x: &[f64], y: &mut [f64]) {
+        for &(i, j, v) in &self.0 {
+            y[i as usize] -= v * x[j as usize];
+        }
     }
 }
 

@@ -2,6 +2,7 @@
 //! are in `examples/vehicles/*.toml` (physics.md §1); those three files are embedded as
 //! defaults. Every field is SI with its unit in the name.
 
+use super::three_piece::ThreePieceParams;
 use crate::DynamicsError;
 use serde::{Deserialize, Serialize};
 
@@ -86,13 +87,34 @@ pub struct VehicleParams {
     /// Axle positions within a bogie, front first, from the bogie centre (m).
     pub axle_positions_m: Vec<f64>,
     pub carbody: BodyParams,
-    pub bogie: BodyParams,
+    /// A bogie with a rigid frame and two spring stages (`bogie`, `primary`,
+    /// `secondary`, as the DF4's) ...
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie: Option<BodyParams>,
     pub wheelset: WheelsetParams,
     /// Axle box (wheelset–bogie) units, one per axle end.
-    pub primary: SuspensionParams,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primary: Option<SuspensionParams>,
     /// Bogie–carbody units, one per bogie side.
-    pub secondary: SuspensionParams,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub secondary: Option<SuspensionParams>,
+    /// ... or a three-piece freight bogie (two wheelsets per bogie).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub three_piece: Option<ThreePieceParams>,
     pub wheel: WheelProfileParams,
+}
+
+/// The bogie construction of a vehicle.
+#[derive(Debug, Clone, Copy)]
+pub enum BogieKind<'a> {
+    /// Rigid frame with primary and secondary suspension.
+    Frame {
+        bogie: &'a BodyParams,
+        primary: &'a SuspensionParams,
+        secondary: &'a SuspensionParams,
+    },
+    /// Three-piece bogie.
+    ThreePiece(&'a ThreePieceParams),
 }
 
 /// Embedded default vehicles: (name, TOML text).
@@ -132,6 +154,36 @@ fn non_negative(origin: &str, field: &str, v: f64) -> Result<(), DynamicsError> 
             "{origin}: field `{field}` must be a non-negative finite number, got {v}"
         )))
     }
+}
+
+fn check_suspension(o: &str, name: &str, s: &SuspensionParams) -> Result<(), DynamicsError> {
+    positive(
+        o,
+        &format!("{name}.lateral_semi_spacing_m"),
+        s.lateral_semi_spacing_m,
+    )?;
+    non_negative(o, &format!("{name}.height_m"), s.height_m)?;
+    for (f, v) in [
+        (
+            "longitudinal_stiffness_n_per_m",
+            s.longitudinal_stiffness_n_per_m,
+        ),
+        ("lateral_stiffness_n_per_m", s.lateral_stiffness_n_per_m),
+        ("vertical_stiffness_n_per_m", s.vertical_stiffness_n_per_m),
+    ] {
+        positive(o, &format!("{name}.{f}"), v)?;
+    }
+    for (f, v) in [
+        (
+            "longitudinal_damping_ns_per_m",
+            s.longitudinal_damping_ns_per_m,
+        ),
+        ("lateral_damping_ns_per_m", s.lateral_damping_ns_per_m),
+        ("vertical_damping_ns_per_m", s.vertical_damping_ns_per_m),
+    ] {
+        non_negative(o, &format!("{name}.{f}"), v)?;
+    }
+    Ok(())
 }
 
 impl VehicleParams {
@@ -180,7 +232,28 @@ impl VehicleParams {
                 2.0 * self.bogie_semi_spacing_m
             )));
         }
-        for (name, b) in [("carbody", &self.carbody), ("bogie", &self.bogie)] {
+        let mut bodies = vec![("carbody", &self.carbody)];
+        match self.bogie_kind(o)? {
+            BogieKind::Frame {
+                bogie,
+                primary,
+                secondary,
+            } => {
+                bodies.push(("bogie", bogie));
+                check_suspension(o, "primary", primary)?;
+                check_suspension(o, "secondary", secondary)?;
+            }
+            BogieKind::ThreePiece(t) => {
+                t.validate(o)?;
+                if self.axle_positions_m.len() != 2 {
+                    return Err(DynamicsError::Invalid(format!(
+                        "{o}: a `three_piece` bogie has 2 axles, `axle_positions_m` lists {}",
+                        self.axle_positions_m.len()
+                    )));
+                }
+            }
+        }
+        for (name, b) in bodies {
             positive(o, &format!("{name}.mass_kg"), b.mass_kg)?;
             positive(o, &format!("{name}.roll_inertia_kgm2"), b.roll_inertia_kgm2)?;
             positive(
@@ -196,34 +269,6 @@ impl VehicleParams {
         positive(o, "wheelset.roll_inertia_kgm2", w.roll_inertia_kgm2)?;
         positive(o, "wheelset.yaw_inertia_kgm2", w.yaw_inertia_kgm2)?;
         positive(o, "wheelset.wheel_radius_m", w.wheel_radius_m)?;
-        for (name, s) in [("primary", &self.primary), ("secondary", &self.secondary)] {
-            positive(
-                o,
-                &format!("{name}.lateral_semi_spacing_m"),
-                s.lateral_semi_spacing_m,
-            )?;
-            non_negative(o, &format!("{name}.height_m"), s.height_m)?;
-            for (f, v) in [
-                (
-                    "longitudinal_stiffness_n_per_m",
-                    s.longitudinal_stiffness_n_per_m,
-                ),
-                ("lateral_stiffness_n_per_m", s.lateral_stiffness_n_per_m),
-                ("vertical_stiffness_n_per_m", s.vertical_stiffness_n_per_m),
-            ] {
-                positive(o, &format!("{name}.{f}"), v)?;
-            }
-            for (f, v) in [
-                (
-                    "longitudinal_damping_ns_per_m",
-                    s.longitudinal_damping_ns_per_m,
-                ),
-                ("lateral_damping_ns_per_m", s.lateral_damping_ns_per_m),
-                ("vertical_damping_ns_per_m", s.vertical_damping_ns_per_m),
-            ] {
-                non_negative(o, &format!("{name}.{f}"), v)?;
-            }
-        }
         let p = &self.wheel;
         positive(o, "wheel.conicity", p.conicity)?;
         non_negative(o, "wheel.contact_angle_rad", p.contact_angle_rad)?;
@@ -249,10 +294,45 @@ impl VehicleParams {
         2 * self.axle_positions_m.len()
     }
 
+    /// The bogie construction; an error names the file if neither or both are given.
+    pub fn bogie_kind(&self, o: &str) -> Result<BogieKind<'_>, DynamicsError> {
+        match (
+            &self.bogie,
+            &self.primary,
+            &self.secondary,
+            &self.three_piece,
+        ) {
+            (Some(bogie), Some(primary), Some(secondary), None) => Ok(BogieKind::Frame {
+                bogie,
+                primary,
+                secondary,
+            }),
+            (None, None, None, Some(t)) => Ok(BogieKind::ThreePiece(t)),
+            _ => Err(DynamicsError::Invalid(format!(
+                "{o}: give either `bogie`, `primary` and `secondary` (a bogie frame) or \
+                 `three_piece` (a three-piece bogie), not a mixture"
+            ))),
+        }
+    }
+
+    /// The bogie construction of a validated vehicle.
+    pub fn bogie_kind_checked(&self) -> BogieKind<'_> {
+        self.bogie_kind(&self.name)
+            .expect("validated vehicle has one bogie construction")
+    }
+
+    /// Mass of one bogie without its wheelsets (kg).
+    pub fn bogie_frame_mass_kg(&self) -> f64 {
+        match self.bogie_kind_checked() {
+            BogieKind::Frame { bogie, .. } => bogie.mass_kg,
+            BogieKind::ThreePiece(t) => t.frame_mass_kg(),
+        }
+    }
+
     /// Total mass (kg).
     pub fn total_mass_kg(&self) -> f64 {
         self.carbody.mass_kg
-            + 2.0 * self.bogie.mass_kg
+            + 2.0 * self.bogie_frame_mass_kg()
             + self.n_wheelsets() as f64 * self.wheelset.mass_kg
     }
 

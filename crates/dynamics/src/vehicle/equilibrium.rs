@@ -1,0 +1,124 @@
+//! Static / steady-curving equilibrium of one vehicle on given rails (seed §2.1.2: the
+//! run starts from it): K u = F(u), the contact forces (creep, gravitational stiffness,
+//! flange) nonlinear in the wheelset's lateral position and yaw, solved by Newton's
+//! method with the contact Jacobian by finite differences.
+
+use super::{RailInput, SafetyPeaks, Vehicle};
+use crate::DynamicsError;
+use crate::contact::WheelsetKinematics;
+use crate::linalg::matvec_add;
+
+impl Vehicle {
+    /// Put the vehicle in static / steady-curving equilibrium on rails `rails` (rail
+    /// velocities ignored): K u = F(u) by fixed-point iteration on the contact terms.
+    pub fn equilibrate(&mut self, rails: &[RailInput]) -> Result<(), DynamicsError> {
+        let nf = self.nf;
+        {
+            let st = &mut self.state;
+            st.u.fill(0.0);
+            st.v.fill(0.0);
+            st.a.fill(0.0);
+            st.fz.fill(0.0);
+            st.my.fill(0.0);
+            for (w, r) in rails.iter().enumerate() {
+                st.up[2 * w] = r.y;
+                st.up[2 * w + 1] = r.roll;
+                st.vp[2 * w] = 0.0;
+                st.vp[2 * w + 1] = 0.0;
+                st.ap[2 * w] = 0.0;
+                st.ap[2 * w + 1] = 0.0;
+                st.rail_z[w] = r.z;
+                st.rail_vz[w] = 0.0;
+            }
+        }
+        let still: Vec<RailInput> = rails
+            .iter()
+            .map(|r| RailInput {
+                vy: 0.0,
+                vz: 0.0,
+                vroll: 0.0,
+                ..*r
+            })
+            .collect();
+        // Newton iteration; tangent = K − (nominal creep + local contact Jacobian by
+        // finite differences) on each wheelset's (y, ψ) block.
+        let mut converged = false;
+        let mut du = vec![0.0; nf];
+        let mut resid = vec![0.0; nf];
+        for it in 0..200 {
+            self.update_contact(&still, None);
+            self.assemble_force(&still, false);
+            resid.copy_from_slice(&self.force);
+            matvec_add(&self.kff.a, nf, nf, &self.state.u, &mut resid, -1.0);
+            let mut kt = self.kff.clone();
+            for (w, r) in still.iter().enumerate() {
+                let i = self.wheelset_lateral(w);
+                let base = WheelsetKinematics {
+                    y: self.state.u[i] - r.z,
+                    vy: 0.0,
+                    psi: self.state.u[i + 1],
+                    vpsi: 0.0,
+                    roll: r.roll,
+                    curvature: r.curvature,
+                    speed: self.speed,
+                };
+                let f0 = self.contact.forces(&base, self.fyt[w], self.fyd[w]);
+                for (col, d) in [(0usize, 1e-7), (1usize, 1e-8)] {
+                    let mut kin = base;
+                    if col == 0 {
+                        kin.y += d
+                    } else {
+                        kin.psi += d
+                    }
+                    let f1 = self.contact.forces(&kin, self.fyt[w], self.fyd[w]);
+                    let dfz = (f1.fz - f0.fz) / d;
+                    let dmy = (f1.my - f0.my) / d;
+                    kt.add(i, i + col, -(self.k_nom[col] + dfz));
+                    kt.add(i + 1, i + col, -(self.k_nom[2 + col] + dmy));
+                }
+            }
+            let kinv = kt.inverse().ok_or_else(|| {
+                DynamicsError::Invalid(format!(
+                    "{}: singular tangent in equilibrium",
+                    self.params.name
+                ))
+            })?;
+            du.fill(0.0);
+            matvec_add(&kinv.a, nf, nf, &resid, &mut du, 1.0);
+            let relax = if it < 100 { 1.0 } else { 0.5 };
+            let mut diff: f64 = 0.0;
+            let mut scale: f64 = 1e-3;
+            for (u, d) in self.state.u.iter_mut().zip(&du) {
+                *u += relax * d;
+                diff = diff.max(d.abs());
+                scale = scale.max(u.abs());
+            }
+            if diff <= 1e-12 * scale {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            return Err(DynamicsError::Invalid(format!(
+                "{}: steady-curving equilibrium did not converge",
+                self.params.name
+            )));
+        }
+        self.update_contact(&still, None);
+        // Consistent (zero) accelerations: K u = F at equilibrium.
+        self.assemble_force(&still, false);
+        let mut r = self.force.clone();
+        matvec_add(&self.kff.a, nf, nf, &self.state.u, &mut r, -1.0);
+        let res = r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let fscale = self.p0;
+        if res > 1e-6 * fscale {
+            return Err(DynamicsError::Invalid(format!(
+                "{}: equilibrium residual {res} N",
+                self.params.name
+            )));
+        }
+        self.state.peaks = SafetyPeaks::default();
+        Ok(())
+    }
+
+}

@@ -1,0 +1,164 @@
+//! The state of one vehicle (what `save_state` holds, as plain `f64`s), its running
+//! safety maxima and the per-wheelset loads on the rails.
+
+/// Loads of one wheelset on the rails (moving track frame), and its safety indices.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct WheelsetLoad {
+    /// Force on the rails: vertical (N, up positive, ≈ −axle load), lateral (N).
+    pub fy: f64,
+    pub fz: f64,
+    /// Roll moment on the rails about the track centreline at rail level (N·m).
+    pub mx: f64,
+    /// Largest derailment coefficient Q/P of its two wheels now (–).
+    pub q_over_p: f64,
+    /// Largest wheel unloading ratio ΔP/P₀ now, from the physical (non-negative) wheel
+    /// loads: 1 when a wheel has no load (–).
+    pub unloading: f64,
+}
+
+/// Running safety maxima of a vehicle.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct SafetyPeaks {
+    /// Derailment coefficient Q/P (–).
+    pub derailment_coefficient: f64,
+    /// Wheel unloading ΔP/P (–).
+    pub wheel_unloading: f64,
+    /// Wheelset lateral force (N).
+    pub wheelset_lateral_force_n: f64,
+    /// Carbody lateral and vertical acceleration at the centre of gravity (m/s²).
+    pub carbody_lateral_acc: f64,
+    pub carbody_vertical_acc: f64,
+    /// Wheel-steps with a loss of contact (count; 0 on good track).
+    pub contact_loss_steps: f64,
+}
+
+impl SafetyPeaks {
+    /// Element-wise maximum (the loss counts add up).
+    pub fn max(self, o: SafetyPeaks) -> SafetyPeaks {
+        SafetyPeaks {
+            derailment_coefficient: self.derailment_coefficient.max(o.derailment_coefficient),
+            wheel_unloading: self.wheel_unloading.max(o.wheel_unloading),
+            wheelset_lateral_force_n: self
+                .wheelset_lateral_force_n
+                .max(o.wheelset_lateral_force_n),
+            carbody_lateral_acc: self.carbody_lateral_acc.max(o.carbody_lateral_acc),
+            carbody_vertical_acc: self.carbody_vertical_acc.max(o.carbody_vertical_acc),
+            contact_loss_steps: self.contact_loss_steps + o.contact_loss_steps,
+        }
+    }
+}
+
+/// The dynamic state of one vehicle (everything `save_state` must hold).
+#[derive(Debug, PartialEq)]
+pub struct VehicleState {
+    pub u: Vec<f64>,
+    pub v: Vec<f64>,
+    pub a: Vec<f64>,
+    /// Prescribed wheelset (y, φ) displacement and rate, per wheelset.
+    pub up: Vec<f64>,
+    pub vp: Vec<f64>,
+    /// Rail lateral displacement and rate under each wheelset at the last step.
+    pub rail_z: Vec<f64>,
+    pub rail_vz: Vec<f64>,
+    /// Contact lateral force and yaw moment on each wheelset at the last step.
+    pub fz: Vec<f64>,
+    pub my: Vec<f64>,
+    /// Low-passed rail vertical and roll acceleration under each wheelset (m/s², rad/s²).
+    pub ap: Vec<f64>,
+    pub peaks: SafetyPeaks,
+}
+
+impl Clone for VehicleState {
+    fn clone(&self) -> Self {
+        VehicleState {
+            u: self.u.clone(),
+            v: self.v.clone(),
+            a: self.a.clone(),
+            up: self.up.clone(),
+            vp: self.vp.clone(),
+            rail_z: self.rail_z.clone(),
+            rail_vz: self.rail_vz.clone(),
+            fz: self.fz.clone(),
+            my: self.my.clone(),
+            ap: self.ap.clone(),
+            peaks: self.peaks,
+        }
+    }
+    /// Copy without allocating (the coupling iteration does this every step).
+    fn clone_from(&mut self, o: &Self) {
+        self.u.clone_from(&o.u);
+        self.v.clone_from(&o.v);
+        self.a.clone_from(&o.a);
+        self.up.clone_from(&o.up);
+        self.vp.clone_from(&o.vp);
+        self.rail_z.clone_from(&o.rail_z);
+        self.rail_vz.clone_from(&o.rail_vz);
+        self.fz.clone_from(&o.fz);
+        self.my.clone_from(&o.my);
+        self.ap.clone_from(&o.ap);
+        self.peaks = o.peaks;
+    }
+}
+
+impl VehicleState {
+    /// All values as one flat list (for saving).
+    pub fn flatten(&self, out: &mut Vec<f64>) {
+        for s in [
+            &self.u,
+            &self.v,
+            &self.a,
+            &self.up,
+            &self.vp,
+            &self.rail_z,
+            &self.rail_vz,
+            &self.fz,
+            &self.my,
+            &self.ap,
+        ] {
+            out.extend_from_slice(s);
+        }
+        let p = &self.peaks;
+        out.extend_from_slice(&[
+            p.derailment_coefficient,
+            p.wheel_unloading,
+            p.wheelset_lateral_force_n,
+            p.carbody_lateral_acc,
+            p.carbody_vertical_acc,
+            p.contact_loss_steps,
+        ]);
+    }
+    /// Number of values [`VehicleState::flatten`] writes.
+    pub fn flat_len(&self) -> usize {
+        3 * self.u.len() + 3 * self.up.len() + 4 * self.fz.len() + 6
+    }
+    /// Read back what [`VehicleState::flatten`] wrote.
+    pub fn unflatten(&mut self, src: &[f64]) {
+        let mut pos = 0;
+        for s in [
+            &mut self.u,
+            &mut self.v,
+            &mut self.a,
+            &mut self.up,
+            &mut self.vp,
+            &mut self.rail_z,
+            &mut self.rail_vz,
+            &mut self.fz,
+            &mut self.my,
+            &mut self.ap,
+        ] {
+            let n = s.len();
+            s.copy_from_slice(&src[pos..pos + n]);
+            pos += n;
+        }
+        let p = &src[pos..pos + 6];
+        self.peaks = SafetyPeaks {
+            derailment_coefficient: p[0],
+            wheel_unloading: p[1],
+            wheelset_lateral_force_n: p[2],
+            carbody_lateral_acc: p[3],
+            carbody_vertical_acc: p[4],
+            contact_loss_steps: p[5],
+        };
+    }
+}
+
