@@ -207,6 +207,66 @@ impl Sparse {
     }
 }
 
+
+/// Eigenvalues and eigenvectors of a symmetric matrix by cyclic Jacobi rotations
+/// (Golub & Van Loan §8.5): (values ascending, vectors as columns of a row-major n×n).
+pub fn symmetric_eigen(a: &Dense) -> (Vec<f64>, Dense) {
+    let n = a.n;
+    let mut m = a.clone();
+    let mut v = Dense::zeros(n);
+    for i in 0..n {
+        v.a[i * n + i] = 1.0;
+    }
+    for _sweep in 0..100 {
+        let off: f64 = (0..n)
+            .flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j)))
+            .map(|(i, j)| m.get(i, j).powi(2))
+            .sum();
+        let diag: f64 = (0..n).map(|i| m.get(i, i).powi(2)).sum();
+        if off <= 1e-30 * diag.max(1e-300) {
+            break;
+        }
+        for p in 0..n {
+            for q in p + 1..n {
+                let apq = m.get(p, q);
+                if apq == 0.0 {
+                    continue;
+                }
+                let theta = (m.get(q, q) - m.get(p, p)) / (2.0 * apq);
+                let sgn = if theta >= 0.0 { 1.0 } else { -1.0 };
+                let t = sgn / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for k in 0..n {
+                    let (mkp, mkq) = (m.get(k, p), m.get(k, q));
+                    m.a[k * n + p] = c * mkp - s * mkq;
+                    m.a[k * n + q] = s * mkp + c * mkq;
+                }
+                for k in 0..n {
+                    let (mpk, mqk) = (m.get(p, k), m.get(q, k));
+                    m.a[p * n + k] = c * mpk - s * mqk;
+                    m.a[q * n + k] = s * mpk + c * mqk;
+                }
+                for k in 0..n {
+                    let (vkp, vkq) = (v.get(k, p), v.get(k, q));
+                    v.a[k * n + p] = c * vkp - s * vkq;
+                    v.a[k * n + q] = s * vkp + c * vkq;
+                }
+            }
+        }
+    }
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| m.get(i, i).total_cmp(&m.get(j, j)));
+    let vals = order.iter().map(|&i| m.get(i, i)).collect();
+    let mut vecs = Dense::zeros(n);
+    for (c, &i) in order.iter().enumerate() {
+        for k in 0..n {
+            vecs.a[k * n + c] = v.get(k, i);
+        }
+    }
+    (vals, vecs)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -227,5 +287,29 @@ mod tests {
             }
         }
         assert!(Dense::zeros(3).inverse().is_none());
+    }
+
+    #[test]
+    fn jacobi_eigenvalues_of_spring_chain_match_closed_form_1e12() {
+        // Fixed–fixed chain of n unit masses and springs: λ_k = 4 sin²(kπ / 2(n+1)).
+        let n = 6;
+        let mut a = Dense::zeros(n);
+        for i in 0..n {
+            a.a[i * n + i] = 2.0;
+            if i + 1 < n {
+                a.a[i * n + i + 1] = -1.0;
+                a.a[(i + 1) * n + i] = -1.0;
+            }
+        }
+        let (vals, vecs) = symmetric_eigen(&a);
+        for (k, l) in vals.iter().enumerate() {
+            let x = (k + 1) as f64 * std::f64::consts::PI / (2.0 * (n + 1) as f64);
+            assert!((l - 4.0 * x.sin().powi(2)).abs() < 1e-12, "{k}: {l}");
+            // A v = λ v.
+            for i in 0..n {
+                let av: f64 = (0..n).map(|j| a.get(i, j) * vecs.get(j, k)).sum();
+                assert!((av - l * vecs.get(i, k)).abs() < 1e-12);
+            }
+        }
     }
 }

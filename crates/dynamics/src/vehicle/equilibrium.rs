@@ -9,6 +9,22 @@ use crate::contact::WheelsetKinematics;
 use crate::linalg::matvec_add;
 
 impl Vehicle {
+    /// Equilibrium residual F(u) − K u on rails `still` (into `resid`) and its largest
+    /// component (N).
+    fn residual(&mut self, still: &[RailInput], resid: &mut [f64]) -> f64 {
+        // The wheel-load difference depends on the contact's own lateral force (its roll
+        // moment r₀ F_z): converge that small fixed point so the residual is a function
+        // of u alone.
+        for _ in 0..4 {
+            self.update_contact(still, None);
+        }
+        self.assemble_force(still, false);
+        resid.copy_from_slice(&self.force);
+        let nf = self.nf;
+        matvec_add(&self.kff.a, nf, nf, &self.state.u, resid, -1.0);
+        resid.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+    }
+
     /// Put the vehicle in static / steady-curving equilibrium on rails `rails` (rail
     /// velocities ignored): K u = F(u) by fixed-point iteration on the contact terms.
     pub fn equilibrate(&mut self, rails: &[RailInput]) -> Result<(), DynamicsError> {
@@ -45,11 +61,8 @@ impl Vehicle {
         let mut converged = false;
         let mut du = vec![0.0; nf];
         let mut resid = vec![0.0; nf];
-        for it in 0..200 {
-            self.update_contact(&still, None);
-            self.assemble_force(&still, false);
-            resid.copy_from_slice(&self.force);
-            matvec_add(&self.kff.a, nf, nf, &self.state.u, &mut resid, -1.0);
+        let mut norm = self.residual(&still, &mut resid);
+        for _ in 0..200 {
             let mut kt = self.kff.clone();
             for (w, r) in still.iter().enumerate() {
                 let i = self.wheelset_lateral(w);
@@ -85,15 +98,24 @@ impl Vehicle {
             })?;
             du.fill(0.0);
             matvec_add(&kinv.a, nf, nf, &resid, &mut du, 1.0);
-            let relax = if it < 100 { 1.0 } else { 0.5 };
-            let mut diff: f64 = 0.0;
-            let mut scale: f64 = 1e-3;
-            for (u, d) in self.state.u.iter_mut().zip(&du) {
-                *u += relax * d;
-                diff = diff.max(d.abs());
-                scale = scale.max(u.abs());
+            // Backtracking line search on the residual (the flange and saturation kinks
+            // can make full Newton steps cycle).
+            let u0 = self.state.u.clone();
+            let mut alpha = 1.0;
+            loop {
+                for ((u, a), d) in self.state.u.iter_mut().zip(&u0).zip(&du) {
+                    *u = a + alpha * d;
+                }
+                let trial = self.residual(&still, &mut resid);
+                if trial <= (1.0 - 1e-4 * alpha) * norm || alpha < 1.0 / 256.0 {
+                    norm = trial;
+                    break;
+                }
+                alpha *= 0.5;
             }
-            if diff <= 1e-12 * scale {
+            let diff = du.iter().fold(0.0f64, |m, d| m.max(alpha * d.abs()));
+            let scale = self.state.u.iter().fold(1e-3f64, |m, u| m.max(u.abs()));
+            if diff <= 1e-12 * scale || norm <= 1e-9 * self.p0 {
                 converged = true;
                 break;
             }

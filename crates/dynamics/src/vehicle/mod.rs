@@ -11,6 +11,7 @@
 pub mod equilibrium;
 pub mod friction;
 pub mod model;
+pub mod modes;
 pub mod params;
 pub mod state;
 pub mod three_piece;

@@ -32,11 +32,15 @@ pub(crate) type Coord = Vec<(usize, f64)>;
 pub(crate) type BodyCoords = [Coord; 6];
 
 /// Row of the point Jacobian: displacement component `axis` of a point `p` (relative to
-/// the body reference) per unit body coordinate (x, y, z, φ, ψ, θ).
+/// the body reference) per unit body coordinate (x, y, z, φ, ψ, θ). Longitudinal
+/// translations are no coordinates (the train's longitudinal dynamics is not modelled):
+/// the part −p_y θ of a point's longitudinal displacement that pitch causes would be
+/// relieved by the body's own longitudinal motion, so it is left out (else a spring below
+/// the centre of gravity would restrain pitch that the real body accommodates freely).
 fn jacobian_row(axis: usize, p: [f64; 3]) -> [f64; 6] {
     let [px, py, pz] = p;
     match axis {
-        0 => [1.0, 0.0, 0.0, 0.0, pz, -py],
+        0 => [1.0, 0.0, 0.0, 0.0, pz, 0.0],
         1 => [0.0, 1.0, 0.0, -pz, 0.0, px],
         _ => [0.0, 0.0, 1.0, py, -px, 0.0],
     }
@@ -217,7 +221,10 @@ impl Layout {
                         heave.extend(journal(w1, x0 / (x0 - x1)));
                         let mut pitch = journal(w0, 1.0 / (x0 - x1));
                         pitch.extend(journal(w1, -1.0 / (x0 - x1)));
-                        sf.push([vec![], heave, one(o), vec![], one(o + 1), pitch]);
+                        // Longitudinally the side frame moves with the bolster end it
+                        // holds through the wedges: x = z ψ_bolster.
+                        let x = vec![(5 + 4 * b + 3, side * d)];
+                        sf.push([x, heave, one(o), vec![], one(o + 1), pitch]);
                     }
                 }
                 side_frames = sf;
@@ -460,6 +467,7 @@ impl Layout {
                     &s,
                     [sf.mass_kg, 0.0, sf.yaw_inertia_kgm2, sf.pitch_inertia_kgm2],
                 );
+                a.add_mass(&s[0], sf.mass_kg);
                 // Adapters: lateral and longitudinal, no vertical spring.
                 for (ai, &xa) in p.axle_positions_m.iter().enumerate() {
                     let w = &self.wheelsets[bi * na + ai];
@@ -490,7 +498,7 @@ impl Layout {
                     &s,
                     ps,
                     [
-                        ns.longitudinal_stiffness_n_per_m,
+                        0.0,
                         ns.vertical_stiffness_n_per_m,
                         ns.lateral_stiffness_n_per_m,
                     ],

@@ -47,10 +47,10 @@ pub struct SpringNestParams {
     pub lateral_semi_spacing_m: f64,
     /// Height of the nest (spring seat) above the rail head (m).
     pub height_m: f64,
-    /// Per nest (N/m): vertical (all coils), lateral and longitudinal (coil shear).
+    /// Per nest (N/m): vertical (all coils) and lateral (coil shear). Longitudinally
+    /// the wedges hold the side frame to the bolster end.
     pub vertical_stiffness_n_per_m: f64,
     pub lateral_stiffness_n_per_m: f64,
-    pub longitudinal_stiffness_n_per_m: f64,
     /// Viscous part per nest (coil hysteresis), N·s/m.
     pub vertical_damping_ns_per_m: f64,
     pub lateral_damping_ns_per_m: f64,
@@ -159,7 +159,6 @@ impl ThreePieceParams {
             ("three_piece.spring_nest.height_m", n.height_m, false),
             ("three_piece.spring_nest.vertical_stiffness_n_per_m", n.vertical_stiffness_n_per_m, false),
             ("three_piece.spring_nest.lateral_stiffness_n_per_m", n.lateral_stiffness_n_per_m, false),
-            ("three_piece.spring_nest.longitudinal_stiffness_n_per_m", n.longitudinal_stiffness_n_per_m, false),
             ("three_piece.spring_nest.vertical_damping_ns_per_m", n.vertical_damping_ns_per_m, true),
             ("three_piece.spring_nest.lateral_damping_ns_per_m", n.lateral_damping_ns_per_m, true),
             ("three_piece.spring_nest.wedge_vertical_friction_ratio", n.wedge_vertical_friction_ratio, true),
