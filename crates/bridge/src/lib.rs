@@ -60,8 +60,8 @@ pub struct BridgeSpec {
 /// Modal-analysis settings. Defaults: every mode below 30 Hz, at least 20 (30 Hz covers
 /// the excitation of 40–80 km/h freight traffic — wheel and bogie passing, FRA
 /// irregularity of 1–50 m wavelengths up to ≈ 22 Hz — and the 20 Hz low-pass of the
-/// acceleration checks, physics.md §2.3, §7), damping ratio 2 % for every mode (the usual
-/// VBI value for prestressed concrete, physics.md §5.2).
+/// acceleration checks, docs/references.md §2.3, §7), damping ratio 2 % for every mode (the usual
+/// VBI value for prestressed concrete, docs/references.md §5.2).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModalSettings {
     /// Keep all modes below this frequency (Hz).
@@ -70,6 +70,25 @@ pub struct ModalSettings {
     pub min_modes: usize,
     /// Modal damping ratio (–), the same for every mode.
     pub damping_ratio: f64,
+}
+
+impl ModalSettings {
+    /// Check ranges: a positive cut-off, a damping ratio in [0, 1).
+    pub fn validate(&self) -> Result<(), BridgeError> {
+        if !(self.cutoff_hz.is_finite() && self.cutoff_hz > 0.0) {
+            return Err(BridgeError::Invalid(format!(
+                "modal settings: cutoff_hz = {} must be positive",
+                self.cutoff_hz
+            )));
+        }
+        if !(self.damping_ratio.is_finite() && (0.0..1.0).contains(&self.damping_ratio)) {
+            return Err(BridgeError::Invalid(format!(
+                "modal settings: damping_ratio = {} must be in [0, 1)",
+                self.damping_ratio
+            )));
+        }
+        Ok(())
+    }
 }
 
 impl Default for ModalSettings {
@@ -183,6 +202,19 @@ impl ModalBasis {
     }
 }
 
+/// Check `spec` against `route`, build its FE model and solve it (default
+/// [`ModelOptions`]: sequential solver, standard mesh): the one solved bridge from which
+/// both the modal basis ([`Analysis::basis`]) and the design features
+/// ([`features::features_of`]) are taken.
+pub fn analyse(
+    spec: &BridgeSpec,
+    route: &Route,
+    settings: &ModalSettings,
+) -> Result<Analysis, BridgeError> {
+    model::validate(spec, route.length())?;
+    Analysis::new(spec, route, settings, &ModelOptions::default())
+}
+
 /// Build the FE model of `spec` on `route` and solve its modes (default
 /// [`ModelOptions`]: sequential solver, standard mesh).
 pub fn modal_basis(
@@ -190,16 +222,5 @@ pub fn modal_basis(
     route: &Route,
     settings: &ModalSettings,
 ) -> Result<ModalBasis, BridgeError> {
-    modal_basis_with(spec, route, settings, &ModelOptions::default())
-}
-
-/// [`modal_basis`] with explicit modelling options (mesh, foundation, threads).
-pub fn modal_basis_with(
-    spec: &BridgeSpec,
-    route: &Route,
-    settings: &ModalSettings,
-    options: &ModelOptions,
-) -> Result<ModalBasis, BridgeError> {
-    model::validate(spec, route.length())?;
-    Ok(Analysis::new(spec, route, settings, options)?.basis)
+    Ok(analyse(spec, route, settings)?.basis)
 }

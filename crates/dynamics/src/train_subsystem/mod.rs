@@ -1,0 +1,243 @@
+//! The train subsystem: the vehicles of a consist with tight wheel–rail contact, driven by
+//! the rail motion and track geometry under every wheelset (so it needs no route).
+//!
+//! Variables (`curvebridge_cosim::Subsystem`), j = wheelset 0-based from the front:
+//! parameters `speed_kmh`, `start_chainage_m` (chainage of wheelset 0 at the start time),
+//! `dynamic_from_m`, `dynamic_to_m` (the dynamic window, below);
+//! inputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`, `.rail_vy`, `.rail_vz`,
+//! `.rail_vroll`, `.curvature`, `.cant` (same names as the bridge's outputs); outputs
+//! `wheelset[j].s` (m), `.Fy`, `.Fz` (N), `.Mx` (N·m): loads of the wheelset on the rails
+//! in the moving track frame (Fy ≈ −axle load), and the running peaks over the train
+//! `train.derailment_coefficient_peak`, `train.wheel_unloading_peak`,
+//! `train.wheelset_lateral_force_peak`, `train.carbody_lateral_acc_peak`,
+//! `train.carbody_vertical_acc_peak`.
+//!
+//! The vehicles start from their static / steady-curving equilibrium on the rails present
+//! at the first step. Outputs have no direct feedthrough (they change in `do_step`).
+//!
+//! Dynamic window: a vehicle is integrated only while its leading wheelset has reached
+//! `dynamic_from_m` and its trailing wheelset has not passed `dynamic_to_m`. Before, it
+//! rests in the equilibrium of the first step and reports those loads; when its leading
+//! wheelset reaches `dynamic_from_m` it is put in steady-curving equilibrium on the rails
+//! there, its wheelsets moving with the rails (no start-up kick), and integrated from then
+//! on; after its trailing wheelset passes `dynamic_to_m` it is frozen (state, loads and
+//! running peaks keep their last values). The defaults (∓1e9 m) integrate every vehicle
+//! all the time. `simulate` sets the window to [bridge start − approach, bridge end], so
+//! every vehicle, not only the first, runs the same approach onto the bridge and no time
+//! is spent on vehicles that can no longer load it.
+//!
+//! | file | concern |
+//! |---|---|
+//! | `variables` | the variable table and the `Subsystem` interface |
+//! | `window` | building the vehicles, equilibrium, stepping a vehicle through the dynamic window |
+//! | `state` | FMU state save/restore |
+
+mod state;
+mod variables;
+mod window;
+
+use crate::bridge_subsystem::{WHEELSET_INPUTS, WHEELSET_OUTPUTS};
+use crate::settings::Speed;
+use crate::vehicle::{Consist, RailInput, SafetyPeaks, Vehicle, VehicleState, WheelsetLoad};
+use curvebridge_cosim::{VarTable, VrBlock};
+use variables::Role;
+
+const TAG: [u8; 4] = *b"CBTR";
+const VERSION: u32 = 2;
+
+/// Where a vehicle is relative to the dynamic window (module doc).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// Before the window: resting in the first step's equilibrium.
+    Waiting,
+    /// In the window: integrated.
+    Dynamic,
+    /// Past the window: frozen.
+    Done,
+}
+
+impl Phase {
+    fn code(self) -> f64 {
+        match self {
+            Phase::Waiting => 0.0,
+            Phase::Dynamic => 1.0,
+            Phase::Done => 2.0,
+        }
+    }
+    fn from_code(x: f64) -> Option<Phase> {
+        [Phase::Waiting, Phase::Dynamic, Phase::Done]
+            .into_iter()
+            .find(|p| p.code() == x)
+    }
+}
+
+/// Default bounds of the dynamic window (m): effectively unbounded.
+pub const DYNAMIC_WINDOW_DEFAULT_M: (f64, f64) = (-1.0e9, 1.0e9);
+
+/// Train subsystem. See the module doc for its variables.
+#[derive(Debug, Clone)]
+pub struct TrainSubsystem {
+    consist: Consist,
+    table: VarTable<Role>,
+    /// Wheelset distance behind wheelset 0 (m).
+    offsets: Vec<f64>,
+    /// First wheelset of each vehicle.
+    first_ws: Vec<usize>,
+    speed: Speed,
+    start_s: f64,
+    dyn_from: f64,
+    dyn_to: f64,
+    t0: f64,
+    t: f64,
+    /// End time of the step in progress.
+    t_end: f64,
+    vehicles: Vec<Vehicle>,
+    checkpoint: Vec<VehicleState>,
+    phase: Vec<Phase>,
+    checkpoint_phase: Vec<Phase>,
+    equilibrated: bool,
+    rails: Vec<RailInput>,
+    loads: Vec<WheelsetLoad>,
+    /// Value references of `rails` (as flat `f64`s) and of the wheelset outputs (s, Fy,
+    /// Fz, Mx per wheelset).
+    input_block: VrBlock,
+    output_block: VrBlock,
+    h: f64,
+}
+
+impl TrainSubsystem {
+    /// A train of `consist`, wheelsets numbered from the front.
+    pub fn new(consist: Consist) -> Self {
+        let d = consist.wheelset_distances_m();
+        let offsets: Vec<f64> = d.iter().map(|x| x - d[0]).collect();
+        let mut first_ws = Vec::new();
+        let mut k = 0;
+        for v in &consist.vehicles {
+            first_ws.push(k);
+            k += v.n_wheelsets();
+        }
+        let n = offsets.len();
+        let table = variables::table(n);
+        let first = |names: &[&str]| format!("wheelset[0].{}", names[0]);
+        let input_block = table.block(&first(&WHEELSET_OUTPUTS), WHEELSET_OUTPUTS.len() * n);
+        let output_block = table.block(&first(&WHEELSET_INPUTS), WHEELSET_INPUTS.len() * n);
+        TrainSubsystem {
+            consist,
+            table,
+            offsets,
+            first_ws,
+            speed: variables::default_speed(),
+            start_s: 0.0,
+            dyn_from: DYNAMIC_WINDOW_DEFAULT_M.0,
+            dyn_to: DYNAMIC_WINDOW_DEFAULT_M.1,
+            t0: 0.0,
+            t: 0.0,
+            t_end: 0.0,
+            vehicles: Vec::new(),
+            checkpoint: Vec::new(),
+            phase: Vec::new(),
+            checkpoint_phase: Vec::new(),
+            equilibrated: false,
+            rails: vec![RailInput::default(); n],
+            loads: vec![WheelsetLoad::default(); n],
+            input_block,
+            output_block,
+            h: 1e-3,
+        }
+    }
+
+    /// Number of wheelsets.
+    pub fn n_wheelsets(&self) -> usize {
+        self.offsets.len()
+    }
+
+    /// The consist.
+    pub fn consist(&self) -> &Consist {
+        &self.consist
+    }
+
+    /// Distance of every wheelset behind wheelset 0 (m).
+    pub fn wheelset_offsets(&self) -> &[f64] {
+        &self.offsets
+    }
+
+    /// Chainage of wheelset j at time t (m).
+    #[inline]
+    pub fn chainage(&self, j: usize, t: f64) -> f64 {
+        self.start_s + self.speed.m_s() * (t - self.t0) - self.offsets[j]
+    }
+
+    /// Set the rail input of wheelset j.
+    #[inline]
+    pub fn set_rail(&mut self, j: usize, r: RailInput) {
+        self.rails[j] = r;
+    }
+
+    /// Load of wheelset j on the rails.
+    #[inline]
+    pub fn load(&self, j: usize) -> &WheelsetLoad {
+        &self.loads[j]
+    }
+
+    /// Static axle load of each wheelset (N).
+    pub fn axle_loads(&self) -> Vec<f64> {
+        let mut out = Vec::new();
+        for v in &self.consist.vehicles {
+            let p0 = crate::vehicle::model::static_wheel_load(v);
+            out.extend(std::iter::repeat_n(2.0 * p0, v.n_wheelsets()));
+        }
+        out
+    }
+
+    /// Vehicle index of wheelset j.
+    pub fn vehicle_of(&self, j: usize) -> usize {
+        self.first_ws.partition_point(|&f| f <= j) - 1
+    }
+
+    /// Running safety peaks over the train.
+    pub fn safety_peaks(&self) -> SafetyPeaks {
+        self.vehicles
+            .iter()
+            .fold(SafetyPeaks::default(), |a, v| a.max(v.state.peaks))
+    }
+
+    /// The rail inputs as one flat array in value-reference order (8 per wheelset, the
+    /// field order of [`RailInput`]).
+    pub(super) fn rail_values(&self) -> &[f64] {
+        bytemuck::cast_slice(&self.rails)
+    }
+
+    pub(super) fn rail_values_mut(&mut self) -> &mut [f64] {
+        bytemuck::cast_slice_mut(&mut self.rails)
+    }
+
+    /// Output k of wheelset j: chainage, then the loads Fy, Fz, Mx.
+    pub(super) fn output(&self, j: usize, k: usize) -> f64 {
+        let l = &self.loads[j];
+        match k {
+            0 => self.chainage(j, self.t),
+            1 => l.fy,
+            2 => l.fz,
+            _ => l.mx,
+        }
+    }
+
+    /// Whether vehicle `i` is integrated in the current step (inside the dynamic window).
+    pub fn is_dynamic(&self, i: usize) -> bool {
+        self.phase.get(i) == Some(&Phase::Dynamic)
+    }
+
+    /// Number of vehicles.
+    pub fn n_vehicles(&self) -> usize {
+        self.vehicles.len().max(self.consist.vehicles.len())
+    }
+
+    /// Wheelsets of vehicle i.
+    pub fn vehicle_wheelsets(&self, i: usize) -> std::ops::Range<usize> {
+        let f = self.first_ws[i];
+        f..f + self.consist.vehicles[i].n_wheelsets()
+    }
+}
+
+#[cfg(test)]
+mod tests;
