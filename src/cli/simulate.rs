@@ -7,7 +7,7 @@
 use anyhow::Context;
 use curvebridge_bridge::BridgeSpec;
 use curvebridge_dynamics::{
-    Consist, MonitorPeak, RunOptions, SimulationCase, SimulationOutput, Speed,
+    Consist, MonitorPeak, RunOptions, SafetyPeaks, SimulationCase, SimulationOutput, Speed,
 };
 use curvebridge_track::{IrregularityParams, Route};
 use std::io::{IsTerminal, Write};
@@ -86,11 +86,68 @@ struct PierOut {
 
 #[derive(serde::Serialize)]
 struct SafetyOut {
+    #[serde(flatten)]
+    peaks: SafetyCore,
+    /// Wheel-steps where tight contact would have needed tension (0 on good track).
+    contact_loss_wheel_steps: f64,
+    /// The first loss of contact of each wheel that lost it.
+    contact_losses: Vec<ContactLossOut>,
+    /// The same maxima per vehicle type (in the order the train first has them).
+    by_vehicle: Vec<VehicleSafetyOut>,
+}
+
+/// Running-safety maxima (physical wheel loads).
+#[derive(serde::Serialize)]
+struct SafetyCore {
     derailment_coefficient: f64,
     wheel_unloading_ratio: f64,
     wheelset_lateral_force_kn: f64,
     carbody_lateral_acc_m_per_s2: f64,
     carbody_vertical_acc_m_per_s2: f64,
+}
+
+impl SafetyCore {
+    fn of(s: &SafetyPeaks) -> SafetyCore {
+        SafetyCore {
+            derailment_coefficient: s.derailment_coefficient,
+            wheel_unloading_ratio: s.wheel_unloading,
+            wheelset_lateral_force_kn: 1e-3 * s.wheelset_lateral_force_n,
+            carbody_lateral_acc_m_per_s2: s.carbody_lateral_acc,
+            carbody_vertical_acc_m_per_s2: s.carbody_vertical_acc,
+        }
+    }
+}
+
+#[derive(serde::Serialize)]
+struct VehicleSafetyOut {
+    vehicle: String,
+    #[serde(flatten)]
+    peaks: SafetyCore,
+}
+
+/// Per-vehicle maxima grouped by vehicle name, first appearance first.
+fn by_vehicle(consist: &Consist, per: &[SafetyPeaks]) -> Vec<VehicleSafetyOut> {
+    let mut groups: Vec<(String, SafetyPeaks)> = Vec::new();
+    for (v, p) in consist.vehicles.iter().zip(per) {
+        match groups.iter_mut().find(|(n, _)| *n == v.name) {
+            Some((_, g)) => *g = g.max(*p),
+            None => groups.push((v.name.clone(), *p)),
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(vehicle, p)| VehicleSafetyOut {
+            vehicle,
+            peaks: SafetyCore::of(&p),
+        })
+        .collect()
+}
+
+#[derive(serde::Serialize)]
+struct ContactLossOut {
+    t_s: f64,
+    wheelset: usize,
+    side: &'static str,
 }
 
 #[derive(serde::Serialize)]
@@ -115,7 +172,7 @@ fn find(list: &[MonitorPeak], i: usize) -> Option<&MonitorPeak> {
     list.iter().find(|p| p.index == i)
 }
 
-fn report(args: &Args, id: &str, train: &str, o: &SimulationOutput) -> Report {
+fn report(args: &Args, id: &str, consist: &Consist, o: &SimulationOutput) -> Report {
     let r = &o.result;
     let spans = r
         .midspan_lateral_disp
@@ -150,15 +207,22 @@ fn report(args: &Args, id: &str, train: &str, o: &SimulationOutput) -> Report {
         irregularity_class: args.irregularity_class,
         seed: args.seed,
         dt_s: args.dt,
-        train: train.to_string(),
+        train: consist.name.clone(),
         spans,
         piers,
         safety: SafetyOut {
-            derailment_coefficient: s.derailment_coefficient,
-            wheel_unloading_ratio: s.wheel_unloading,
-            wheelset_lateral_force_kn: 1e-3 * s.wheelset_lateral_force_n,
-            carbody_lateral_acc_m_per_s2: s.carbody_lateral_acc,
-            carbody_vertical_acc_m_per_s2: s.carbody_vertical_acc,
+            peaks: SafetyCore::of(s),
+            contact_loss_wheel_steps: s.contact_loss_steps,
+            contact_losses: o
+                .contact_losses
+                .iter()
+                .map(|l| ContactLossOut {
+                    t_s: l.t_s,
+                    wheelset: l.wheelset,
+                    side: l.side,
+                })
+                .collect(),
+            by_vehicle: by_vehicle(consist, &o.vehicle_safety),
         },
         steps: r.steps,
         wall_time_s: r.wall_time_s,
@@ -276,7 +340,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(p) = &args.out {
         write_history(p, &out)?;
     }
-    let rep = report(&args, &spec.id, &opts.consist.name, &out);
+    let rep = report(&args, &spec.id, &opts.consist, &out);
     if args.json {
         super::print_json(&rep)?;
     } else {
@@ -301,7 +365,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 p.index, p.top_lateral_disp_min_mm, p.top_lateral_disp_max_mm
             );
         }
-        let s = &rep.safety;
+        let s = &rep.safety.peaks;
         println!(
             "  train: Q/P {:.3}, ΔP/P {:.3}, wheelset lateral force {:.1} kN, carbody acc lateral {:.3} / vertical {:.3} m/s²",
             s.derailment_coefficient,
@@ -310,6 +374,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             s.carbody_lateral_acc_m_per_s2,
             s.carbody_vertical_acc_m_per_s2
         );
+        let s = &rep.safety;
+        if let Some(l) = s.contact_losses.first() {
+            println!(
+                "  loss of contact: {} wheel-steps; first at t = {:.3} s, wheelset {}, {} wheel",
+                s.contact_loss_wheel_steps, l.t_s, l.wheelset, l.side
+            );
+        }
         if let Some(p) = &args.out {
             println!("  time histories: {}", p.display());
         }

@@ -207,7 +207,6 @@ impl Sparse {
     }
 }
 
-
 /// Eigenvalues and eigenvectors of a symmetric matrix by cyclic Jacobi rotations
 /// (Golub & Van Loan §8.5): (values ascending, vectors as columns of a row-major n×n).
 pub fn symmetric_eigen(a: &Dense) -> (Vec<f64>, Dense) {

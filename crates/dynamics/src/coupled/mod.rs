@@ -130,6 +130,8 @@ pub fn simulate_with(
         pair.train.safety_peaks(),
         pair.stats,
     );
+    out.contact_losses = pair.train.contact_losses().to_vec();
+    out.vehicle_safety = pair.train.vehicle_safety_peaks();
     out.result.wall_time_s = clock.elapsed().as_secs_f64();
     Ok(out)
 }

@@ -4,7 +4,7 @@
 //! time histories.
 
 use crate::filter::filtfilt;
-use crate::vehicle::SafetyPeaks;
+use crate::vehicle::{ContactLoss, SafetyPeaks};
 use curvebridge_bridge::MonitorKind;
 
 /// Peak statistics of one monitored response.
@@ -58,6 +58,10 @@ pub struct SimulationOutput {
     pub midspan_vertical_disp: Vec<MonitorPeak>,
     /// Running-safety indices, maxima over the train and the run.
     pub safety: SafetyPeaks,
+    /// First loss of contact of each wheel that lost it (empty on good track).
+    pub contact_losses: Vec<ContactLoss>,
+    /// Running-safety indices of each vehicle, front first.
+    pub vehicle_safety: Vec<SafetyPeaks>,
     /// Coupling passes: mean and maximum per step.
     pub mean_coupling_iterations: f64,
     pub max_coupling_iterations: usize,
@@ -133,6 +137,8 @@ impl Recorder {
             },
             midspan_vertical_disp: Vec::new(),
             safety,
+            contact_losses: Vec::new(),
+            vehicle_safety: Vec::new(),
             mean_coupling_iterations: stats.total as f64 / steps.max(1) as f64,
             max_coupling_iterations: stats.max,
             unconverged_steps: stats.unconverged,

@@ -38,7 +38,9 @@ mod window;
 
 use crate::bridge_subsystem::{WHEELSET_INPUTS, WHEELSET_OUTPUTS};
 use crate::settings::Speed;
-use crate::vehicle::{Consist, RailInput, SafetyPeaks, Vehicle, VehicleState, WheelsetLoad};
+use crate::vehicle::{
+    Consist, ContactLoss, RailInput, SafetyPeaks, Vehicle, VehicleState, WheelsetLoad,
+};
 use curvebridge_cosim::{VarTable, VrBlock};
 use variables::Role;
 
@@ -98,12 +100,17 @@ pub struct TrainSubsystem {
     equilibrated: bool,
     rails: Vec<RailInput>,
     loads: Vec<WheelsetLoad>,
+    /// First loss of contact of each wheel that lost it (at most `MAX_CONTACT_LOSSES`).
+    contact_losses: Vec<ContactLoss>,
     /// Value references of `rails` (as flat `f64`s) and of the wheelset outputs (s, Fy,
     /// Fz, Mx per wheelset).
     input_block: VrBlock,
     output_block: VrBlock,
     h: f64,
 }
+
+/// How many first losses of contact a run keeps (the count covers all).
+pub const MAX_CONTACT_LOSSES: usize = 100;
 
 impl TrainSubsystem {
     /// A train of `consist`, wheelsets numbered from the front.
@@ -140,6 +147,7 @@ impl TrainSubsystem {
             equilibrated: false,
             rails: vec![RailInput::default(); n],
             loads: vec![WheelsetLoad::default(); n],
+            contact_losses: Vec::new(),
             input_block,
             output_block,
             h: 1e-3,
@@ -192,6 +200,18 @@ impl TrainSubsystem {
     /// Vehicle index of wheelset j.
     pub fn vehicle_of(&self, j: usize) -> usize {
         self.first_ws.partition_point(|&f| f <= j) - 1
+    }
+
+    /// The first loss of contact of each wheel that lost it, in the order they happened
+    /// (at most [`MAX_CONTACT_LOSSES`] are kept; `safety_peaks().contact_loss_steps`
+    /// counts them all).
+    pub fn contact_losses(&self) -> &[ContactLoss] {
+        &self.contact_losses
+    }
+
+    /// Running safety peaks of each vehicle, front first.
+    pub fn vehicle_safety_peaks(&self) -> Vec<SafetyPeaks> {
+        self.vehicles.iter().map(|v| v.state.peaks).collect()
     }
 
     /// Running safety peaks over the train.

@@ -2,8 +2,8 @@
 //! subsystem): built at the step size, put in static / steady-curving equilibrium on the
 //! rails, then waiting, integrated or frozen as their wheelsets' chainages say.
 
-use super::{Phase, TrainSubsystem};
-use crate::vehicle::Vehicle;
+use super::{MAX_CONTACT_LOSSES, Phase, TrainSubsystem};
+use crate::vehicle::{ContactLoss, Vehicle};
 use curvebridge_cosim::{Result, SubsystemError};
 
 impl TrainSubsystem {
@@ -60,11 +60,36 @@ impl TrainSubsystem {
             Phase::Dynamic if trail > self.dyn_to => {
                 self.phase[i] = Phase::Done;
             }
-            Phase::Dynamic => veh.step(rails),
+            Phase::Dynamic => {
+                veh.step(rails);
+                self.record_contact_losses(i);
+            }
             Phase::Waiting | Phase::Done => return Ok(()),
         }
         self.loads[f..f + n].copy_from_slice(self.vehicles[i].loads());
         Ok(())
+    }
+
+    /// Note the wheels of vehicle `i` that lost contact in its last step for the first
+    /// time. (A coupling iterate later replaced may note one: it is then within the
+    /// coupling tolerance of the accepted step.)
+    fn record_contact_losses(&mut self, i: usize) {
+        let f = self.first_ws[i];
+        for (w, &bits) in self.vehicles[i].contact_lost().iter().enumerate() {
+            for (bit, side) in [(1u8, "left"), (2u8, "right")] {
+                let known = |l: &ContactLoss| l.wheelset == f + w && l.side == side;
+                if bits & bit != 0
+                    && self.contact_losses.len() < MAX_CONTACT_LOSSES
+                    && !self.contact_losses.iter().any(known)
+                {
+                    self.contact_losses.push(ContactLoss {
+                        t_s: self.t_end,
+                        wheelset: f + w,
+                        side,
+                    });
+                }
+            }
+        }
     }
 
     /// In-process coupling iteration: restore vehicle `i` to its state at the start of the

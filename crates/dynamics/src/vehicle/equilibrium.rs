@@ -142,5 +142,4 @@ impl Vehicle {
         self.state.peaks = SafetyPeaks::default();
         Ok(())
     }
-
 }

@@ -42,6 +42,26 @@ pub(crate) fn add_forces(
     }
 }
 
+/// [`add_forces`] at the state `st`, the free part added to `free` and the prescribed
+/// part to `presc` (either may be left out).
+pub(crate) fn add_at_state(
+    units: &[FrictionUnit],
+    nf: usize,
+    st: &super::VehicleState,
+    mut free: Option<&mut [f64]>,
+    mut presc: Option<&mut [f64]>,
+) {
+    add_forces(units, nf, [&st.u, &st.up], [&st.v, &st.vp], |g, x| {
+        if g < nf {
+            if let Some(f) = free.as_deref_mut() {
+                f[g] += x;
+            }
+        } else if let Some(p) = presc.as_deref_mut() {
+            p[g - nf] += x;
+        }
+    });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

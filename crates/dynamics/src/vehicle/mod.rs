@@ -13,6 +13,7 @@ pub mod friction;
 pub mod model;
 pub mod modes;
 pub mod params;
+pub mod stability;
 pub mod state;
 pub mod three_piece;
 
@@ -20,7 +21,7 @@ pub use params::{
     BodyParams, BogieKind, Consist, SuspensionParams, VehicleParams, WheelProfileParams,
     WheelsetParams,
 };
-pub use state::{SafetyPeaks, VehicleState, WheelsetLoad};
+pub use state::{ContactLoss, SafetyPeaks, VehicleState, WheelsetLoad};
 pub use three_piece::ThreePieceParams;
 
 use crate::DynamicsError;
@@ -341,7 +342,7 @@ impl Vehicle {
     }
 
     /// Free index of wheelset k's lateral coordinate (its yaw is the next one).
-    fn wheelset_lateral(&self, k: usize) -> usize {
+    pub(crate) fn wheelset_lateral(&self, k: usize) -> usize {
         self.ws_base + 2 * k
     }
 
@@ -382,11 +383,7 @@ impl Vehicle {
         if with_velocity {
             // The prescribed part of the friction forces goes to the wheel loads (in
             // `prescribed_loads`); here only the free part.
-            friction::add_forces(&self.friction, nf, [&st.u, &st.up], [&st.v, &st.vp], |g, x| {
-                if g < nf {
-                    f[g] += x;
-                }
-            });
+            friction::add_at_state(&self.friction, nf, st, Some(f), None);
         }
         for (w, r) in rails.iter().enumerate() {
             let i = self.ws_base + 2 * w;
@@ -427,11 +424,7 @@ impl Vehicle {
         let nf = self.nf;
         let fp = &mut self.fp;
         fp.fill(0.0);
-        friction::add_forces(&self.friction, nf, [&st.u, &st.up], [&st.v, &st.vp], |g, x| {
-            if g >= nf {
-                fp[g - nf] += x;
-            }
-        });
+        friction::add_at_state(&self.friction, nf, st, None, Some(fp));
         for b in &self.bodies {
             if b.vertical.iter().all(|&(g, _)| g < nf) {
                 continue;

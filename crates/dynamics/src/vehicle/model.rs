@@ -60,7 +60,6 @@ pub(crate) fn point_terms(b: &BodyCoords, p: [f64; 3], axis: usize, s: f64) -> C
 
 /// Matrices over all coordinates (free then prescribed).
 pub(crate) struct Assembled {
-    pub nf: usize,
     /// (nf+np)², row-major.
     pub m: Dense,
     pub c: Dense,
@@ -192,14 +191,7 @@ impl Layout {
                 bogies = (0..2)
                     .map(|b| {
                         let o = 5 + 4 * b;
-                        [
-                            vec![],
-                            one(o + 1),
-                            one(o),
-                            one(o + 2),
-                            one(o + 3),
-                            vec![],
-                        ]
+                        [vec![], one(o + 1), one(o), one(o + 2), one(o + 3), vec![]]
                     })
                     .collect();
                 ws_base = 21;
@@ -293,7 +285,6 @@ impl Layout {
     pub fn assemble(&mut self, p: &VehicleParams) -> Assembled {
         let n = self.nf + self.np;
         let mut a = Assembled {
-            nf: self.nf,
             m: Dense::zeros(n),
             c: Dense::zeros(n),
             k: Dense::zeros(n),
@@ -502,7 +493,11 @@ impl Layout {
                         ns.vertical_stiffness_n_per_m,
                         ns.lateral_stiffness_n_per_m,
                     ],
-                    [0.0, ns.vertical_damping_ns_per_m, ns.lateral_damping_ns_per_m],
+                    [
+                        0.0,
+                        ns.vertical_damping_ns_per_m,
+                        ns.lateral_damping_ns_per_m,
+                    ],
                 );
                 a.add_rotational(
                     &s,
@@ -553,7 +548,7 @@ mod tests {
             let p = VehicleParams::embedded(name).unwrap();
             let mut l = Layout::new(&p);
             let a = l.assemble(&p);
-            let n = a.nf + l.np;
+            let n = l.nf + l.np;
             for i in 0..n {
                 for j in 0..n {
                     let s = a.k.get(i, i).abs().max(1.0);
@@ -569,13 +564,13 @@ mod tests {
             let mut q = vec![0.0; n];
             for b in &l.bodies {
                 for &(g, w) in &b.vertical {
-                    if g < a.nf {
+                    if g < l.nf {
                         q[g] = w;
                     }
                 }
             }
             for k in 0..l.nw {
-                q[a.nf + 2 * k] = 1.0;
+                q[l.nf + 2 * k] = 1.0;
             }
             for i in 0..n {
                 let f: f64 = (0..n).map(|j| a.k.get(i, j) * q[j]).sum();
@@ -590,7 +585,12 @@ mod tests {
         // difference over the wheelbase (rigid adapters, Iwnicki et al. 2015 §3).
         let p = VehicleParams::embedded("c62-empty").unwrap();
         let l = Layout::new(&p);
-        let d = p.three_piece.as_ref().unwrap().spring_nest.lateral_semi_spacing_m;
+        let d = p
+            .three_piece
+            .as_ref()
+            .unwrap()
+            .spring_nest
+            .lateral_semi_spacing_m;
         let lt = p.axle_positions_m[0] - p.axle_positions_m[1];
         // wheelset 0: y = 1 mm, φ = 1 mrad; wheelset 1: y = 3 mm.
         let mut up = vec![0.0; l.np];

@@ -107,10 +107,30 @@ mod tests {
             let lc = p.bogie_semi_spacing_m;
             let m = carbody_modes(&p);
             let bounce = two_dof(0.5 * mc, k_top, m_b, k_bot);
-            let pitch = two_dof(0.5 * p.carbody.pitch_inertia_kgm2 / (lc * lc), k_top, m_b, k_bot);
-            assert!((m.bounce_hz - bounce).abs() < 1e-6 * bounce, "{name} {m:?} {bounce}");
-            assert!((m.pitch_hz - pitch).abs() < 1e-6 * pitch, "{name} {m:?} {pitch}");
+            let pitch = two_dof(
+                0.5 * p.carbody.pitch_inertia_kgm2 / (lc * lc),
+                k_top,
+                m_b,
+                k_bot,
+            );
+            assert!(
+                (m.bounce_hz - bounce).abs() < 1e-6 * bounce,
+                "{name} {m:?} {bounce}"
+            );
+            assert!(
+                (m.pitch_hz - pitch).abs() < 1e-6 * pitch,
+                "{name} {m:?} {pitch}"
+            );
             assert!(m.lower_sway_hz < m.upper_sway_hz, "{name} {m:?}");
+        }
+    }
+
+    #[test]
+    #[ignore = "prints the rigid-track carbody modes"]
+    fn print_carbody_modes() {
+        for name in ["c62-empty", "c62-loaded", "df4"] {
+            let m = carbody_modes(&VehicleParams::embedded(name).unwrap());
+            println!("{name}: {m:?}");
         }
     }
 }

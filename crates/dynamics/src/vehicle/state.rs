@@ -16,6 +16,18 @@ pub struct WheelsetLoad {
     pub unloading: f64,
 }
 
+/// A loss of contact: where the tight-contact assumption would need a wheel to pull on
+/// the rail (vertical load < 0), the first time it happens for that wheel.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ContactLoss {
+    /// Time (s).
+    pub t_s: f64,
+    /// Wheelset, numbered from 0 at the front of the train.
+    pub wheelset: usize,
+    /// "left" or "right" (track frame, facing the direction of travel).
+    pub side: &'static str,
+}
+
 /// Running safety maxima of a vehicle.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct SafetyPeaks {
@@ -161,4 +173,3 @@ impl VehicleState {
         };
     }
 }
-

@@ -112,12 +112,7 @@ pub struct ThreePieceParams {
 }
 
 /// Checks used by every parameter block.
-pub(crate) fn check(
-    o: &str,
-    field: &str,
-    v: f64,
-    allow_zero: bool,
-) -> Result<(), DynamicsError> {
+pub(crate) fn check(o: &str, field: &str, v: f64, allow_zero: bool) -> Result<(), DynamicsError> {
     let ok = v.is_finite() && (v > 0.0 || (allow_zero && v == 0.0));
     if ok {
         Ok(())
@@ -148,36 +143,136 @@ impl ThreePieceParams {
         let c = &self.centre_plate;
         let fields: &[(&str, f64, bool)] = &[
             ("three_piece.bolster.mass_kg", b.mass_kg, false),
-            ("three_piece.bolster.roll_inertia_kgm2", b.roll_inertia_kgm2, false),
-            ("three_piece.bolster.yaw_inertia_kgm2", b.yaw_inertia_kgm2, false),
+            (
+                "three_piece.bolster.roll_inertia_kgm2",
+                b.roll_inertia_kgm2,
+                false,
+            ),
+            (
+                "three_piece.bolster.yaw_inertia_kgm2",
+                b.yaw_inertia_kgm2,
+                false,
+            ),
             ("three_piece.bolster.cg_height_m", b.cg_height_m, false),
             ("three_piece.side_frame.mass_kg", s.mass_kg, false),
-            ("three_piece.side_frame.pitch_inertia_kgm2", s.pitch_inertia_kgm2, false),
-            ("three_piece.side_frame.yaw_inertia_kgm2", s.yaw_inertia_kgm2, false),
+            (
+                "three_piece.side_frame.pitch_inertia_kgm2",
+                s.pitch_inertia_kgm2,
+                false,
+            ),
+            (
+                "three_piece.side_frame.yaw_inertia_kgm2",
+                s.yaw_inertia_kgm2,
+                false,
+            ),
             ("three_piece.side_frame.cg_height_m", s.cg_height_m, false),
-            ("three_piece.spring_nest.lateral_semi_spacing_m", n.lateral_semi_spacing_m, false),
+            (
+                "three_piece.spring_nest.lateral_semi_spacing_m",
+                n.lateral_semi_spacing_m,
+                false,
+            ),
             ("three_piece.spring_nest.height_m", n.height_m, false),
-            ("three_piece.spring_nest.vertical_stiffness_n_per_m", n.vertical_stiffness_n_per_m, false),
-            ("three_piece.spring_nest.lateral_stiffness_n_per_m", n.lateral_stiffness_n_per_m, false),
-            ("three_piece.spring_nest.vertical_damping_ns_per_m", n.vertical_damping_ns_per_m, true),
-            ("three_piece.spring_nest.lateral_damping_ns_per_m", n.lateral_damping_ns_per_m, true),
-            ("three_piece.spring_nest.wedge_vertical_friction_ratio", n.wedge_vertical_friction_ratio, true),
-            ("three_piece.spring_nest.wedge_lateral_friction_ratio", n.wedge_lateral_friction_ratio, true),
-            ("three_piece.spring_nest.wedge_smoothing_velocity_m_per_s", n.wedge_smoothing_velocity_m_per_s, false),
-            ("three_piece.spring_nest.warp_stiffness_nm_per_rad", n.warp_stiffness_nm_per_rad, false),
-            ("three_piece.spring_nest.warp_damping_nms_per_rad", n.warp_damping_nms_per_rad, true),
-            ("three_piece.adapter.lateral_stiffness_n_per_m", a.lateral_stiffness_n_per_m, false),
-            ("three_piece.adapter.longitudinal_stiffness_n_per_m", a.longitudinal_stiffness_n_per_m, false),
-            ("three_piece.adapter.lateral_damping_ns_per_m", a.lateral_damping_ns_per_m, true),
-            ("three_piece.adapter.longitudinal_damping_ns_per_m", a.longitudinal_damping_ns_per_m, true),
+            (
+                "three_piece.spring_nest.vertical_stiffness_n_per_m",
+                n.vertical_stiffness_n_per_m,
+                false,
+            ),
+            (
+                "three_piece.spring_nest.lateral_stiffness_n_per_m",
+                n.lateral_stiffness_n_per_m,
+                false,
+            ),
+            (
+                "three_piece.spring_nest.vertical_damping_ns_per_m",
+                n.vertical_damping_ns_per_m,
+                true,
+            ),
+            (
+                "three_piece.spring_nest.lateral_damping_ns_per_m",
+                n.lateral_damping_ns_per_m,
+                true,
+            ),
+            (
+                "three_piece.spring_nest.wedge_vertical_friction_ratio",
+                n.wedge_vertical_friction_ratio,
+                true,
+            ),
+            (
+                "three_piece.spring_nest.wedge_lateral_friction_ratio",
+                n.wedge_lateral_friction_ratio,
+                true,
+            ),
+            (
+                "three_piece.spring_nest.wedge_smoothing_velocity_m_per_s",
+                n.wedge_smoothing_velocity_m_per_s,
+                false,
+            ),
+            (
+                "three_piece.spring_nest.warp_stiffness_nm_per_rad",
+                n.warp_stiffness_nm_per_rad,
+                false,
+            ),
+            (
+                "three_piece.spring_nest.warp_damping_nms_per_rad",
+                n.warp_damping_nms_per_rad,
+                true,
+            ),
+            (
+                "three_piece.adapter.lateral_stiffness_n_per_m",
+                a.lateral_stiffness_n_per_m,
+                false,
+            ),
+            (
+                "three_piece.adapter.longitudinal_stiffness_n_per_m",
+                a.longitudinal_stiffness_n_per_m,
+                false,
+            ),
+            (
+                "three_piece.adapter.lateral_damping_ns_per_m",
+                a.lateral_damping_ns_per_m,
+                true,
+            ),
+            (
+                "three_piece.adapter.longitudinal_damping_ns_per_m",
+                a.longitudinal_damping_ns_per_m,
+                true,
+            ),
             ("three_piece.centre_plate.height_m", c.height_m, false),
-            ("three_piece.centre_plate.stiffness_n_per_m", c.stiffness_n_per_m, false),
-            ("three_piece.centre_plate.damping_ns_per_m", c.damping_ns_per_m, true),
-            ("three_piece.centre_plate.yaw_friction_arm_m", c.yaw_friction_arm_m, true),
-            ("three_piece.centre_plate.yaw_smoothing_rate_rad_per_s", c.yaw_smoothing_rate_rad_per_s, false),
-            ("three_piece.centre_plate.yaw_stiffness_nm_per_rad", c.yaw_stiffness_nm_per_rad, false),
-            ("three_piece.centre_plate.side_bearer_semi_spacing_m", c.side_bearer_semi_spacing_m, false),
-            ("three_piece.centre_plate.side_bearer_stiffness_n_per_m", c.side_bearer_stiffness_n_per_m, false),
+            (
+                "three_piece.centre_plate.stiffness_n_per_m",
+                c.stiffness_n_per_m,
+                false,
+            ),
+            (
+                "three_piece.centre_plate.damping_ns_per_m",
+                c.damping_ns_per_m,
+                true,
+            ),
+            (
+                "three_piece.centre_plate.yaw_friction_arm_m",
+                c.yaw_friction_arm_m,
+                true,
+            ),
+            (
+                "three_piece.centre_plate.yaw_smoothing_rate_rad_per_s",
+                c.yaw_smoothing_rate_rad_per_s,
+                false,
+            ),
+            (
+                "three_piece.centre_plate.yaw_stiffness_nm_per_rad",
+                c.yaw_stiffness_nm_per_rad,
+                false,
+            ),
+            (
+                "three_piece.centre_plate.side_bearer_semi_spacing_m",
+                c.side_bearer_semi_spacing_m,
+                false,
+            ),
+            (
+                "three_piece.centre_plate.side_bearer_stiffness_n_per_m",
+                c.side_bearer_stiffness_n_per_m,
+                false,
+            ),
         ];
         for &(f, v, z) in fields {
             check(o, f, v, z)?;
