@@ -648,4 +648,37 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn loss_of_contact_is_reported_and_unloading_capped_at_one() {
+        // A violent cross-level oscillation (±20 mrad at 4 Hz) asks the empty wagon's
+        // wheels for tension: tight contact would carry a negative load. The physical
+        // reading: those wheels are flagged as lost, their unloading is 1 (no load), never
+        // more, and they give no Q/P. On level track nothing is flagged.
+        let p = VehicleParams::embedded("c62-empty").unwrap();
+        let mut veh = Vehicle::new(&p, 20.0, 1e-3).unwrap();
+        let mut rails = vec![RailInput::default(); 4];
+        let mut flagged = false;
+        for k in 0..3000 {
+            let t = k as f64 * 1e-3;
+            let w = 2.0 * std::f64::consts::PI * 4.0;
+            for r in rails.iter_mut() {
+                r.roll = 0.02 * (w * t).sin();
+                r.vroll = 0.02 * w * (w * t).cos();
+            }
+            veh.step(&rails);
+            flagged |= veh.contact_lost().iter().any(|&b| b != 0);
+            for l in veh.loads() {
+                assert!(l.unloading <= 1.0 && l.q_over_p.is_finite(), "{l:?}");
+            }
+        }
+        assert!(flagged && veh.state.peaks.contact_loss_steps > 0.0);
+        assert!((veh.state.peaks.wheel_unloading - 1.0).abs() < 1e-12);
+        let mut calm = Vehicle::new(&p, 20.0, 1e-3).unwrap();
+        let level = vec![RailInput::default(); 4];
+        for _ in 0..1000 {
+            calm.step(&level);
+        }
+        assert_eq!(calm.state.peaks.contact_loss_steps, 0.0);
+    }
 }
