@@ -75,6 +75,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         seed: args.seed,
         band_min_m,
         band_max_m,
+        origin_m: 0.0,
     };
     params.validate()?;
     if !(args.step.is_finite() && args.step > 0.0) {

@@ -3,6 +3,10 @@
 //! 2^18 points) costs about as much as a tenth of a run. The cache returns the sample of
 //! exactly equal [`IrregularityParams`] if it holds one, else generates and keeps it
 //! (bounded, oldest dropped first). Results are bit-identical with or without it.
+//!
+//! The origin (`IrregularityParams::origin_m`) only places a sample on the route, so the
+//! cache keys on the parameters read from chainage 0 and hands out a shifted view of the
+//! shared grid: a campaign that lays one realisation before every bridge generates it once.
 
 use std::sync::{Arc, Mutex};
 
@@ -26,20 +30,33 @@ impl IrregularityCache {
 
     /// The sample for `p`: shared if held, else generated (outside the lock) and kept.
     pub fn get(&self, p: &IrregularityParams) -> Result<Arc<Irregularity>, TrackError> {
-        let find = |v: &Vec<Arc<Irregularity>>| v.iter().find(|s| s.params() == Some(p)).cloned();
+        p.validate()?;
+        let key = p.at_route_origin();
+        let placed = |s: Arc<Irregularity>| {
+            if p.origin_m == 0.0 {
+                s
+            } else {
+                Arc::new(s.with_origin(p.origin_m))
+            }
+        };
+        let find = |v: &Vec<Arc<Irregularity>>| {
+            v.iter()
+                .find(|s| s.params().as_ref() == Some(&key))
+                .cloned()
+        };
         if let Some(s) = find(&self.lock()) {
-            return Ok(s);
+            return Ok(placed(s));
         }
-        let fresh = Arc::new(Irregularity::generate(p)?);
+        let fresh = Arc::new(Irregularity::generate(&key)?);
         let mut v = self.lock();
         if let Some(s) = find(&v) {
-            return Ok(s); // another thread made it meanwhile
+            return Ok(placed(s)); // another thread made it meanwhile
         }
         if v.len() >= self.capacity {
             v.remove(0);
         }
         v.push(fresh.clone());
-        Ok(fresh)
+        Ok(placed(fresh))
     }
 
     fn lock(&self) -> std::sync::MutexGuard<'_, Vec<Arc<Irregularity>>> {
@@ -65,6 +82,22 @@ mod tests {
         // Same values as a fresh generation (bit for bit).
         let fresh = Irregularity::generate(&p).unwrap();
         assert_eq!(fresh.at_and_slope(123.4), a.at_and_slope(123.4));
+        // An origin shifts a view of the same grid: read at s it is the sample at s − origin.
+        let shifted = c
+            .get(&IrregularityParams {
+                origin_m: 250.0,
+                ..p.clone()
+            })
+            .unwrap();
+        assert_eq!(
+            shifted.at_and_slope(373.5),
+            fresh.at_and_slope(123.5),
+            "origin 250 m: read at 373.5 m = the sample at 123.5 m"
+        );
+        assert!(
+            Arc::ptr_eq(&a, &c.get(&p).unwrap()),
+            "no new grid for a shift"
+        );
         // Capacity 2: a third sample evicts the oldest.
         c.get(&IrregularityParams::fra(5, 500.0, 9)).unwrap();
         assert!(!Arc::ptr_eq(&a, &c.get(&p).unwrap()));

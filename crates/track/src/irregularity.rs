@@ -22,6 +22,12 @@
 //! excitation smoothly (value and slope zero at s = 0); before s = 0 the irregularity is
 //! zero. Beyond P the sample repeats (the series is P-periodic).
 //!
+//! **Where a sample lies on the route.** A sample has its own coordinate x; it is read at
+//! x = s − `origin_m` for route chainage s (default origin 0: read at route chainage). A
+//! campaign lays one realisation relative to each bridge by giving every bridge the same
+//! seed and an origin a fixed distance before its first abutment
+//! ([`Irregularity::with_origin`] shares the generated grid, so the shift costs nothing).
+//!
 //! Rails (physics.md §2.4, gauge irregularity neglected): left vertical = profile − c/2,
 //! right vertical = profile + c/2 (c = cross-level, right minus left), both lateral =
 //! alignment.
@@ -55,6 +61,11 @@ pub struct IrregularityParams {
     pub band_min_m: f64,
     /// Longest wavelength (m).
     pub band_max_m: f64,
+    /// Route chainage where the sample's own coordinate is zero (m): the sample is read at
+    /// x = s − origin_m. It only places the sample; the generated values do not depend on
+    /// it. Default 0.
+    #[serde(default)]
+    pub origin_m: f64,
 }
 
 impl Default for IrregularityParams {
@@ -66,6 +77,7 @@ impl Default for IrregularityParams {
             seed: 1,
             band_min_m: 1.0,
             band_max_m: 50.0,
+            origin_m: 0.0,
         }
     }
 }
@@ -80,9 +92,26 @@ impl IrregularityParams {
             ..Default::default()
         }
     }
+    /// The same sample read from route chainage 0 (what is generated; `origin_m` only
+    /// places it).
+    pub fn at_route_origin(&self) -> IrregularityParams {
+        IrregularityParams {
+            origin_m: 0.0,
+            ..self.clone()
+        }
+    }
+
     /// Check the parameters; the error names the field and value.
     pub fn validate(&self) -> Result<FraClass, TrackError> {
         let o = "irregularity";
+        if !self.origin_m.is_finite() {
+            return Err(TrackError::field(
+                o,
+                "origin_m",
+                self.origin_m,
+                "must be a finite chainage",
+            ));
+        }
         let fra = FraClass::get(self.class)
             .ok_or_else(|| TrackError::field(o, "class", self.class, "FRA classes are 1 to 6"))?;
         if !(self.length_m.is_finite() && self.length_m > 0.0) {
@@ -268,6 +297,8 @@ impl std::fmt::Debug for Grid {
 #[derive(Debug, Clone)]
 pub struct Irregularity {
     grid: Option<Arc<Grid>>,
+    /// Route chainage of the sample's x = 0 (m).
+    origin_m: f64,
 }
 
 impl Irregularity {
@@ -347,22 +378,38 @@ impl Irregularity {
         }
         Ok(Irregularity {
             grid: Some(Arc::new(Grid {
-                params: p.clone(),
+                params: p.at_route_origin(),
                 sampling: s.clone(),
                 series,
                 nodes,
             })),
+            origin_m: p.origin_m,
         })
     }
 
     /// No irregularity.
     pub fn zero() -> Irregularity {
-        Irregularity { grid: None }
+        Irregularity {
+            grid: None,
+            origin_m: 0.0,
+        }
     }
 
-    /// The parameters it was generated from (`None` for [`Irregularity::zero`]).
-    pub fn params(&self) -> Option<&IrregularityParams> {
-        self.grid.as_ref().map(|g| &g.params)
+    /// The same sample (shared grid) read with its x = 0 at route chainage `origin_m`.
+    pub fn with_origin(&self, origin_m: f64) -> Irregularity {
+        Irregularity {
+            grid: self.grid.clone(),
+            origin_m,
+        }
+    }
+
+    /// The parameters of this sample, its origin included (`None` for
+    /// [`Irregularity::zero`]).
+    pub fn params(&self) -> Option<IrregularityParams> {
+        self.grid.as_ref().map(|g| IrregularityParams {
+            origin_m: self.origin_m,
+            ..g.params.clone()
+        })
     }
 
     /// The trigonometric series behind the sample (`None` for [`Irregularity::zero`]).
@@ -387,11 +434,13 @@ impl Irregularity {
         self.at_and_slope(s).1
     }
 
-    /// Values (m) and slopes d/ds (m/m) at chainage `s` in one call.
+    /// Values (m) and slopes d/ds (m/m) at route chainage `s` in one call (the sample's
+    /// x = s − origin).
     pub fn at_and_slope(&self, s: f64) -> (RailIrregularity, RailIrregularity) {
         let Some(g) = &self.grid else {
             return Default::default();
         };
+        let s = s - self.origin_m;
         if s.is_nan() || s <= 0.0 || s.is_infinite() {
             return Default::default();
         }

@@ -281,3 +281,37 @@ fn octave_check_of_class5() {
     }
     assert!(octave_check(&Irregularity::zero()).unwrap().is_empty());
 }
+
+/// An origin only places the sample (definition of `origin_m`): generated with origin o and
+/// read at s, it equals the sample generated at origin 0 read at s − o, bit for bit (dyadic
+/// chainages, so s − o is exact); before
+/// the origin (x ≤ 0) it is zero.
+#[test]
+fn origin_shifts_the_sample_exactly() {
+    let p = IrregularityParams::fra(5, 1000.0, 11);
+    let at0 = Irregularity::generate(&p).unwrap();
+    let placed = Irregularity::generate(&IrregularityParams {
+        origin_m: 1234.5,
+        ..p.clone()
+    })
+    .unwrap();
+    for x in [0.25, 17.0, 250.25, 999.5] {
+        assert_eq!(
+            placed.at_and_slope(1234.5 + x),
+            at0.at_and_slope(x),
+            "x = {x}"
+        );
+    }
+    assert_eq!(placed.at(1000.0), RailIrregularity::default());
+    assert_eq!(placed.params().unwrap().origin_m, 1234.5);
+    let view = at0.with_origin(1234.5);
+    assert_eq!(view.at_and_slope(1500.0), placed.at_and_slope(1500.0));
+    assert!(
+        IrregularityParams {
+            origin_m: f64::NAN,
+            ..p
+        }
+        .validate()
+        .is_err()
+    );
+}
