@@ -41,6 +41,20 @@ pub struct Args {
     /// Skip the figures.
     #[arg(long)]
     pub no_figures: bool,
+    /// Relabel the dataset under this amplitude reading first (max_abs or
+    /// half_peak_to_peak), from the raw responses it keeps; the relabelled copy is written
+    /// to --out as dataset_<reading>.csv.
+    #[arg(long, value_parser = parse_rule)]
+    pub amplitude: Option<curvebridge_study::assess::AmplitudeRule>,
+}
+
+fn parse_rule(text: &str) -> Result<curvebridge_study::assess::AmplitudeRule, String> {
+    use curvebridge_study::assess::AmplitudeRule;
+    match text {
+        "max_abs" => Ok(AmplitudeRule::MaxAbs),
+        "half_peak_to_peak" => Ok(AmplitudeRule::HalfPeakToPeak),
+        _ => Err(format!("{text:?}: expected max_abs or half_peak_to_peak")),
+    }
 }
 
 /// Run `curvebridge learn`.
@@ -53,7 +67,20 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     cfg.split_seed = args.seed;
     cfg.threads = args.threads;
     cfg.figures = !args.no_figures;
-    let summary = run_learning(&args.dataset, &args.out, &cfg).context("learn")?;
+    let dataset = match args.amplitude {
+        Some(rule) => {
+            std::fs::create_dir_all(&args.out)
+                .with_context(|| format!("{}", args.out.display()))?;
+            let dst = args.out.join(format!(
+                "dataset_{}.csv",
+                curvebridge_study::relabel::value_column(rule).trim_start_matches("max_ratio_")
+            ));
+            curvebridge_study::relabel::relabel_file(&args.dataset, &dst, rule)?;
+            dst
+        }
+        None => args.dataset.clone(),
+    };
+    let summary = run_learning(&dataset, &args.out, &cfg).context("learn")?;
     if args.json {
         crate::cli::print_json(&summary)?;
     } else {

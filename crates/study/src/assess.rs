@@ -109,6 +109,9 @@ impl Check {
 pub struct DispReading {
     /// Index of the governing span or pier.
     pub index: usize,
+    /// Largest and smallest displacement of its record (mm).
+    pub max_mm: f64,
+    pub min_mm: f64,
     /// Half peak-to-peak (mm).
     pub half_peak_to_peak_mm: f64,
     /// max |u| (mm).
@@ -184,6 +187,8 @@ pub fn assess(row: &InventoryRow, sim: &Responses, rule: AmplitudeRule) -> Resul
         let checked_mm = rule.amplitude(max_mm, min_mm);
         DispReading {
             index: p.index,
+            max_mm,
+            min_mm,
             half_peak_to_peak_mm: AmplitudeRule::HalfPeakToPeak.amplitude(max_mm, min_mm),
             max_abs_mm: AmplitudeRule::MaxAbs.amplitude(max_mm, min_mm),
             checked_mm,

@@ -46,6 +46,8 @@ pub fn field_case() -> Case {
     Case {
         index: 0,
         irregularity_seed: bridge_seed(1, &row.id),
+        more_irregularity_seeds: Vec::new(),
+        irregularity_origin_m: 0.0,
         row,
         speed_kmh: FIELD_SPEED_KMH,
         irregularity_class: 5,

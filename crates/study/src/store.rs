@@ -27,8 +27,12 @@ use crate::{Result, StudyError};
 /// Version of `study.json`.
 pub const META_SCHEMA: u32 = 1;
 
-/// The response and assessment columns of `dataset.csv`, after `bridge_id` and the features.
-pub const RESPONSE_COLUMNS: [&str; 10] = [
+/// The response and assessment columns of `dataset.csv`, after `bridge_id` and the features:
+/// the checked responses and ratios (under the study's amplitude reading, realisation 0),
+/// the raw extremes of the governing span and pier, both readings' displacement ratios and
+/// evaluation values (so a dataset can be relabelled under the other reading without a
+/// re-run, [`crate::relabel`]), the realisations' spread, and the label.
+pub const RESPONSE_COLUMNS: [&str; 23] = [
     "midspan_lateral_disp_mm",
     "pier_top_lateral_disp_mm",
     "midspan_lateral_acc_m_s2",
@@ -37,6 +41,19 @@ pub const RESPONSE_COLUMNS: [&str; 10] = [
     "ratio_pier_top_lateral_disp",
     "ratio_lateral_acc",
     "ratio_vertical_acc",
+    "midspan_lateral_disp_max_mm",
+    "midspan_lateral_disp_min_mm",
+    "pier_top_lateral_disp_max_mm",
+    "pier_top_lateral_disp_min_mm",
+    "ratio_midspan_lateral_disp_max_abs",
+    "ratio_midspan_lateral_disp_half_peak_to_peak",
+    "ratio_pier_top_lateral_disp_max_abs",
+    "ratio_pier_top_lateral_disp_half_peak_to_peak",
+    "max_ratio_max_abs",
+    "max_ratio_half_peak_to_peak",
+    "realisations",
+    "exceedance_share",
+    "ln_spread",
     "max_ratio",
     "level",
 ];
@@ -68,12 +85,16 @@ pub struct StudyMeta {
 /// different fingerprints are never mixed (resume, merge).
 pub fn fingerprint(config: &StudyConfig, inputs: &[&str]) -> String {
     let mut text = format!(
-        "curvebridge-study {} schema {CASE_SCHEMA}\nclass {}\nseed {}\ndt {}\namplitude {:?}\n",
+        "curvebridge-study {} schema {CASE_SCHEMA}\nclass {}\nseed {}\ndt {}\namplitude {:?}\nlayout {:?}\nsamples {}\nlabel {:?}\nsetup {}\n",
         env!("CARGO_PKG_VERSION"),
         config.irregularity_class,
         config.seed,
         config.dt_s,
-        config.amplitude
+        config.amplitude,
+        config.irregularity_layout,
+        config.irregularity_samples,
+        config.label,
+        crate::setup::SETUP_VERSION
     );
     for input in inputs {
         text.push_str(&format!("{:016x}\n", fnv1a(input)));
@@ -207,25 +228,41 @@ impl OutDir {
 pub fn dataset_csv(records: &[&CaseRecord]) -> String {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(dataset_header()).expect("in-memory write");
+    use crate::assess::AmplitudeRule::{HalfPeakToPeak, MaxAbs};
     for r in records {
         let a = &r.assessment;
-        let pier = a.pier_top_lateral_disp.map(|p| p.checked_mm).unwrap_or(0.0);
+        let pier = a.pier_top_lateral_disp;
+        let (mx, hp) = (r.reading(MaxAbs), r.reading(HalfPeakToPeak));
+        let label = r.label();
         let mut row: Vec<String> = vec![r.bridge_id.clone()];
         row.extend(r.features.iter().map(|v| v.to_string()));
         for v in [
             a.midspan_lateral_disp.checked_mm,
-            pier,
+            pier.map_or(0.0, |p| p.checked_mm),
             a.midspan_lateral_acc_m_s2,
             a.midspan_vertical_acc_m_s2,
             a.ratios[0],
             a.ratios[1],
             a.ratios[2],
             a.ratios[3],
-            a.max_ratio,
+            a.midspan_lateral_disp.max_mm,
+            a.midspan_lateral_disp.min_mm,
+            pier.map_or(0.0, |p| p.max_mm),
+            pier.map_or(0.0, |p| p.min_mm),
+            mx.ratios[0],
+            hp.ratios[0],
+            mx.ratios[1],
+            hp.ratios[1],
+            r.label_under(MaxAbs).max_ratio,
+            r.label_under(HalfPeakToPeak).max_ratio,
+            label.realisations as f64,
+            label.exceedance_share,
+            label.ln_spread,
+            label.max_ratio,
         ] {
             row.push(v.to_string());
         }
-        row.push(a.level.to_string());
+        row.push(label.level.to_string());
         w.write_record(&row).expect("in-memory write");
     }
     String::from_utf8(w.into_inner().expect("in-memory writer")).expect("UTF-8")

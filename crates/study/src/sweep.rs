@@ -14,7 +14,7 @@ use std::time::Instant;
 use curvebridge_track::Route;
 use rayon::prelude::*;
 
-use crate::case::{Case, CaseOutput, CaseRecord, bridge_seed};
+use crate::case::{Case, CaseOutput, CaseRecord};
 use crate::config::{QuickBridges, QuickSubset, StudyConfig};
 use crate::inventory::Inventory;
 use crate::store::{META_SCHEMA, OutDir, StudyMeta, fingerprint, write_atomic};
@@ -105,14 +105,17 @@ impl Study {
         speeds.sort_by(f64::total_cmp);
         let mut out = Vec::new();
         for row in self.inventory.rows() {
-            let seed = bridge_seed(self.config.seed, &row.id);
+            let seeds = crate::setup::realisation_seeds(&self.config, &row.id);
+            let origin = crate::setup::irregularity_origin_m(self.config.irregularity_layout, row);
             for &speed_kmh in &speeds {
                 out.push(Case {
                     index: out.len(),
                     row: row.clone(),
                     speed_kmh,
                     irregularity_class: self.config.irregularity_class,
-                    irregularity_seed: seed,
+                    irregularity_seed: seeds[0],
+                    more_irregularity_seeds: seeds[1..].to_vec(),
+                    irregularity_origin_m: origin,
                     dt_s: self.config.dt_s,
                 });
             }
@@ -305,7 +308,15 @@ pub fn run(
             }
             let key = case.key();
             let result = runner(case)
-                .and_then(|output| CaseRecord::new(case, output, study.config.amplitude, fp));
+                .and_then(|output| {
+                    CaseRecord::new(
+                        case,
+                        output,
+                        study.config.amplitude,
+                        study.config.label,
+                        fp,
+                    )
+                });
             match result {
                 Ok(record) => match out.write_case(&record) {
                     Ok(()) => {

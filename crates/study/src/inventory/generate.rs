@@ -5,29 +5,34 @@
 //! 1. a smooth terrain profile (ground depth below formation level, 5–30 m, see
 //!    [`super::terrain`]);
 //! 2. per bridge, at its provisional place (route cut into `count` equal lots): the number
-//!    of spans (1–5, weights 30/35/20/10/5 %) and the span length from {16, 20, 24, 32} m,
-//!    longer spans being likelier over deeper ground (weights in [`span_weights`]) — the
-//!    usual economics of pier height against span;
-//! 3. the bridges are laid in a zone centred on the route's curved part (first to last
-//!    curved chainage) — the seed's bridges are "a cluster along an S-shaped curve" — and
-//!    widened symmetrically onto the tangents as far as the bridges need (mean gap
-//!    `mean_gap_m`, at least 100 m of tangent each side), within end margins kept free for
-//!    the train's run-in and run-out; random gaps of at least `min_gap_m` (embankment
-//!    between bridges) share the zone's free length in random proportions (0.25–1.75);
-//! 4. every pier takes the terrain depth at its chainage (rounded to 0.1 m); per bridge the
-//!    soil's m (the m method's growth of the horizontal subgrade modulus with depth, see
-//!    `curvebridge_bridge::foundation`) is drawn log-uniformly in `soil_m_range_n_per_m4`
-//!    (10–80 MN/m⁴: hard-plastic clay and medium sand to gravel, the m-method table
-//!    classes of a hilly site — the seed's line follows small-radius curves "due to
-//!    geographical constraints"; no site data [E]), and Δh, the corrected height of seed
-//!    eq. (12), is the fixity depth 1.8 T of the standard pile group of the bridge's pier
-//!    type in that soil (`PileGroup::fixity_depth_m`, rounded to 0.1 m): 3.6–5.4 m under
-//!    16–24 m spans, 4.0–6.1 m under 32 m spans;
+//!    of spans (2–5, weights 50/29/14/7 %: the former 1–5-span weights 30/35/20/10/5 %
+//!    without the single span, because the seed gives every bridge pier features, seed
+//!    §3.2 features 14–22) and the span length from {16, 20, 24, 32} m, longer spans being
+//!    likelier over deeper ground (weights in [`span_weights`]) — the usual economics of
+//!    pier height against span;
+//! 3. the bridges are laid on the route's curved part (first to last curved chainage:
+//!    arcs and transitions) — the seed's 80 bridges are "situated on small-radius reverse
+//!    curves", "a cluster along an S-shaped curve"; random gaps of at least `min_gap_m`
+//!    (embankment between bridges) share the free length in random proportions
+//!    (0.25–1.75); a curved part too short for the bridges is an error;
+//! 4. every pier takes the terrain depth at its chainage (rounded to 0.1 m); the soil's m
+//!    (the m method's growth of the horizontal subgrade modulus with depth, see
+//!    `curvebridge_bridge::foundation`) is one value for the campaign, the seed Table 1
+//!    calibration (`soil_m_range_n_per_m4` = 45–45 MN/m⁴; a range draws it log-uniformly
+//!    per bridge): the seed's features do not include the soil, so a soil that varies
+//!    from bridge to bridge would be a cause the predictor cannot see. Δh, the corrected
+//!    height of seed eq. (12), is the fixity depth 1.8 T of the standard pile group of the
+//!    bridge's pier type in that soil (`PileGroup::fixity_depth_m`, rounded to 0.1 m): a
+//!    function of the span (the pier type), which is a feature;
 //! 5. radius, hand and cant at the midpoint and the alignment kind are read off the route.
 //!
-//! Girder B2 = 1.8 m (physics.md §5.2, the T-beam centre spacing of the brief) and pier B2 =
-//! 1.8 m (the bearing spacing on the pier cap: seed eq. 12 defines B2 as "the spacing between
-//! supports"; physics.md §8 item 5 lists this as unconfirmed).
+//! Girder B2 = 1.8 m (physics.md §5.2, the T-beam centre spacing of the brief), seed eq. (11).
+//! B of the pier-top limit, seed eq. (12): the transverse width of the pier (the pier
+//! type's width across the track at its top, 5.0 m under 16–24 m spans, 6.0 m under 32 m
+//! spans, [`pier_width_m`]). The seed prints B2 in eq. (12) and defines it only for eq.
+//! (11); the inspection code's pier formulas are in the pier's own dimensions (the limit
+//! grows with the height H and falls with the width B: the slenderness H²/B of a
+//! cantilever pier); docs/study.md gives the reading and its evidence.
 
 use curvebridge_bridge::foundation::PileGroup;
 use curvebridge_track::{Route, TrackPoint};
@@ -72,8 +77,9 @@ pub struct GeneratorSettings {
     pub pier_height_range_m: (f64, f64),
     /// Girder B2 (m).
     pub girder_b2_m: f64,
-    /// Pier B2 of seed eq. (12) (m).
-    pub pier_b2_m: f64,
+    /// B of seed eq. (12) (m); `None`: the pier type's transverse width
+    /// ([`pier_width_m`]).
+    pub pier_b2_m: Option<f64>,
     /// Band of the soil's m of the m method (N/m⁴), drawn log-uniformly per bridge; Δh is
     /// the pile group's fixity depth in it.
     pub soil_m_range_n_per_m4: (f64, f64),
@@ -92,14 +98,24 @@ impl Default for GeneratorSettings {
             mean_gap_m: 20.0,
             pier_height_range_m: (5.0, 30.0),
             girder_b2_m: 1.8,
-            pier_b2_m: 1.8,
-            soil_m_range_n_per_m4: (10e6, 80e6),
+            pier_b2_m: None,
+            soil_m_range_n_per_m4: (TABLE1_SOIL_M_N_PER_M4, TABLE1_SOIL_M_N_PER_M4),
         }
     }
 }
 
-/// Probabilities of `n_spans` = 1, 2, 3, 4, 5.
-const N_SPAN_WEIGHTS: [f64; 5] = [0.30, 0.35, 0.20, 0.10, 0.05];
+/// Probabilities of `n_spans` = 1, 2, 3, 4, 5 (every bridge has a pier).
+const N_SPAN_WEIGHTS: [f64; 5] = [0.0, 0.35 / 0.7, 0.20 / 0.7, 0.10 / 0.7, 0.05 / 0.7];
+
+/// The soil of the campaign (N/m⁴): m of the m method that reproduces seed Table 1 with the
+/// standard pile group (`curvebridge_bridge::foundation`, docs/bridge.md "Pile foundations").
+pub const TABLE1_SOIL_M_N_PER_M4: f64 = 45e6;
+
+/// B of seed eq. (12) for a pier under spans of `span_m`: the pier type's transverse width
+/// at its top (m).
+pub fn pier_width_m(span_m: f64) -> f64 {
+    curvebridge_bridge::catalogue::PierType::for_span(span_m).top_transverse_m
+}
 
 /// Probabilities of the catalogue spans (16, 20, 24, 32 m) over ground `depth_m` deep.
 pub fn span_weights(depth_m: f64) -> [f64; 4] {
@@ -155,13 +171,8 @@ pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Res
 
     // Draw the bridges' sizes first (terrain read at a provisional place in a first zone
     // sized for a typical bridge), then size the zone to them.
-    let typical_m = 2.25 * 23.0;
     let n_gaps = s.count + 1;
-    let (start, end) = zone(
-        route,
-        s,
-        s.count as f64 * typical_m + n_gaps as f64 * s.mean_gap_m,
-    );
+    let (start, end) = zone(route, s);
     let lot = (end - start) / s.count as f64;
     let mut layout: Vec<(usize, f64)> = Vec::with_capacity(s.count);
     for i in 0..s.count {
@@ -171,17 +182,15 @@ pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Res
         layout.push((n_spans, span));
     }
     let built: f64 = layout.iter().map(|&(n, l)| n as f64 * l).sum();
-    let (start, end) = zone(route, s, built + n_gaps as f64 * s.mean_gap_m);
     let free = (end - start) - built - n_gaps as f64 * s.min_gap_m;
     if free < 0.0 {
         return Err(StudyError::Input(format!(
-            "inventory: the route ({:.0} m) is too short for {} bridges of {:.0} m in all: \
-             it needs at least {:.0} m with {:.0} m margins and {:.0} m gaps",
-            route.length(),
+            "inventory: the curved part of the route ({start:.0}–{end:.0} m, {:.0} m) is too \
+             short for {} bridges of {:.0} m in all: it needs at least {:.0} m with {:.0} m gaps",
+            end - start,
             s.count,
             built,
-            built + n_gaps as f64 * s.min_gap_m + 2.0 * s.margin_m,
-            s.margin_m,
+            built + n_gaps as f64 * s.min_gap_m,
             s.min_gap_m
         )));
     }
@@ -216,7 +225,7 @@ pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Res
             pier_heights_m,
             pier_type: PierType::RoundEndedSolid,
             girder_b2_m: s.girder_b2_m,
-            pier_b2_m: s.pier_b2_m,
+            pier_b2_m: s.pier_b2_m.unwrap_or_else(|| pier_width_m(span_m)),
             delta_h_m,
             radius_m: place.radius_m,
             hand: place.hand,
@@ -227,17 +236,14 @@ pub fn generate(route: &impl RouteGeometry, settings: &GeneratorSettings) -> Res
     Inventory::from_rows(rows, "generated inventory")
 }
 
-/// The stretch `[start, end]` of `route` the bridges are laid in: `needed_m` long, centred
-/// on the curved part (but covering it and 100 m either side), inside the end margins.
-fn zone(route: &impl RouteGeometry, s: &GeneratorSettings, needed_m: f64) -> (f64, f64) {
+/// The stretch `[start, end]` of `route` the bridges are laid in: its curved part (the
+/// whole route inside the end margins when it has none).
+fn zone(route: &impl RouteGeometry, s: &GeneratorSettings) -> (f64, f64) {
     let (lo, hi) = (s.margin_m, route.length() - s.margin_m);
-    let Some((c0, c1)) = curved_extent(route) else {
-        return (lo, hi);
-    };
-    let length = needed_m.max(c1 - c0 + 200.0).min(hi - lo);
-    let centre = 0.5 * (c0 + c1);
-    let start = (centre - 0.5 * length).clamp(lo, hi - length);
-    (start, start + length)
+    match curved_extent(route) {
+        Some((c0, c1)) => (c0.max(lo), c1.min(hi)),
+        None => (lo, hi),
+    }
 }
 
 /// First and last chainage (to 1 m) where the route is curved, if anywhere.

@@ -14,7 +14,7 @@
 //! | `pier_heights_m` | the `n_spans − 1` pier heights (m), separated by `;` (empty for one span) |
 //! | `pier_type` | `round_ended_solid` (round-ended solid shaft on pile foundation) |
 //! | `girder_b2_m` | B2 of the girder: transverse centre spacing of the two T-beams (m) |
-//! | `pier_b2_m` | B2 used in the pier-top limit, seed eq. (12): bearing spacing on the pier (m) |
+//! | `pier_b2_m` | B used in the pier-top limit, seed eq. (12): the pier's transverse width (m) |
 //! | `delta_h_m` | corrected height Δh of seed eq. (12): fixity depth of the pier piles, which sets the soil of the pile group (m; 0 = rigid foundation) |
 //! | `radius_m` | curve radius at the bridge's midpoint (m); empty on a tangent |
 //! | `hand` | `left`, `right` or `none` (tangent) at the midpoint |
