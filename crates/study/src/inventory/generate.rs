@@ -26,7 +26,7 @@
 //!    function of the span (the pier type), which is a feature;
 //! 5. radius, hand and cant at the midpoint and the alignment kind are read off the route.
 //!
-//! Girder B2 = 1.8 m (physics.md §5.2, the T-beam centre spacing of the brief), seed eq. (11).
+//! Girder B2 = 1.8 m (docs/references.md §5.2, the T-beam centre spacing of the brief), seed eq. (11).
 //! B of the pier-top limit, seed eq. (12): the transverse width of the pier (the pier
 //! type's width across the track at its top, 5.0 m under 16–24 m spans, 6.0 m under 32 m
 //! spans, [`pier_width_m`]). The seed prints B2 in eq. (12) and defines it only for eq.
