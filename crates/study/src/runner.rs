@@ -7,16 +7,27 @@ use crate::case::{Case, CaseOutput, Peak, Responses, fnv1a};
 use crate::{Result, StudyError};
 
 /// A deterministic pseudo-response of a case in microseconds: quasi-static curving offset
-/// plus a speed-growing dynamic part, with a per-bridge scatter from the case seed. Its
+/// plus a speed-growing dynamic part, with a scatter from each realisation's seed. Its
 /// numbers mean nothing physically; they only have the right shape and magnitudes.
 pub fn synthetic(case: &Case) -> Result<CaseOutput> {
+    let mut seeds = case.irregularity_seeds();
+    let first = synthetic_on(case, seeds.next().expect("realisation 0"));
+    Ok(CaseOutput {
+        features: first.0,
+        responses: first.1,
+        more_responses: seeds.map(|s| synthetic_on(case, s).1).collect(),
+    })
+}
+
+/// [`synthetic`] on the realisation of irregularity seed `seed`.
+fn synthetic_on(case: &Case, seed: u64) -> ([f64; 22], Responses) {
     let row = &case.row;
     let v = case.speed_kmh / 3.6;
     let radius = row.radius_m.unwrap_or(1e5);
     let cant = row.cant_mm.abs() / 1500.0;
     let unbalanced = (v * v / radius - 9.81 * cant).abs();
     let scatter = |salt: &str| {
-        let h = fnv1a(&format!("{}{salt}", case.irregularity_seed));
+        let h = fnv1a(&format!("{seed}{salt}"));
         0.8 + 0.4 * (h >> 11) as f64 / (1u64 << 53) as f64
     };
     let dyn_part = (v / 22.2).powi(2);
@@ -60,10 +71,7 @@ pub fn synthetic(case: &Case) -> Result<CaseOutput> {
         steps: (1000.0 * (300.0 + row.length_m()) / v) as usize,
         wall_time_s: 1e-6,
     };
-    Ok(CaseOutput {
-        features,
-        responses,
-    })
+    (features, responses)
 }
 
 /// A bridge solved once for all its speeds: the design features (feature 0, the speed,
@@ -103,7 +111,7 @@ impl SolverRunner {
         SolverRunner {
             route,
             consist: consist.unwrap_or_else(curvebridge_dynamics::Consist::default_train),
-            settings: Default::default(),
+            settings: crate::setup::solver_settings(),
             solved: Default::default(),
             irregularity: Arc::new(curvebridge_dynamics::IrregularityCache::new(CACHED_BRIDGES)),
         }
@@ -125,18 +133,17 @@ impl SolverRunner {
         Ok(SolverRunner::new(study.route.clone(), consist))
     }
 
-    /// The simulation case of a study case (its speed checked here, where it enters).
-    pub fn simulation_case(&self, case: &Case) -> Result<curvebridge_dynamics::SimulationCase> {
+    /// The simulation case of a study case on its realisation of irregularity seed `seed`
+    /// (its speed checked here, where it enters; the irregularity laid as `setup` says).
+    pub fn simulation_case(
+        &self,
+        case: &Case,
+        seed: u64,
+    ) -> Result<curvebridge_dynamics::SimulationCase> {
         let speed = curvebridge_dynamics::Speed::from_kmh(case.speed_kmh)
             .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))?;
         let mut sim = curvebridge_dynamics::SimulationCase::new(case.row.to_spec(), speed);
-        sim.irregularity = (case.irregularity_class > 0).then(|| {
-            curvebridge_track::IrregularityParams::fra(
-                case.irregularity_class,
-                self.route.length(),
-                case.irregularity_seed,
-            )
-        });
+        sim.irregularity = crate::setup::irregularity_params(case, seed, self.route.length());
         Ok(sim)
     }
 
@@ -195,26 +202,45 @@ impl SolverRunner {
         Ok(features)
     }
 
-    /// Run one case.
+    /// Run one case on each of its realisations.
     pub fn run(&self, case: &Case) -> Result<CaseOutput> {
         let features = self.features(case)?;
-        let out = self.simulate(case, false)?;
+        let mut runs = case.irregularity_seeds().map(|seed| {
+            self.simulate_on(case, seed, false)
+                .map(|out| responses_of(&out.result))
+        });
+        let responses = runs.next().expect("realisation 0")?;
         Ok(CaseOutput {
             features,
-            responses: responses_of(&out.result),
+            responses,
+            more_responses: runs.collect::<Result<_>>()?,
         })
     }
 
-    /// Simulate one case, with its time histories when `history` is set.
+    /// Simulate one case on realisation 0, with its time histories when `history` is set.
     pub fn simulate(
         &self,
         case: &Case,
         history: bool,
     ) -> Result<curvebridge_dynamics::SimulationOutput> {
+        self.simulate_on(case, case.irregularity_seed, history)
+    }
+
+    /// Simulate one case on the realisation of irregularity seed `seed`.
+    fn simulate_on(
+        &self,
+        case: &Case,
+        seed: u64,
+        history: bool,
+    ) -> Result<curvebridge_dynamics::SimulationOutput> {
         let mut opts = self.run_options(case, history);
         opts.modes = Some(self.solved(case)?.modes.clone());
-        curvebridge_dynamics::simulate_with(&self.simulation_case(case)?, &opts, &mut |_, _| {})
-            .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
+        curvebridge_dynamics::simulate_with(
+            &self.simulation_case(case, seed)?,
+            &opts,
+            &mut |_, _| {},
+        )
+        .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
     }
 }
 

@@ -51,7 +51,7 @@ fn dataset_schema_is_exact_and_sorted_by_bridge_then_speed() {
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(header, dataset_header());
-    assert_eq!(header.len(), 1 + 22 + 10);
+    assert_eq!(header.len(), 1 + 22 + 23);
     assert_eq!(header[1], "speed_kmh");
     assert_eq!(*header.last().unwrap(), "level");
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
@@ -229,12 +229,58 @@ fn quick_and_shard_selection() {
 }
 
 #[test]
-fn cases_share_the_bridge_seed_across_speeds() {
+fn cases_share_one_realisation_laid_from_each_abutment() {
+    // Seed §2.2.2: one irregularity input for the campaign, at every speed and bridge; the
+    // former layout draws one per bridge.
     let study = small_study(2);
     let cases = study.cases();
     assert_eq!(cases[0].irregularity_seed, cases[2].irregularity_seed);
-    assert_ne!(cases[0].irregularity_seed, cases[3].irregularity_seed);
+    assert_eq!(cases[0].irregularity_seed, cases[3].irregularity_seed);
+    for c in &cases {
+        assert_eq!(
+            c.row.start_chainage_m - c.irregularity_origin_m,
+            crate::setup::ABUTMENT_SAMPLE_X_M
+        );
+    }
     assert!(cases.iter().enumerate().all(|(i, c)| c.index == i));
+    let mut route = study.clone();
+    route.config.irregularity_layout = crate::config::IrregularityLayout::Route;
+    let cases = route.cases();
+    assert_eq!(cases[0].irregularity_seed, cases[2].irregularity_seed);
+    assert_ne!(cases[0].irregularity_seed, cases[3].irregularity_seed);
+    assert!(cases.iter().all(|c| c.irregularity_origin_m == 0.0));
+}
+
+#[test]
+fn several_realisations_label_by_their_mean_and_report_the_spread() {
+    // Definition: the label is the mean of the realisations' evaluation values (or the
+    // configured quantile); the exceedance share counts realisations ≥ 1.
+    let t = tempfile::tempdir().unwrap();
+    let mut study = small_study(1);
+    study.config.irregularity_samples = 4;
+    let s = run_all(&study, t.path(), 2, false, &synthetic);
+    assert_eq!((s.ran, s.failed.len()), (3, 0));
+    let results = StudyResults::load(&OutDir::create(t.path()).unwrap()).unwrap();
+    for r in &results.records {
+        let real = r.realisations.as_ref().expect("4 realisations");
+        assert_eq!((real.values.len(), real.more_responses.len()), (4, 3));
+        let v: Vec<f64> = real
+            .values
+            .iter()
+            .map(|x| x.under(r.assessment.amplitude_rule))
+            .collect();
+        assert_eq!(v[0], r.assessment.max_ratio, "realisation 0 is the record's");
+        let label = r.label();
+        assert!((label.max_ratio - v.iter().sum::<f64>() / 4.0).abs() < 1e-12);
+        assert_eq!(label.realisations, 4);
+        let over = v.iter().filter(|&&x| x >= 1.0).count() as f64 / 4.0;
+        assert_eq!(label.exceedance_share, over);
+        assert!(label.ln_spread > 0.0, "distinct realisations differ");
+    }
+    let text = results.dataset_csv();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "realisations").unwrap();
+    assert!(text.lines().skip(1).all(|l| l.split(',').nth(col) == Some("4")));
 }
 
 #[test]
