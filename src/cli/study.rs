@@ -46,6 +46,10 @@ pub struct Args {
     /// Stop after this many new cases (a time-boxed run; continue with --resume).
     #[arg(long, value_name = "N")]
     pub max_cases: Option<usize>,
+    /// Run every case on N independent irregularity realisations (overrides the config's
+    /// `irregularity_samples`; the seed: 1) and label by the config's `label` statistic.
+    #[arg(long, value_name = "N")]
+    pub irregularity_samples: Option<usize>,
     /// Do not run the learning stage on the finished dataset.
     #[arg(long)]
     pub no_learn: bool,
@@ -63,6 +67,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     if let Some(p) = &args.inventory {
         config.inventory = Some(p.clone());
+    }
+    if let Some(n) = args.irregularity_samples {
+        if !(1..=1000).contains(&n) {
+            anyhow::bail!("--irregularity-samples {n}: must be 1–1000");
+        }
+        config.irregularity_samples = n;
     }
     let jobs = args.jobs.unwrap_or(config.jobs);
     let quick = args.quick.then(|| config.quick.clone());
@@ -108,7 +118,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         Event::Finished(r) => {
             if let Some(b) = &bar {
-                b.set_message(format!("{} → level {}", r.key(), r.assessment.level));
+                b.set_message(format!("{} → level {}", r.key(), r.label().level));
                 b.inc(1);
             }
         }

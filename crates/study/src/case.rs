@@ -161,7 +161,11 @@ impl Label {
     /// The label of evaluation values `values` (non-empty) under `statistic`.
     pub fn of(values: &[f64], statistic: LabelStatistic) -> Label {
         let n = values.len();
-        let max_ratio = if n == 1 { values[0] } else { statistic.of(values) };
+        let max_ratio = if n == 1 {
+            values[0]
+        } else {
+            statistic.of(values)
+        };
         let logs: Vec<f64> = values.iter().map(|v| v.max(1e-12).ln()).collect();
         let mean = logs.iter().sum::<f64>() / n as f64;
         let ln_spread = if n > 1 {
@@ -176,10 +180,7 @@ impl Label {
             realisations: n,
             exceedance_share: values.iter().filter(|&&v| v >= 1.0).count() as f64 / n as f64,
             ln_spread,
-            level_range: (
-                levels.clone().min().unwrap_or(0),
-                levels.max().unwrap_or(0),
-            ),
+            level_range: (levels.clone().min().unwrap_or(0), levels.max().unwrap_or(0)),
         }
     }
 }

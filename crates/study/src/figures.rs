@@ -47,7 +47,7 @@ pub fn fig13(res: &StudyResults) -> Figure {
             )
             .with_group(BarGroup::new(
                 "",
-                at.iter().map(|r| 100.0 * r.assessment.max_ratio).collect(),
+                at.iter().map(|r| 100.0 * r.label().max_ratio).collect(),
             ))
             .with_reference(ReferenceLine::new("limit (100 %)", 100.0));
             Some(Figure::Bar(chart))

@@ -38,12 +38,16 @@ pub fn relabel_csv(text: &str, origin: &str, rule: AmplitudeRule) -> Result<Stri
         let line = i + 2;
         let rec = rec.map_err(|e| StudyError::Input(format!("{origin}: line {line}: {e}")))?;
         let cell = rec.get(src).unwrap_or("");
-        let v: f64 = cell.parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| {
-            StudyError::Input(format!(
-                "{origin}: line {line}, column {}: {cell:?}: not a number",
-                value_column(rule)
-            ))
-        })?;
+        let v: f64 = cell
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| {
+                StudyError::Input(format!(
+                    "{origin}: line {line}, column {}: {cell:?}: not a number",
+                    value_column(rule)
+                ))
+            })?;
         let mut row: Vec<String> = rec.iter().map(str::to_string).collect();
         row[ratio] = v.to_string();
         row[level] = level_of(v).to_string();
@@ -75,7 +79,10 @@ mod tests {
         let e = relabel_csv("bridge_id,level\nB01,3\n", "old.csv", AmplitudeRule::MaxAbs)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("old.csv") && e.contains("max_ratio_max_abs"), "{e}");
+        assert!(
+            e.contains("old.csv") && e.contains("max_ratio_max_abs"),
+            "{e}"
+        );
         let e = relabel_csv(
             "max_ratio_max_abs,max_ratio,level\nx,1,10\n",
             "bad.csv",

@@ -1,31 +1,16 @@
 //! `report.md`: the study's headline figures set beside the seed's (§4, Fig. 13–14):
 //! share of cases over 100 % by speed, the levels that occur and the most frequent one,
-//! which response governs — and how the amplitude reading changes them.
+//! which response governs, how the amplitude reading changes them and, with several
+//! irregularity realisations, how stable the labels are. [`render`] joins one named part
+//! per section.
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
-use crate::assess::{AmplitudeRule, Check, level_of};
+use crate::assess::{AmplitudeRule, Check};
 use crate::case::CaseRecord;
+use crate::config::{IrregularityLayout, LabelStatistic};
 use crate::results::StudyResults;
-
-/// Evaluation value of a record under the other amplitude reading.
-fn max_ratio_under(r: &CaseRecord, rule: AmplitudeRule) -> f64 {
-    let a = &r.assessment;
-    let pick = |d: &crate::assess::DispReading| match rule {
-        AmplitudeRule::HalfPeakToPeak => d.half_peak_to_peak_mm / d.limit_mm,
-        AmplitudeRule::MaxAbs => d.max_abs_mm / d.limit_mm,
-    };
-    let pier = a.pier_top_lateral_disp.as_ref().map(pick).unwrap_or(0.0);
-    [
-        pick(&a.midspan_lateral_disp),
-        pier,
-        a.ratios[2],
-        a.ratios[3],
-    ]
-    .into_iter()
-    .fold(0.0, f64::max)
-}
 
 fn pct(n: usize, d: usize) -> String {
     if d == 0 {
@@ -35,51 +20,84 @@ fn pct(n: usize, d: usize) -> String {
     }
 }
 
-/// Counts of each level 0–10.
+/// Counts of each level 0–10 (the case labels).
 pub fn level_counts(records: &[CaseRecord]) -> [usize; 11] {
+    level_counts_under(records, None)
+}
+
+/// Counts of each level 0–10 under `rule` (`None`: the study's reading).
+fn level_counts_under(records: &[CaseRecord], rule: Option<AmplitudeRule>) -> [usize; 11] {
     let mut c = [0usize; 11];
     for r in records {
-        c[r.assessment.level as usize] += 1;
+        let label = rule.map_or_else(|| r.label(), |x| r.label_under(x));
+        c[label.level as usize] += 1;
     }
     c
 }
 
 /// The report text.
 pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str) -> String {
-    let m = &res.meta;
-    let c = &m.config;
-    let recs = &res.records;
-    let mut s = String::new();
-    let _ = writeln!(s, "# curvebridge study report\n");
-    let _ = writeln!(
-        s,
-        "{} bridges × {} speeds ({} km/h) = {} cases; {} stored{}.  ",
-        m.bridges.len(),
-        m.speeds_kmh.len(),
-        m.speeds_kmh
-            .iter()
-            .map(|v| v.to_string())
-            .collect::<Vec<_>>()
-            .join(", "),
-        m.total_cases,
-        recs.len(),
-        if res.is_complete() {
-            " (complete)".to_string()
-        } else {
-            format!(
-                " — **{} missing** (run `curvebridge study --resume`)",
-                res.missing.len()
-            )
-        }
-    );
-    let irregularity = if c.irregularity_class == 0 {
-        "none".to_string()
+    let mut s = header(res);
+    if res.records.is_empty() {
+        s.push_str("No case results yet.\n");
     } else {
-        format!("FRA class {}", c.irregularity_class)
+        for part in [
+            by_speed(res),
+            levels(&res.records),
+            governing(&res.records),
+            other_reading(res),
+            realisations(&res.records),
+            cost(&res.records),
+            figure_links(figures, root),
+        ] {
+            s.push_str(&part);
+        }
+    }
+    s.push_str(extra);
+    s
+}
+
+/// Title, campaign size and set-up.
+fn header(res: &StudyResults) -> String {
+    let (m, c) = (&res.meta, &res.meta.config);
+    let mut s = String::from("# curvebridge study report\n\n");
+    let speeds: Vec<String> = m.speeds_kmh.iter().map(|v| v.to_string()).collect();
+    let state = if res.is_complete() {
+        " (complete)".to_string()
+    } else {
+        format!(
+            " — **{} missing** (run `curvebridge study --resume`)",
+            res.missing.len()
+        )
     };
     let _ = writeln!(
         s,
-        "Irregularity {irregularity}, study seed {}, dt = {} s, amplitude read as {}; set-up fingerprint `{}`.\n",
+        "{} bridges × {} speeds ({} km/h) = {} cases; {} stored{state}.  ",
+        m.bridges.len(),
+        m.speeds_kmh.len(),
+        speeds.join(", "),
+        m.total_cases,
+        res.records.len(),
+    );
+    let irregularity = match (c.irregularity_class, c.irregularity_layout) {
+        (0, _) => "none".to_string(),
+        (k, IrregularityLayout::Abutment) => {
+            format!("FRA class {k}, one realisation laid from each bridge's first abutment")
+        }
+        (k, IrregularityLayout::Route) => {
+            format!("FRA class {k}, a draw per bridge at route chainage")
+        }
+    };
+    let samples = match (c.irregularity_samples, c.label) {
+        (1, _) => String::new(),
+        (n, LabelStatistic::Mean) => format!(" × {n} realisations, labelled by their mean"),
+        (n, LabelStatistic::Quantile(q)) => {
+            format!(" × {n} realisations, labelled by their {q} quantile")
+        }
+    };
+    let _ = writeln!(
+        s,
+        "Irregularity {irregularity}{samples}, study seed {}, dt = {} s, amplitude read as {}; set-up fingerprint `{}`.\n",
         c.seed,
         c.dt_s,
         match c.amplitude {
@@ -88,40 +106,27 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
         },
         m.fingerprint
     );
-    if recs.is_empty() {
-        s.push_str("No case results yet.\n");
-        s.push_str(extra);
-        return s;
-    }
+    s
+}
 
-    // By speed.
-    let _ = writeln!(
-        s,
-        "## Exceedances by speed (seed: only at 70 and 80 km/h)\n"
-    );
-    let _ = writeln!(
-        s,
-        "| speed (km/h) | cases | over 100 % | mean evaluation value | highest | governing: midspan disp / pier-top disp / lateral acc / vertical acc |"
-    );
-    let _ = writeln!(s, "|---|---|---|---|---|---|");
-    for &v in &m.speeds_kmh {
-        let at: Vec<&CaseRecord> = recs.iter().filter(|r| r.speed_kmh == v).collect();
+/// Exceedances, mean and highest evaluation value and the governing response, per speed.
+fn by_speed(res: &StudyResults) -> String {
+    let mut s = String::from("## Exceedances by speed (seed: only at 70 and 80 km/h)\n\n");
+    s.push_str("| speed (km/h) | cases | over 100 % | mean evaluation value | highest | governing: midspan disp / pier-top disp / lateral acc / vertical acc |\n|---|---|---|---|---|---|\n");
+    for &v in &res.meta.speeds_kmh {
+        let at: Vec<&CaseRecord> = res.records.iter().filter(|r| r.speed_kmh == v).collect();
         if at.is_empty() {
             continue;
         }
-        let over = at.iter().filter(|r| r.assessment.max_ratio >= 1.0).count();
-        let mean = at.iter().map(|r| r.assessment.max_ratio).sum::<f64>() / at.len() as f64;
-        let hi = at
-            .iter()
-            .map(|r| r.assessment.max_ratio)
-            .fold(0.0, f64::max);
+        let values: Vec<f64> = at.iter().map(|r| r.label().max_ratio).collect();
+        let over = values.iter().filter(|&&x| x >= 1.0).count();
+        let mean = values.iter().sum::<f64>() / at.len() as f64;
+        let hi = values.iter().copied().fold(0.0, f64::max);
         let gov: Vec<String> = Check::ALL
             .iter()
             .map(|ch| {
-                at.iter()
-                    .filter(|r| r.assessment.governing == *ch)
-                    .count()
-                    .to_string()
+                let n = at.iter().filter(|r| r.assessment.governing == *ch).count();
+                n.to_string()
             })
             .collect();
         let _ = writeln!(
@@ -134,8 +139,11 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
             gov.join(" / ")
         );
     }
+    s
+}
 
-    // Levels.
+/// The levels that occur, the most frequent and the rarest.
+fn levels(recs: &[CaseRecord]) -> String {
     let counts = level_counts(recs);
     let occurring: Vec<usize> = (0..=10).filter(|&l| counts[l] > 0).collect();
     let most = (0..=10).max_by_key(|&l| (counts[l], l)).unwrap_or(0);
@@ -144,12 +152,9 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
         .copied()
         .min_by_key(|&l| (counts[l], l))
         .unwrap_or(0);
-    let _ = writeln!(
-        s,
-        "\n## Performance levels (seed: 5 labels occur, 8 most frequent, 6 rarest)\n"
+    let mut s = String::from(
+        "\n## Performance levels (seed: 5 labels occur, 8 most frequent, 6 rarest)\n\n| level | evaluation value | cases | share |\n|---|---|---|---|\n",
     );
-    let _ = writeln!(s, "| level | evaluation value | cases | share |");
-    let _ = writeln!(s, "|---|---|---|---|");
     for &l in &occurring {
         let band = if l == 10 {
             "≥ 100 %".to_string()
@@ -163,31 +168,22 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
             pct(counts[l], recs.len())
         );
     }
+    let list: Vec<String> = occurring.iter().map(|l| l.to_string()).collect();
     let _ = writeln!(
         s,
         "\n{} levels occur ({}); the most frequent is {most}, the rarest {rarest}.",
         occurring.len(),
-        occurring
-            .iter()
-            .map(|l| l.to_string())
-            .collect::<Vec<_>>()
-            .join(", ")
+        list.join(", ")
     );
+    s
+}
 
-    // Governing response.
-    let over: Vec<&CaseRecord> = recs
-        .iter()
-        .filter(|r| r.assessment.max_ratio >= 1.0)
-        .collect();
-    let _ = writeln!(
-        s,
-        "\n## Governing response (seed: mainly pier-top lateral displacement)\n"
+/// Which response governs, over all cases and over the exceedances.
+fn governing(recs: &[CaseRecord]) -> String {
+    let over: Vec<&CaseRecord> = recs.iter().filter(|r| r.label().max_ratio >= 1.0).collect();
+    let mut s = String::from(
+        "\n## Governing response (seed: mainly pier-top lateral displacement)\n\n| response | governs (all cases) | governs (cases over 100 %) |\n|---|---|---|\n",
     );
-    let _ = writeln!(
-        s,
-        "| response | governs (all cases) | governs (cases over 100 %) |"
-    );
-    let _ = writeln!(s, "|---|---|---|");
     for ch in Check::ALL {
         let all = recs.iter().filter(|r| r.assessment.governing == ch).count();
         let ov = over.iter().filter(|r| r.assessment.governing == ch).count();
@@ -198,60 +194,103 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
             pct(all, recs.len())
         );
     }
+    s
+}
 
-    // The other amplitude reading.
-    let other = match c.amplitude {
+/// Exceedances and levels under the other amplitude reading.
+fn other_reading(res: &StudyResults) -> String {
+    let recs = &res.records;
+    let other = match res.meta.config.amplitude {
         AmplitudeRule::HalfPeakToPeak => AmplitudeRule::MaxAbs,
         AmplitudeRule::MaxAbs => AmplitudeRule::HalfPeakToPeak,
     };
-    let other_over = recs
+    let over = recs
         .iter()
-        .filter(|r| max_ratio_under(r, other) >= 1.0)
+        .filter(|r| r.label_under(other).max_ratio >= 1.0)
         .count();
-    let mut other_levels = [0usize; 11];
-    for r in recs {
-        other_levels[level_of(max_ratio_under(r, other)) as usize] += 1;
-    }
-    let other_occ: Vec<String> = (0..=10)
-        .filter(|&l| other_levels[l] > 0)
-        .map(|l| format!("{l}: {}", other_levels[l]))
+    let counts = level_counts_under(recs, Some(other));
+    let occ: Vec<String> = (0..=10)
+        .filter(|&l| counts[l] > 0)
+        .map(|l| format!("{l}: {}", counts[l]))
         .collect();
-    let _ = writeln!(
-        s,
-        "\n## Under the other amplitude reading ({})\n\n{} of {} cases ({}) would exceed 100 %; levels {}.",
+    format!(
+        "\n## Under the other amplitude reading ({})\n\n{over} of {} cases ({}) would exceed 100 %; levels {}. `curvebridge learn --amplitude {}` relabels the dataset so.\n",
         match other {
             AmplitudeRule::MaxAbs => "max |u|, the seed's \"maximum lateral displacement\"",
             AmplitudeRule::HalfPeakToPeak => "single amplitude, the inspection practice",
         },
-        other_over,
         recs.len(),
-        pct(other_over, recs.len()),
-        other_occ.join(", ")
-    );
+        pct(over, recs.len()),
+        occ.join(", "),
+        match other {
+            AmplitudeRule::MaxAbs => "max_abs",
+            AmplitudeRule::HalfPeakToPeak => "half_peak_to_peak",
+        }
+    )
+}
 
-    // Timing.
+/// With several realisations per case: how stable the labels are.
+fn realisations(recs: &[CaseRecord]) -> String {
+    let labels: Vec<_> = recs.iter().map(|r| r.label()).collect();
+    let n = labels.iter().map(|l| l.realisations).max().unwrap_or(1);
+    if n < 2 {
+        return String::new();
+    }
+    let stable = labels
+        .iter()
+        .filter(|l| l.level_range.0 == l.level_range.1)
+        .count();
+    let within_one = labels
+        .iter()
+        .filter(|l| l.level_range.1 - l.level_range.0 <= 1)
+        .count();
+    let mixed = labels
+        .iter()
+        .filter(|l| l.exceedance_share > 0.0 && l.exceedance_share < 1.0)
+        .count();
+    let mut spread: Vec<f64> = labels.iter().map(|l| l.ln_spread).collect();
+    spread.sort_by(f64::total_cmp);
+    let median = spread[spread.len() / 2];
+    format!(
+        "\n## Label stability over {n} irregularity realisations\n\n\
+         Every case ran on {n} independent realisations (dataset.csv: `realisations`, \
+         `exceedance_share`, `ln_spread`). {stable} of {} cases ({}) get the same level on every \
+         realisation, {within_one} ({}) levels within one; {mixed} cases exceed 100 % on some \
+         realisations but not all. Median σ of ln(evaluation value) over the realisations: \
+         {median:.3} (a 10 % band is 0.1 wide in ln at 100 %).\n",
+        recs.len(),
+        pct(stable, recs.len()),
+        pct(within_one, recs.len()),
+    )
+}
+
+/// Solver time and steps.
+fn cost(recs: &[CaseRecord]) -> String {
     let total: f64 = recs.iter().map(|r| r.responses.wall_time_s).sum();
     let steps: usize = recs.iter().map(|r| r.responses.steps).sum();
-    let _ = writeln!(
-        s,
-        "\n## Cost\n\nSolver time summed over the {} stored cases: {:.1} s (mean {:.3} s per case, {} time steps in all).",
+    format!(
+        "\n## Cost\n\nSolver time summed over the {} stored cases: {:.1} s (mean {:.3} s per case, {} time steps in all, realisation 0).\n",
         recs.len(),
         total,
         total / recs.len() as f64,
         steps
-    );
+    )
+}
 
-    if !figures.is_empty() {
-        let _ = writeln!(s, "\n## Figures\n");
-        for f in figures
-            .iter()
-            .filter(|f| f.extension().is_some_and(|e| e == "svg"))
-        {
+/// Links to the SVG figures.
+fn figure_links(figures: &[PathBuf], root: &Path) -> String {
+    let mut s = String::new();
+    let svgs: Vec<&PathBuf> = figures
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "svg"))
+        .collect();
+    if !svgs.is_empty() {
+        s.push_str("\n## Figures\n\n");
+        for f in svgs {
             let rel = f.strip_prefix(root).unwrap_or(f);
             let _ = writeln!(s, "![{}]({})", rel.display(), rel.display());
         }
     }
-    s.push_str(extra);
     s
 }
 

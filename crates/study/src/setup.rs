@@ -15,11 +15,11 @@
 //!   developed irregularity before the bridge; every vehicle but the first is integrated
 //!   from [`VEHICLE_SETTLE_M`] before the bridge (20 m ahead of the fade, on smooth track
 //!   in steady-curving equilibrium), so its motion on the bridge is its response to the
-//!   developed irregularity, not the start-up transient of a fade just upstream. VBI
-//!   practice runs the train over a lead-in of the order of a few vehicle lengths to let
-//!   the start-up transient die out (Yang, Yau & Wu 2004, *Vehicle–Bridge Interaction
-//!   Dynamics*, §1.5; Zhai 2020, *Vehicle–Track Coupled Dynamics*, ch. 5: a 200 m or longer
-//!   lead-in): 210 m is 15 wagon lengths, about 10 s at 80 km/h.
+//!   developed irregularity, not the start-up transient of a fade just upstream: 210 m
+//!   is 15 wagon lengths, 9.5 s at 80 km/h and 19 s at 40 km/h, many times the decay time
+//!   of the vehicles' suspension modes (1–3 Hz bounce, pitch, roll and sway, damped by a
+//!   few tens of per cent: a few seconds at most). The seed does not give its lead-in;
+//!   issue 12 asks for at least 200 m.
 //! - **N realisations** (`irregularity_samples`): realisation 0 is the one above; further
 //!   ones take their own seeds from the study seed, laid the same way.
 

@@ -307,16 +307,9 @@ pub fn run(
                 return;
             }
             let key = case.key();
-            let result = runner(case)
-                .and_then(|output| {
-                    CaseRecord::new(
-                        case,
-                        output,
-                        study.config.amplitude,
-                        study.config.label,
-                        fp,
-                    )
-                });
+            let result = runner(case).and_then(|output| {
+                CaseRecord::new(case, output, study.config.amplitude, study.config.label, fp)
+            });
             match result {
                 Ok(record) => match out.write_case(&record) {
                     Ok(()) => {

@@ -295,7 +295,8 @@ fn delta_h_is_the_pile_group_fixity_depth_in_the_table1_soil_tol_0_05_m() {
 }
 
 #[test]
-fn inventory_piers_of_the_tested_10_to_15_m_class_have_a_median_within_15_percent_of_the_measured_3_6_hz() {
+fn inventory_piers_of_the_tested_10_to_15_m_class_have_a_median_within_15_percent_of_the_measured_3_6_hz()
+ {
     // Seed §2.2.1: first lateral frequency 3.6 Hz measured on one pier of the line (height
     // and spans not given). One measurement says what a typical pier of the line does, so
     // the check is the median of the embedded inventory's bridges whose tallest pier is
@@ -320,5 +321,8 @@ fn inventory_piers_of_the_tested_10_to_15_m_class_have_a_median_within_15_percen
     assert!(f.len() >= 4, "{}", f.len());
     f.sort_by(f64::total_cmp);
     let median = 0.5 * (f[(f.len() - 1) / 2] + f[f.len() / 2]);
-    assert!((median - 3.6).abs() < 0.15 * 3.6, "median {median} Hz of {f:?}");
+    assert!(
+        (median - 3.6).abs() < 0.15 * 3.6,
+        "median {median} Hz of {f:?}"
+    );
 }

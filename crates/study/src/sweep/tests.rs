@@ -269,7 +269,10 @@ fn several_realisations_label_by_their_mean_and_report_the_spread() {
             .iter()
             .map(|x| x.under(r.assessment.amplitude_rule))
             .collect();
-        assert_eq!(v[0], r.assessment.max_ratio, "realisation 0 is the record's");
+        assert_eq!(
+            v[0], r.assessment.max_ratio,
+            "realisation 0 is the record's"
+        );
         let label = r.label();
         assert!((label.max_ratio - v.iter().sum::<f64>() / 4.0).abs() < 1e-12);
         assert_eq!(label.realisations, 4);
@@ -280,7 +283,11 @@ fn several_realisations_label_by_their_mean_and_report_the_spread() {
     let text = results.dataset_csv();
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
     let col = header.iter().position(|h| *h == "realisations").unwrap();
-    assert!(text.lines().skip(1).all(|l| l.split(',').nth(col) == Some("4")));
+    assert!(
+        text.lines()
+            .skip(1)
+            .all(|l| l.split(',').nth(col) == Some("4"))
+    );
 }
 
 #[test]
