@@ -169,7 +169,8 @@ impl SolverSettings {
         }
     }
 
-    /// Check ranges; errors name the field and value.
+    /// Check ranges (the modal fields by [`ModalSettings::validate`]); errors name the
+    /// field and value.
     pub fn validate(&self) -> Result<(), crate::DynamicsError> {
         let bad = |f: &str, v: f64| {
             Err(crate::DynamicsError::Invalid(format!(
@@ -185,13 +186,9 @@ impl SolverSettings {
         if self.max_iterations == 0 {
             return bad("max_iterations", 0.0);
         }
-        let m = &self.modal;
-        if !(m.damping_ratio.is_finite() && (0.0..1.0).contains(&m.damping_ratio)) {
-            return bad("modal.damping_ratio", m.damping_ratio);
-        }
-        if !(m.cutoff_hz.is_finite() && m.cutoff_hz > 0.0) {
-            return bad("modal.cutoff_hz", m.cutoff_hz);
-        }
+        self.modal
+            .validate()
+            .map_err(|e| crate::DynamicsError::Invalid(format!("solver settings: {e}")))?;
         if !(self.acceleration_filter_hz.is_finite() && self.acceleration_filter_hz > 0.0) {
             return bad("acceleration_filter_hz", self.acceleration_filter_hz);
         }
@@ -208,5 +205,41 @@ impl SolverSettings {
             return bad("irregularity_fade_m", self.irregularity_fade_m);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn speed_is_checked_once_and_kept_as_given() {
+        let v = Speed::from_kmh(72.0).unwrap();
+        assert_eq!((v.kmh(), v.m_s()), (72.0, 20.0));
+        for bad in [0.0, -1.0, 400.5, f64::NAN, f64::INFINITY] {
+            assert!(Speed::from_kmh(bad).is_err(), "{bad}");
+        }
+        assert_eq!(Speed::any_kmh(720.0).m_s(), 200.0);
+    }
+
+    #[test]
+    fn modal_settings_are_validated_by_their_own_rule() {
+        let mut s = SolverSettings::default();
+        assert!(s.validate().is_ok());
+        s.modal.damping_ratio = 1.5;
+        let e = s.validate().unwrap_err().to_string();
+        assert!(e.contains("damping_ratio = 1.5"), "{e}");
+    }
+
+    #[test]
+    fn run_plan_converts_the_speed_once() {
+        // 40 m approach + 32 m bridge + 100 m train at 20 m/s: 8.6 s, plus 2 s free
+        // vibration; the subsystems get the speed as given in km/h.
+        let s = SolverSettings::default();
+        let plan = s.run_plan((200.0, 232.0), 100.0, Speed::from_kmh(72.0).unwrap());
+        assert!((plan.t_end_s - 10.6).abs() < 1e-12, "{}", plan.t_end_s);
+        assert_eq!(plan.steps, 10_600);
+        assert!(plan.train.contains(&("speed_kmh", 72.0)));
+        assert!(plan.bridge.contains(&("speed_kmh", 72.0)));
     }
 }
