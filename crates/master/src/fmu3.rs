@@ -159,8 +159,11 @@ pub struct Fmu3Subsystem {
     instance_name: String,
     md: ModelDescription,
     instance: fmi3Instance,
-    mode: Mode,
+    mode: Cell<Mode>,
     no_set_prior: bool,
+    /// `initialize` was called; `fmi3ExitInitializationMode` follows at the first step
+    /// or state call (as in `FmuSubsystem`).
+    exit_pending: Cell<bool>,
     saved: Cell<fmi3FMUState>,
     generation: Cell<u64>,
     // Drop order: the instance is freed in Drop, then these go.
@@ -237,7 +240,8 @@ impl Fmu3Subsystem {
             instance_name: instance_name.to_string(),
             md,
             instance,
-            mode: Mode::Instantiated,
+            mode: Cell::new(Mode::Instantiated),
+            exit_pending: Cell::new(false),
             no_set_prior: false,
             saved: Cell::new(std::ptr::null_mut()),
             generation: Cell::new(0),
@@ -287,14 +291,27 @@ impl Fmu3Subsystem {
 
     /// A status as a result (warnings pass: the logger printed them); an error moves the
     /// mode to failed or fatal.
-    fn check(&mut self, function: &str, s: fmi3Status) -> crate::Result<()> {
+    fn check(&self, function: &str, s: fmi3Status) -> crate::Result<()> {
         self.check_ref(function, s).inspect_err(|_| {
-            self.mode = if s == fmi3Status::fmi3Fatal {
+            self.mode.set(if s == fmi3Status::fmi3Fatal {
                 Mode::Fatal
             } else {
                 Mode::Failed
-            };
+            });
         })
+    }
+
+    /// `fmi3ExitInitializationMode` if `initialize` deferred it (see there).
+    fn leave_initialization(&self) -> Result<()> {
+        if !self.exit_pending.replace(false) {
+            return Ok(());
+        }
+        // SAFETY: the instance is alive and in initialization mode.
+        let s = unsafe { (self.api.exit_initialization_mode)(self.instance) };
+        self.check("fmi3ExitInitializationMode", s)
+            .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
+        self.mode.set(Mode::Stepping);
+        Ok(())
     }
 
     fn check_ref(&self, function: &str, s: fmi3Status) -> crate::Result<()> {
@@ -426,20 +443,22 @@ impl Subsystem for Fmu3Subsystem {
         };
         self.check("fmi3EnterInitializationMode", s)
             .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
-        self.mode = Mode::Initialization;
+        self.mode.set(Mode::Initialization);
         Ok(())
     }
 
+    /// The FMU stays in initialization mode until its first step (or state call), as
+    /// `FmuSubsystem` does: the master's initial exchange then reaches it while it still
+    /// recomputes its outputs from its inputs.
     fn initialize(&mut self) -> Result<()> {
-        // SAFETY: the instance is alive.
-        let s = unsafe { (self.api.exit_initialization_mode)(self.instance) };
-        self.check("fmi3ExitInitializationMode", s)
-            .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
-        self.mode = Mode::Stepping;
+        if self.mode.get() == Mode::Initialization {
+            self.exit_pending.set(true);
+        }
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        self.leave_initialization()?;
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, f64::NAN);
         // SAFETY: the instance is alive; the output arguments are writable.
         let s = unsafe {
@@ -455,11 +474,11 @@ impl Subsystem for Fmu3Subsystem {
             )
         };
         let step_error = |this: &mut Self, reason: String| {
-            this.mode = if s == fmi3Status::fmi3Fatal {
+            this.mode.set(if s == fmi3Status::fmi3Fatal {
                 Mode::Fatal
             } else {
                 Mode::Failed
-            };
+            });
             Err(SubsystemError::Step { t, reason })
         };
         match s {
@@ -486,6 +505,7 @@ impl Subsystem for Fmu3Subsystem {
     }
 
     fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        self.leave_initialization()?;
         if !self.md.co_simulation.can_get_and_set_fmu_state {
             return Err(SubsystemError::Unsupported(format!(
                 "FMU '{}' ({}) cannot save its state (canGetAndSetFMUState is not true), so it \
@@ -515,6 +535,7 @@ impl Subsystem for Fmu3Subsystem {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.leave_initialization()?;
         let mut r = StateReader::new(bytes, TICKET_TAG, 1)?;
         let (owner, g) = (r.u64()?, r.u64()?);
         r.finish()?;
@@ -529,23 +550,24 @@ impl Subsystem for Fmu3Subsystem {
         let s = unsafe { (self.api.set_fmu_state)(self.instance, self.saved.get()) };
         self.check("fmi3SetFMUState", s)
             .map_err(|e| SubsystemError::State(e.to_string()))?;
-        self.mode = Mode::Stepping;
+        self.mode.set(Mode::Stepping);
         Ok(())
     }
 
     fn reset(&mut self) -> Result<()> {
+        self.exit_pending.set(false);
         // SAFETY: the instance is alive.
         let s = unsafe { (self.api.reset)(self.instance) };
         self.check("fmi3Reset", s)
             .map_err(|e| SubsystemError::State(e.to_string()))?;
-        self.mode = Mode::Instantiated;
+        self.mode.set(Mode::Instantiated);
         Ok(())
     }
 }
 
 impl Drop for Fmu3Subsystem {
     fn drop(&mut self) {
-        if self.mode == Mode::Fatal {
+        if self.mode.get() == Mode::Fatal {
             // FMI 3.0 §2.2.3: after fmi3Fatal no function may be called; leak it.
             return;
         }
@@ -555,7 +577,7 @@ impl Drop for Fmu3Subsystem {
             if !state.is_null() {
                 (self.api.free_fmu_state)(self.instance, &mut state);
             }
-            if self.mode == Mode::Stepping {
+            if self.mode.get() == Mode::Stepping {
                 (self.api.terminate)(self.instance);
             }
             (self.api.free_instance)(self.instance);
