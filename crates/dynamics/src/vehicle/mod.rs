@@ -681,4 +681,24 @@ mod tests {
         }
         assert_eq!(calm.state.peaks.contact_loss_steps, 0.0);
     }
+
+    #[test]
+    fn equilibrium_at_142_mm_cant_deficiency_with_flange_contact_converges_1e6() {
+        // Issue 17: B31 of the earlier inventory, R = 400 m with 47 mm cant (a 45 km/h
+        // design speed) at 80 km/h (deficiency ≈ 142 mm): the steady-curving equilibrium
+        // must exist and carry m (v²/R − g h/s) (references.md §4), flange contact and all.
+        for name in ["c62-empty", "c62-loaded", "df4"] {
+            let p = VehicleParams::embedded(name).unwrap();
+            let v = 80.0 / 3.6;
+            let mut eq = Vehicle::new(&p, v, 1e-3).unwrap();
+            let rails = curve(eq.n_wheelsets(), 400.0, 0.047);
+            eq.equilibrate(&rails).unwrap();
+            let expect = p.total_mass_kg() * (v * v / 400.0 - G * 0.047 / 1.5);
+            let s: f64 = eq.loads().iter().map(|l| l.fz).sum();
+            assert!(
+                (s - expect).abs() < 1e-6 * expect.abs(),
+                "{name}: {s} vs {expect}"
+            );
+        }
+    }
 }
