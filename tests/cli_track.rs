@@ -35,14 +35,14 @@ fn write(dir: &Path, name: &str, text: &str) -> String {
     p.display().to_string()
 }
 
-/// JSON of the default route: keys with units, 9110 m long, R = 400 m left arc with
+/// JSON of the default route: keys with units, 11710 m long, R = 400 m left arc with
 /// 105 mm cant (11.8·60²/400 = 106.2 → 105 mm, docs/references.md §4) at s = 3000 m.
 #[test]
 fn route_json_has_unit_keys_and_seed_values() {
     let o = run(&["route", "--step", "500", "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let rows: Vec<serde_json::Value> = serde_json::from_str(&stdout(&o)).unwrap();
-    assert_eq!(rows.len(), 20); // 0, 500, ..., 9000 and 9110
+    assert_eq!(rows.len(), 25); // 0, 500, ..., 11500 and 11710
     for key in [
         "s_m",
         "x_m",
@@ -60,7 +60,7 @@ fn route_json_has_unit_keys_and_seed_values() {
     assert_eq!(at3000["element"], "arc");
     assert!((at3000["curvature_1_per_m"].as_f64().unwrap() - 1.0 / 400.0).abs() < 1e-12);
     assert!((at3000["cant_mm"].as_f64().unwrap() - 105.0).abs() < 1e-9);
-    assert_eq!(rows.last().unwrap()["s_m"], 9110.0);
+    assert_eq!(rows.last().unwrap()["s_m"], 11710.0);
 }
 
 #[test]
@@ -73,16 +73,16 @@ fn route_csv_table_and_elements() {
         lines.next().unwrap(),
         "s_m,x_m,z_m,heading_rad,curvature_1_per_m,cant_rad,cant_mm,element,element_no"
     );
-    assert_eq!(lines.count(), 912);
+    assert_eq!(lines.count(), 1172);
     let o = run(&["route"]);
     assert!(o.status.success());
-    assert!(stdout(&o).contains("9110.0 m, 9 elements"));
+    assert!(stdout(&o).contains("11710.0 m, 9 elements"));
     let o = run(&["route", "--elements", "--json"]);
     let els: Vec<serde_json::Value> = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(els.len(), 9);
     assert_eq!(els[4]["radius_m"], 500.0);
     assert_eq!(els[4]["hand"], "right");
-    assert_eq!(els[4]["start_m"], 3690.0);
+    assert_eq!(els[4]["start_m"], 4490.0);
     assert!((els[4]["cant_start_mm"].as_f64().unwrap() + 85.0).abs() < 1e-9);
     // --toml prints a file that reads back to the same route.
     let dir = tempfile::tempdir().unwrap();

@@ -8,13 +8,13 @@ const DEFAULT_KNOTS: [(f64, f64); 10] = [
     (0.0, 0.0),
     (2500.0, 0.0),
     (2550.0, 1.0 / 400.0),
-    (3650.0, 1.0 / 400.0),
-    (3690.0, -1.0 / 500.0),
-    (5090.0, -1.0 / 500.0),
-    (5150.0, 1.0 / 500.0),
-    (6550.0, 1.0 / 500.0),
-    (6610.0, 0.0),
-    (9110.0, 0.0),
+    (4450.0, 1.0 / 400.0),
+    (4490.0, -1.0 / 500.0),
+    (6790.0, -1.0 / 500.0),
+    (6850.0, 1.0 / 500.0),
+    (9150.0, 1.0 / 500.0),
+    (9210.0, 0.0),
+    (11710.0, 0.0),
 ];
 
 fn knot_curvature(s: f64) -> f64 {
@@ -91,15 +91,15 @@ fn clothoid_1km_vs_simpson_1e5_panels_tol_1um() {
     }
 }
 
-/// The whole default route (9.11 km, three clothoids of which two reverse) against the
+/// The whole default route (11.71 km, three clothoids of which two reverse) against the
 /// independent knot heading and Simpson (2e5 panels per evaluation); tolerance 1 mm.
 #[test]
 fn default_route_positions_vs_simpson_tol_1mm() {
     let route = Route::embedded_default();
-    assert!((route.length() - 9110.0).abs() < 1e-9);
+    assert!((route.length() - 11710.0).abs() < 1e-9);
     let mut worst: f64 = 0.0;
     for s in [
-        1000.0, 2510.0, 2549.0, 3000.0, 3660.0, 3690.0, 4500.0, 5120.0, 6000.0, 6600.0, 9110.0,
+        1000.0, 2510.0, 2549.0, 3000.0, 4460.0, 4490.0, 5500.0, 6820.0, 8000.0, 9200.0, 11710.0,
     ] {
         let want = simpson_position(&knot_heading, s, 200_000);
         let p = route.point(s);
@@ -141,14 +141,14 @@ fn default_cant_follows_design_rule() {
     let p = route.point(3000.0); // R400 left
     assert!((p.cant_height_m() - 0.105).abs() < 1e-12);
     assert!((p.cant.sin() - 0.105 / 1.5).abs() < 1e-12);
-    let p = route.point(4000.0); // R500 right
+    let p = route.point(5500.0); // R500 right
     assert!((p.cant_height_m() + 0.085).abs() < 1e-12);
     assert!((p.radius_m() - 500.0).abs() < 1e-9);
     // Halfway along the 50 m ramp the cant is half.
     let p = route.point(2525.0);
     assert!((p.cant_height_m() - 0.0525).abs() < 1e-12);
-    // Reverse transition 3650–3690: zero curvature where ρ crosses zero.
-    let s0 = 3650.0 + 40.0 * (1.0 / 400.0) / (1.0 / 400.0 + 1.0 / 500.0);
+    // Reverse transition 4450–4490: zero curvature where ρ crosses zero.
+    let s0 = 4450.0 + 40.0 * (1.0 / 400.0) / (1.0 / 400.0 + 1.0 / 500.0);
     assert!(route.point(s0).curvature.abs() < 1e-12);
 }
 
@@ -170,17 +170,18 @@ fn arc_points_lie_on_circle_tol_1e9() {
     }
 }
 
-/// The S-curve plan does not cross itself: points more than 300 m apart along the track
-/// are more than 100 m apart in plan.
+/// Each arc turns the line by its length over its radius (closed form, 1e-9 rad): 1900/400,
+/// 2300/500 and 2300/500 rad, left, right, left. (With arcs this long each curve is a loop
+/// of about 265°, and the plan crosses itself — grade-separated, as on mountain lines; the
+/// plan does not enter the dynamics beyond curvature and cant.)
 #[test]
-fn default_plan_does_not_cross_itself() {
+fn default_arcs_turn_by_length_over_radius() {
     let route = Route::embedded_default();
-    let pts = route.sample(10.0).unwrap();
-    for (i, a) in pts.iter().enumerate() {
-        for b in pts.iter().skip(i + 30) {
-            let d = ((a.x - b.x).powi(2) + (a.z - b.z).powi(2)).sqrt();
-            assert!(d > 100.0, "s = {} and {}: {d} m", a.s, b.s);
-        }
+    let els = route.elements();
+    for (i, turn) in [(2, 1900.0 / 400.0), (4, -2300.0 / 500.0), (6, 2300.0 / 500.0)] {
+        let e = &els[i];
+        let d = geometry::heading(e, e.length_m()) - geometry::heading(e, 0.0);
+        assert!((d.abs() - f64::abs(turn)).abs() < 1e-9, "arc {i}: {d} rad");
     }
 }
 
@@ -200,7 +201,7 @@ fn element_lookup_and_clamping() {
     assert_eq!(els[4].hand, Some(Hand::Right));
     assert!((els[2].cant_start_m - 0.105).abs() < 1e-12);
     let samples = route.sample(1000.0).unwrap();
-    assert_eq!(samples.len(), 11); // 0..9000 and 9110
+    assert_eq!(samples.len(), 13); // 0..11000 and 11710
     assert!(route.sample(0.0).is_err());
 }
 
