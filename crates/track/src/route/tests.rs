@@ -178,7 +178,11 @@ fn arc_points_lie_on_circle_tol_1e9() {
 fn default_arcs_turn_by_length_over_radius() {
     let route = Route::embedded_default();
     let els = route.elements();
-    for (i, turn) in [(2, 1900.0 / 400.0), (4, -2300.0 / 500.0), (6, 2300.0 / 500.0)] {
+    for (i, turn) in [
+        (2, 1900.0 / 400.0),
+        (4, -2300.0 / 500.0),
+        (6, 2300.0 / 500.0),
+    ] {
         let e = &els[i];
         let d = geometry::heading(e, e.length_m()) - geometry::heading(e, 0.0);
         assert!((d.abs() - f64::abs(turn)).abs() < 1e-9, "arc {i}: {d} rad");
