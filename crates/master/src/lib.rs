@@ -9,6 +9,8 @@
 //! * [`ssp`] — SSP 1.0 system structure: read (.ssp zip or directory, .ssd, .ssv) and write.
 
 pub mod api;
+pub mod archive;
+pub mod error;
 pub mod fmu;
 pub mod logger;
 pub mod model_description;
@@ -18,6 +20,7 @@ pub mod record;
 pub mod run;
 pub mod ssp;
 
+pub use error::{Error, Result};
 pub use fmu::{FmuSubsystem, LoadOptions};
 pub use model_description::ModelDescription;
 pub use record::{Column, Extremes, Recording};
