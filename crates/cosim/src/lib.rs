@@ -110,6 +110,39 @@ pub trait Subsystem: Send {
             .map_or(Ok(()), |&r| Err(SubsystemError::UnknownValueReference(r)))
     }
 
+    /// Whether the model uses time derivatives of its Real inputs
+    /// ([`Subsystem::set_real_input_derivatives`]; FMI `canInterpolateInputs`).
+    fn can_interpolate_inputs(&self) -> bool {
+        false
+    }
+    /// Highest order of [`Subsystem::get_real_output_derivatives`] (FMI
+    /// `maxOutputDerivativeOrder`; 0 = none).
+    fn max_output_derivative_order(&self) -> u32 {
+        0
+    }
+    /// Set the `order`-th time derivative (order 1 or 2) of Real inputs at the current
+    /// communication point `t`, for the next step only: `do_step(t, h)` then uses
+    /// u(τ) = u(t) + (τ − t)·u′ + (τ − t)²/2·u″ (FMI 2.0.5 §4.2.1) and forgets them;
+    /// derivatives not set are zero. Default: not supported.
+    fn set_real_input_derivatives(&mut self, vr: &[u32], order: u32, values: &[f64]) -> Result<()> {
+        check_len("set_real_input_derivatives", vr.len(), values.len())?;
+        let _ = order;
+        Err(SubsystemError::Unsupported(format!(
+            "'{}' does not interpolate its inputs",
+            self.model_name()
+        )))
+    }
+    /// The `order`-th time derivative of Real outputs at the current communication point.
+    /// Default: not supported.
+    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+        check_len("get_real_output_derivatives", vr.len(), values.len())?;
+        let _ = order;
+        Err(SubsystemError::Unsupported(format!(
+            "'{}' provides no output derivatives",
+            self.model_name()
+        )))
+    }
+
     /// Fix the experiment: start time and, if known, stop time (s).
     fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()>;
 

@@ -70,6 +70,10 @@ pub struct Variable {
     /// a step (direct feedthrough). `Some(vec![])` = no direct feedthrough; `None` = depends
     /// on every input.
     pub dependencies: Option<Vec<u32>>,
+    /// Typical magnitude of a Real variable (FMI `nominal`), if declared: a master scales
+    /// the change of a coupling value by it when it iterates a step to convergence.
+    #[serde(default)]
+    pub nominal: Option<f64>,
 }
 
 impl Variable {
@@ -102,6 +106,7 @@ impl Variable {
             unit: None,
             description: String::new(),
             dependencies: deps,
+            nominal: None,
         }
     }
 

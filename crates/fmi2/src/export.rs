@@ -17,6 +17,7 @@ use crate::state_machine::{Category, Instance, Logger, MachineState, Mask, log_r
 use crate::types::*;
 use crate::{Constructor, model_description};
 
+pub use crate::derivative_fns::*;
 pub use crate::state_fns::*;
 pub use crate::value_fns::*;
 

@@ -16,6 +16,7 @@
 //! keeps every piece of mutable data in the instance (any number of instances per
 //! process), saves and restores FMU states ([`fmu_state`]) and catches every panic.
 
+mod derivative_fns;
 pub mod documentation;
 pub mod error;
 pub mod export;
@@ -267,36 +268,22 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *const fmi2Real,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                o: *const fmi2Integer,
+                v: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    x::unsupported(
-                        c,
-                        "fmi2SetRealInputDerivatives",
-                        $crate::state_machine::mask::SET_INPUT_DERIVATIVES,
-                        "canInterpolateInputs is false",
-                    )
-                }
+                unsafe { x::set_real_input_derivatives(c, vr, n, o, v) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *mut fmi2Real,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                o: *const fmi2Integer,
+                v: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    x::unsupported(
-                        c,
-                        "fmi2GetRealOutputDerivatives",
-                        $crate::state_machine::mask::GET_OUTPUT_DERIVATIVES,
-                        "maxOutputDerivativeOrder is 0",
-                    )
-                }
+                unsafe { x::get_real_output_derivatives(c, vr, n, o, v) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DoStep(

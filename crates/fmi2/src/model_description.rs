@@ -50,14 +50,36 @@ pub struct ModelDescription {
 
 /// Generate the model description of a subsystem.
 pub fn generate(info: &ModelInfo, model: &dyn Subsystem) -> Result<ModelDescription> {
-    generate_from(info, model.model_name(), model.variables())
+    let derivatives = Derivatives {
+        can_interpolate_inputs: model.can_interpolate_inputs(),
+        max_output_derivative_order: model.max_output_derivative_order(),
+    };
+    generate_with(info, model.model_name(), model.variables(), derivatives)
 }
 
-/// Generate from a name and a variable table.
+/// What a model does with time derivatives of its inputs and outputs (the
+/// `canInterpolateInputs` and `maxOutputDerivativeOrder` capability flags).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Derivatives {
+    pub can_interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+}
+
+/// Generate from a name and a variable table (no input or output derivatives).
 pub fn generate_from(
     info: &ModelInfo,
     model_name: &str,
     vars: &[Variable],
+) -> Result<ModelDescription> {
+    generate_with(info, model_name, vars, Derivatives::default())
+}
+
+/// Generate from a name, a variable table and the derivative capabilities.
+pub fn generate_with(
+    info: &ModelInfo,
+    model_name: &str,
+    vars: &[Variable],
+    derivatives: Derivatives,
 ) -> Result<ModelDescription> {
     check_variables(vars)?;
     if !is_c_identifier(&info.model_identifier) {
@@ -66,7 +88,7 @@ pub fn generate_from(
             problem: "not a C identifier".into(),
         });
     }
-    let body = write_xml(info, model_name, vars).map_err(Error::Xml)?;
+    let body = write_xml(info, model_name, vars, derivatives).map_err(Error::Xml)?;
     let guid = guid_of(&body);
     let xml = body.replacen("guid=\"\"", &format!("guid=\"{guid}\""), 1);
     Ok(ModelDescription { xml, guid })
@@ -267,7 +289,14 @@ fn num(x: f64) -> String {
     format!("{x:?}")
 }
 
-fn write_xml(info: &ModelInfo, model_name: &str, vars: &[Variable]) -> std::io::Result<String> {
+fn write_xml(
+    info: &ModelInfo,
+    model_name: &str,
+    vars: &[Variable],
+    derivatives: Derivatives,
+) -> std::io::Result<String> {
+    let flag = |b: bool| if b { "true" } else { "false" };
+    let derivative_order = derivatives.max_output_derivative_order.to_string();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(quick_xml::events::Event::Decl(
         quick_xml::events::BytesDecl::new("1.0", Some("UTF-8"), None),
@@ -314,8 +343,8 @@ fn write_xml(info: &ModelInfo, model_name: &str, vars: &[Variable]) -> std::io::
                     ("modelIdentifier", info.model_identifier.as_str()),
                     ("needsExecutionTool", "false"),
                     ("canHandleVariableCommunicationStepSize", "true"),
-                    ("canInterpolateInputs", "false"),
-                    ("maxOutputDerivativeOrder", "0"),
+                    ("canInterpolateInputs", flag(derivatives.can_interpolate_inputs)),
+                    ("maxOutputDerivativeOrder", derivative_order.as_str()),
                     ("canRunAsynchronuously", "false"),
                     ("canBeInstantiatedOnlyOncePerProcess", "false"),
                     ("canNotUseMemoryManagementFunctions", "true"),
@@ -505,6 +534,10 @@ fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> std::io
     }
     if let Some(u) = &v.unit {
         child.push(("unit", u.as_str()));
+    }
+    let nominal = v.nominal.filter(|x| v.var_type == VarType::Real && *x > 0.0).map(num);
+    if let Some(x) = &nominal {
+        child.push(("nominal", x.as_str()));
     }
     w.create_element("ScalarVariable")
         .with_attributes(attrs)

@@ -74,7 +74,9 @@ pub unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status
     // SAFETY: per the function contract.
     unsafe {
         guarded(c, f, mask::SET_FMU_STATE, |inst| {
-            let Some(saved) = lookup(inst, state).map(|s| s.clone()) else {
+            // Restored in place, not cloned first: the state is a separate allocation
+            // the instance only points to (the copy cost as much as the restore).
+            let Some(saved) = lookup(inst, state) else {
                 return inst.error(f, "FMUstate is NULL or not a state of this instance");
             };
             match saved.restore(inst) {

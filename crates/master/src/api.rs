@@ -32,6 +32,8 @@ pub struct Api {
     pub set_fmu_state: fmi2SetFMUstateTYPE,
     pub free_fmu_state: fmi2FreeFMUstateTYPE,
     pub do_step: fmi2DoStepTYPE,
+    pub set_real_input_derivatives: fmi2SetRealInputDerivativesTYPE,
+    pub get_real_output_derivatives: fmi2GetRealOutputDerivativesTYPE,
     pub get_real_status: fmi2GetRealStatusTYPE,
     pub get_version: fmi2GetVersionTYPE,
     // Last field: dropped (unloaded) after everything above is gone.
@@ -88,6 +90,8 @@ impl Api {
             set_fmu_state: f!("fmi2SetFMUstate"),
             free_fmu_state: f!("fmi2FreeFMUstate"),
             do_step: f!("fmi2DoStep"),
+            set_real_input_derivatives: f!("fmi2SetRealInputDerivatives"),
+            get_real_output_derivatives: f!("fmi2GetRealOutputDerivatives"),
             get_real_status: f!("fmi2GetRealStatus"),
             get_version: f!("fmi2GetVersion"),
             _library: library,

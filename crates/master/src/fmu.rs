@@ -62,6 +62,8 @@ pub struct FmuSubsystem {
     no_set_prior: bool,
     saved: Cell<fmi2FMUstate>,
     generation: Cell<u64>,
+    /// The order array of the derivative calls (one order per call).
+    orders: std::cell::RefCell<Vec<fmi2Integer>>,
     // Drop order matters: the instance is freed in Drop, then these go.
     _callbacks: Box<fmi2CallbackFunctions>,
     log: Box<LogEnv>,
@@ -158,6 +160,7 @@ impl FmuSubsystem {
             no_set_prior: false,
             saved: Cell::new(std::ptr::null_mut()),
             generation: Cell::new(0),
+            orders: Default::default(),
             _callbacks: callbacks,
             log,
             api,
@@ -228,6 +231,14 @@ impl FmuSubsystem {
             status: status_name(s),
             log: self.log.take_messages(),
         }
+    }
+
+    /// `n` copies of `order` for a derivative call (kept between calls).
+    fn order_array(&self, n: usize, order: u32) -> std::cell::RefMut<'_, Vec<fmi2Integer>> {
+        let mut o = self.orders.borrow_mut();
+        o.clear();
+        o.resize(n, order as fmi2Integer);
+        o
     }
 
     fn invalid(&self, reason: Error) -> SubsystemError {
@@ -338,6 +349,63 @@ impl Subsystem for FmuSubsystem {
             };
         }
         Ok(())
+    }
+
+    fn can_interpolate_inputs(&self) -> bool {
+        self.md.co_simulation.can_interpolate_inputs
+    }
+
+    fn max_output_derivative_order(&self) -> u32 {
+        self.md.co_simulation.max_output_derivative_order
+    }
+
+    fn set_real_input_derivatives(&mut self, vr: &[u32], order: u32, values: &[f64]) -> Result<()> {
+        check_len("set_real_input_derivatives", vr.len(), values.len())?;
+        if !self.can_interpolate_inputs() {
+            return Err(SubsystemError::Unsupported(format!(
+                "FMU '{}' does not interpolate its inputs (canInterpolateInputs is not true)",
+                self.instance_name
+            )));
+        }
+        let orders = self.order_array(vr.len(), order);
+        // SAFETY: three arrays of vr.len() elements; the instance is alive.
+        let s = unsafe {
+            (self.api.set_real_input_derivatives)(
+                self.component,
+                vr.as_ptr(),
+                vr.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        };
+        drop(orders);
+        self.check("fmi2SetRealInputDerivatives", s)
+            .map_err(|e| self.invalid(e))
+    }
+
+    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+        check_len("get_real_output_derivatives", vr.len(), values.len())?;
+        if order > self.max_output_derivative_order() {
+            return Err(SubsystemError::Unsupported(format!(
+                "FMU '{}' provides output derivatives up to order {} (maxOutputDerivativeOrder), not {order}",
+                self.instance_name,
+                self.max_output_derivative_order()
+            )));
+        }
+        let orders = self.order_array(vr.len(), order);
+        // SAFETY: as above, `values` writable.
+        let s = unsafe {
+            (self.api.get_real_output_derivatives)(
+                self.component,
+                vr.as_ptr(),
+                vr.len(),
+                orders.as_ptr(),
+                values.as_mut_ptr(),
+            )
+        };
+        drop(orders);
+        self.check_ref("fmi2GetRealOutputDerivatives", s)
+            .map_err(|e| self.invalid(e))
     }
 
     fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {

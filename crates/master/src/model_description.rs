@@ -36,6 +36,10 @@ pub struct CoSimulation {
     pub can_be_instantiated_only_once_per_process: bool,
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
+    /// The FMU interpolates its inputs from derivatives (`fmi2SetRealInputDerivatives`).
+    pub can_interpolate_inputs: bool,
+    /// Highest order `fmi2GetRealOutputDerivatives` answers (0 = none).
+    pub max_output_derivative_order: u32,
 }
 
 /// `<DefaultExperiment>`: times in s; `None` when not given.
@@ -91,6 +95,8 @@ impl ModelDescription {
                     .unwrap_or(false),
                 can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state.unwrap_or(false),
                 can_serialize_fmu_state: cs.can_serialize_fmu_state.unwrap_or(false),
+                can_interpolate_inputs: cs.can_interpolate_inputs.unwrap_or(false),
+                max_output_derivative_order: cs.max_output_derivative_order.unwrap_or(0),
             },
             default_experiment: DefaultExperiment {
                 start_time: de.start_time,
@@ -156,6 +162,10 @@ struct RawCoSimulation {
     can_get_and_set_fmu_state: Option<bool>,
     #[serde(rename = "@canSerializeFMUstate", default)]
     can_serialize_fmu_state: Option<bool>,
+    #[serde(rename = "@canInterpolateInputs", default)]
+    can_interpolate_inputs: Option<bool>,
+    #[serde(rename = "@maxOutputDerivativeOrder", default)]
+    max_output_derivative_order: Option<u32>,
 }
 
 #[derive(Deserialize, Default)]
@@ -208,6 +218,8 @@ struct RawTyped<T> {
     start: Option<T>,
     #[serde(rename = "@unit", default)]
     unit: Option<String>,
+    #[serde(rename = "@nominal", default = "none")]
+    nominal: Option<f64>,
 }
 
 fn none<T>() -> Option<T> {
@@ -217,6 +229,7 @@ fn none<T>() -> Option<T> {
 impl RawScalarVariable {
     fn into_variable(self) -> crate::Result<Variable> {
         let name = self.name;
+        let nominal = self.real.as_ref().and_then(|r| r.nominal);
         let (var_type, start, unit) = if let Some(r) = self.real {
             (VarType::Real, r.start.map(Start::Real), r.unit)
         } else if let Some(i) = self.integer.or(self.enumeration) {
@@ -262,6 +275,7 @@ impl RawScalarVariable {
             unit,
             description: self.description.unwrap_or_default(),
             dependencies: None,
+            nominal,
         })
     }
 }

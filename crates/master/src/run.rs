@@ -29,6 +29,9 @@ pub struct Settings {
     pub algorithm: Algorithm,
     /// Under-relaxation factor of the iterative algorithm, 0 < w ≤ 1 (1 = none).
     pub relaxation: f64,
+    /// Extrapolation order of the exchanged values for FMUs that interpolate their
+    /// inputs (0 = none, 1 = linear, 2 = quadratic; `curvebridge_cosim::master`).
+    pub extrapolation: u32,
     /// Time between recorded rows (s), a multiple of `step`; `None` = every step.
     pub output_interval: Option<f64>,
     /// Recorded variables as `<component>.<variable>`; empty = every Real output.
@@ -47,6 +50,7 @@ impl Default for Settings {
             stop_time: None,
             algorithm: Algorithm::Jacobi,
             relaxation: 1.0,
+            extrapolation: 1,
             output_interval: None,
             outputs: Vec::new(),
             set: Vec::new(),
@@ -64,6 +68,8 @@ pub struct Summary {
     pub start_time_s: f64,
     pub stop_time_s: f64,
     pub step_s: f64,
+    /// Extrapolation order of the exchanged values.
+    pub extrapolation_order: u32,
     /// Passes over the components, summed over the steps.
     pub iterations_total: usize,
     /// Most passes in one step.
@@ -215,6 +221,7 @@ impl CoSimulation {
             .collect();
         let mut system = System::new(components, connections)?;
         system.set_relaxation(settings.relaxation)?;
+        system.set_extrapolation(settings.extrapolation)?;
         let start = settings.start_time.or(ssp.start_time).unwrap_or(0.0);
         let stop = settings.stop_time.or(ssp.stop_time).ok_or_else(|| {
             Error::System(
@@ -320,6 +327,7 @@ impl CoSimulation {
             start_time_s: self.start,
             stop_time_s: self.stop,
             step_s: h,
+            extrapolation_order: settings.extrapolation,
             setup_wall_s: self.setup_wall_s,
             ..Default::default()
         };

@@ -23,7 +23,9 @@
 //! | `modal` | the modes of a run and their Newmark integration, the monitored responses |
 //! | `rails` | the rail outputs under every wheelset: irregularity, geometry, bridge motion |
 //! | `state` | the modal state of a coupling iteration, FMU state save/restore |
+//! | `derivatives` | input derivatives (extrapolated inputs over a step) and output derivatives |
 
+pub(crate) mod derivatives;
 mod modal;
 mod rails;
 mod state;
@@ -45,7 +47,7 @@ pub const RAIL_SEMI_SPACING_M: f64 = 0.75;
 /// Wavelength band of generated irregularity (m): 1–50 m (docs/references.md §2.3).
 pub const IRREGULARITY_BAND_M: (f64, f64) = (1.0, 50.0);
 const TAG: [u8; 4] = *b"CBBR";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 /// Names of the per-wheelset inputs and outputs.
 pub const WHEELSET_INPUTS: [&str; 4] = ["s", "Fy", "Fz", "Mx"];
 pub const WHEELSET_OUTPUTS: [&str; 8] = [
@@ -127,6 +129,15 @@ pub struct BridgeSubsystem {
     qdd: Vec<f64>,
     inputs: Vec<f64>,
     outputs: Vec<f64>,
+    /// Input derivatives (order 1 and 2) for the next step only (`derivatives`).
+    input_d1: Vec<f64>,
+    input_d2: Vec<f64>,
+    has_input_derivatives: bool,
+    /// Outputs and monitors at the previous communication point and the step since (for
+    /// output derivatives by backward difference).
+    prev_outputs: Vec<f64>,
+    prev_mon: Vec<f64>,
+    prev_h: f64,
     /// Monitor values: 4 per span then 2 per pier.
     mon: Vec<f64>,
     mon_peak: Vec<f64>,
@@ -221,6 +232,12 @@ impl BridgeSubsystem {
                 .flat_map(|_| [variables::OFF_TRACK_S, 0.0, 0.0, 0.0])
                 .collect(),
             outputs: vec![0.0; WHEELSET_OUTPUTS.len() * n_ws],
+            input_d1: vec![0.0; WHEELSET_INPUTS.len() * n_ws],
+            input_d2: vec![0.0; WHEELSET_INPUTS.len() * n_ws],
+            has_input_derivatives: false,
+            prev_outputs: vec![0.0; WHEELSET_OUTPUTS.len() * n_ws],
+            prev_mon: vec![0.0; 2 * n_mon],
+            prev_h: 0.0,
             mon: vec![0.0; n_mon],
             mon_peak: vec![0.0; n_mon],
             mon_filter: vec![[0.0; 4]; n_mon],

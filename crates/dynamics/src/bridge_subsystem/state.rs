@@ -8,12 +8,15 @@ use curvebridge_cosim::{Result, SubsystemError};
 
 impl BridgeSubsystem {
     /// The whole dynamic state as numbers: the modal state of
-    /// [`BridgeSubsystem::save_modal_state`], then the inputs and outputs (what
-    /// `save_state` stores).
+    /// [`BridgeSubsystem::save_modal_state`], then the inputs and outputs, the outputs and
+    /// monitors of the previous point and the step since (what `save_state` stores).
     pub fn snapshot(&self, into: &mut Vec<f64>) {
         self.save_modal_state(into);
         into.extend_from_slice(&self.inputs);
         into.extend_from_slice(&self.outputs);
+        into.extend_from_slice(&self.prev_outputs);
+        into.extend_from_slice(&self.prev_mon);
+        into.push(self.prev_h);
     }
 
     /// Copy of the modal state alone (time, modal coordinates, monitors and their filters;
@@ -55,11 +58,17 @@ impl BridgeSubsystem {
     /// Restore a [`BridgeSubsystem::snapshot`].
     pub fn restore_snapshot(&mut self, from: &[f64]) {
         let mut pos = self.restore_modal_state(from);
-        for v in [&mut self.inputs, &mut self.outputs] {
+        for v in [
+            &mut self.inputs,
+            &mut self.outputs,
+            &mut self.prev_outputs,
+            &mut self.prev_mon,
+        ] {
             let n = v.len();
             v.copy_from_slice(&from[pos..pos + n]);
             pos += n;
         }
+        self.prev_h = from[pos];
     }
 
     /// The whole state as bytes (`save_state`): the snapshot, then the parameters.

@@ -335,6 +335,22 @@ impl Subsystem for BridgeSubsystem {
         Ok(())
     }
 
+    fn can_interpolate_inputs(&self) -> bool {
+        true
+    }
+
+    fn max_output_derivative_order(&self) -> u32 {
+        1
+    }
+
+    fn set_real_input_derivatives(&mut self, vr: &[u32], order: u32, values: &[f64]) -> Result<()> {
+        self.set_input_derivatives(vr, order, values)
+    }
+
+    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+        self.output_derivatives(vr, order, values)
+    }
+
     fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         self.t = start_time;
         self.stop_time_hint = stop_time;
@@ -353,6 +369,7 @@ impl Subsystem for BridgeSubsystem {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         curvebridge_cosim::check_step(self.built.is_some(), t, h)?;
+        self.begin_step(h);
         self.advance(h);
         self.compute_outputs();
         self.update_monitors(h);
@@ -372,7 +389,9 @@ impl Subsystem for BridgeSubsystem {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
-        self.read_state(bytes)
+        self.read_state(bytes)?;
+        self.clear_input_derivatives();
+        Ok(())
     }
 
     fn reset(&mut self) -> Result<()> {

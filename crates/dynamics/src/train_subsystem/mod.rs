@@ -31,7 +31,9 @@
 //! | `variables` | the variable table and the `Subsystem` interface |
 //! | `window` | building the vehicles, equilibrium, stepping a vehicle through the dynamic window |
 //! | `state` | FMU state save/restore |
+//! | `derivatives` | input derivatives (extrapolated rails over a step) and output derivatives |
 
+mod derivatives;
 mod state;
 mod variables;
 mod window;
@@ -43,7 +45,7 @@ use curvebridge_cosim::{VarTable, VrBlock};
 use variables::Role;
 
 const TAG: [u8; 4] = *b"CBTR";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 
 /// Where a vehicle is relative to the dynamic window (module doc).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -69,6 +71,16 @@ impl Phase {
             .into_iter()
             .find(|p| p.code() == x)
     }
+}
+
+/// Static axle load of each wheelset of `consist` (N).
+fn axle_loads_of(consist: &Consist) -> Vec<f64> {
+    let mut out = Vec::new();
+    for v in &consist.vehicles {
+        let p0 = crate::vehicle::model::static_wheel_load(v);
+        out.extend(std::iter::repeat_n(2.0 * p0, v.n_wheelsets()));
+    }
+    out
 }
 
 /// Default bounds of the dynamic window (m): effectively unbounded.
@@ -98,6 +110,16 @@ pub struct TrainSubsystem {
     equilibrated: bool,
     rails: Vec<RailInput>,
     loads: Vec<WheelsetLoad>,
+    /// Derivatives (order 1 and 2) of the rail inputs for the next step only, flat as
+    /// `rails` (`derivatives`).
+    rail_d1: Vec<f64>,
+    rail_d2: Vec<f64>,
+    has_input_derivatives: bool,
+    /// Loads and running peaks at the previous communication point and the step since
+    /// (output derivatives by backward difference).
+    prev_loads: Vec<[f64; 3]>,
+    prev_peaks: [f64; 5],
+    prev_h: f64,
     /// Value references of `rails` (as flat `f64`s) and of the wheelset outputs (s, Fy,
     /// Fz, Mx per wheelset).
     input_block: VrBlock,
@@ -117,7 +139,8 @@ impl TrainSubsystem {
             k += v.n_wheelsets();
         }
         let n = offsets.len();
-        let table = variables::table(n);
+        let axle = axle_loads_of(&consist);
+        let table = variables::table(&axle);
         let first = |names: &[&str]| format!("wheelset[0].{}", names[0]);
         let input_block = table.block(&first(&WHEELSET_OUTPUTS), WHEELSET_OUTPUTS.len() * n);
         let output_block = table.block(&first(&WHEELSET_INPUTS), WHEELSET_INPUTS.len() * n);
@@ -140,6 +163,12 @@ impl TrainSubsystem {
             equilibrated: false,
             rails: vec![RailInput::default(); n],
             loads: vec![WheelsetLoad::default(); n],
+            rail_d1: vec![0.0; 8 * n],
+            rail_d2: vec![0.0; 8 * n],
+            has_input_derivatives: false,
+            prev_loads: vec![[0.0; 3]; n],
+            prev_peaks: [0.0; 5],
+            prev_h: 0.0,
             input_block,
             output_block,
             h: 1e-3,
@@ -181,12 +210,7 @@ impl TrainSubsystem {
 
     /// Static axle load of each wheelset (N).
     pub fn axle_loads(&self) -> Vec<f64> {
-        let mut out = Vec::new();
-        for v in &self.consist.vehicles {
-            let p0 = crate::vehicle::model::static_wheel_load(v);
-            out.extend(std::iter::repeat_n(2.0 * p0, v.n_wheelsets()));
-        }
-        out
+        axle_loads_of(&self.consist)
     }
 
     /// Vehicle index of wheelset j.
@@ -199,6 +223,18 @@ impl TrainSubsystem {
         self.vehicles
             .iter()
             .fold(SafetyPeaks::default(), |a, v| a.max(v.state.peaks))
+    }
+
+    /// The running peaks as the `train.*_peak` outputs, in their order.
+    pub(super) fn peak_values(&self) -> [f64; 5] {
+        let p = self.safety_peaks();
+        [
+            p.derailment_coefficient,
+            p.wheel_unloading,
+            p.wheelset_lateral_force_n,
+            p.carbody_lateral_acc,
+            p.carbody_vertical_acc,
+        ]
     }
 
     /// The rail inputs as one flat array in value-reference order (8 per wheelset, the

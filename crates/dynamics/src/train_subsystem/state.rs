@@ -1,5 +1,6 @@
 //! The FMU state of the train subsystem as plain bytes: parameters, times, the vehicle
-//! states and phases, the rail inputs and wheel loads.
+//! states and phases, the rail inputs and wheel loads, and the loads and peaks of the
+//! previous communication point (output derivatives).
 
 use super::{Phase, TAG, TrainSubsystem, VERSION};
 use crate::vehicle::{RailInput, WheelsetLoad};
@@ -44,6 +45,10 @@ impl TrainSubsystem {
             ]);
         }
         w.f64s(&io);
+        let mut prev: Vec<f64> = self.prev_loads.iter().flatten().copied().collect();
+        prev.extend_from_slice(&self.prev_peaks);
+        prev.push(self.prev_h);
+        w.f64s(&prev);
     }
 
     /// Restore a [`TrainSubsystem::write_state`] of a train initialised alike.
@@ -56,8 +61,9 @@ impl TrainSubsystem {
         let flat = r.f64s()?;
         let phases = r.f64s()?;
         let io = r.f64s()?;
+        let prev = r.f64s()?;
         r.finish()?;
-        if io.len() != 13 * self.rails.len() {
+        if io.len() != 13 * self.rails.len() || prev.len() != 3 * self.rails.len() + 6 {
             return Err(SubsystemError::State("state is for another consist".into()));
         }
         if built && (self.vehicles.is_empty() || speed != self.speed.kmh()) {
@@ -117,6 +123,12 @@ impl TrainSubsystem {
                 unloading: x[12],
             };
         }
+        for (p, x) in self.prev_loads.iter_mut().zip(prev.chunks_exact(3)) {
+            p.copy_from_slice(x);
+        }
+        let n = 3 * self.prev_loads.len();
+        self.prev_peaks.copy_from_slice(&prev[n..n + 5]);
+        self.prev_h = prev[n + 5];
         // Vehicle-internal load caches follow from the state at the next step.
         Ok(())
     }

@@ -46,7 +46,10 @@ fn speed_parameter(x: f64) -> Result<Speed> {
 
 /// The variables of a train of `n` wheelsets. Its inputs are the bridge's outputs and
 /// its outputs the bridge's inputs, with the same names and units.
-pub(super) fn table(n: usize) -> VarTable<Role> {
+/// The forces' `nominal` is the wheelset's static axle load `axle[j]` (the moment's, that
+/// times the rail semi-spacing): the scale of `simulate`'s coupling convergence measure.
+pub(super) fn table(axle: &[f64]) -> VarTable<Role> {
+    let n = axle.len();
     let mut t = VarTable::new();
     let (from, to) = super::DYNAMIC_WINDOW_DEFAULT_M;
     for (name, unit, start, desc, role) in [
@@ -100,7 +103,12 @@ pub(super) fn table(n: usize) -> VarTable<Role> {
                 "load of the wheelset on the rails, moving track frame"
             };
             let name = format!("wheelset[{j}].{name}");
-            t.real(name, Causality::Output, u, desc, Role::Output(j, k));
+            let v = t.real(name, Causality::Output, u, desc, Role::Output(j, k));
+            v.nominal = match k {
+                0 => None,
+                3 => Some(axle[j] * crate::bridge_subsystem::RAIL_SEMI_SPACING_M),
+                _ => Some(axle[j]),
+            };
         }
     }
     for (i, (name, u)) in PEAK_NAMES.iter().enumerate() {
@@ -164,7 +172,7 @@ impl Subsystem for TrainSubsystem {
             values.copy_from_slice(&self.rail_values()[o..o + vr.len()]);
             return Ok(());
         }
-        let peaks = self.safety_peaks();
+        let peaks = self.peak_values();
         for (&r, o) in vr.iter().zip(values.iter_mut()) {
             *o = match self.table.role(r)? {
                 Role::Speed => self.speed.kmh(),
@@ -173,16 +181,26 @@ impl Subsystem for TrainSubsystem {
                 Role::DynamicTo => self.dyn_to,
                 Role::Input(j, k) => self.rail_values()[8 * j + k],
                 Role::Output(j, k) => self.output(j, k),
-                Role::Peak(i) => [
-                    peaks.derailment_coefficient,
-                    peaks.wheel_unloading,
-                    peaks.wheelset_lateral_force_n,
-                    peaks.carbody_lateral_acc,
-                    peaks.carbody_vertical_acc,
-                ][i],
+                Role::Peak(i) => peaks[i],
             };
         }
         Ok(())
+    }
+
+    fn can_interpolate_inputs(&self) -> bool {
+        true
+    }
+
+    fn max_output_derivative_order(&self) -> u32 {
+        1
+    }
+
+    fn set_real_input_derivatives(&mut self, vr: &[u32], order: u32, values: &[f64]) -> Result<()> {
+        self.set_input_derivatives(vr, order, values)
+    }
+
+    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+        self.output_derivatives(vr, order, values)
     }
 
     fn setup(&mut self, start_time: f64, _stop_time: Option<f64>) -> Result<()> {
@@ -201,6 +219,7 @@ impl Subsystem for TrainSubsystem {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         curvebridge_cosim::check_step(!self.vehicles.is_empty(), t, h)?;
+        self.begin_step(h);
         if h != self.h {
             self.build(h)?;
         }
@@ -252,7 +271,9 @@ impl Subsystem for TrainSubsystem {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
-        self.read_state(bytes)
+        self.read_state(bytes)?;
+        self.clear_input_derivatives();
+        Ok(())
     }
 
     fn reset(&mut self) -> Result<()> {

@@ -61,6 +61,7 @@ pub fn variables() -> Vec<Variable> {
             unit: None,
             description: "number of modes".into(),
             dependencies: None,
+            nominal: None,
         },
         Variable {
             name: "on_span".into(),
@@ -73,6 +74,7 @@ pub fn variables() -> Vec<Variable> {
             unit: None,
             description: "the force is on the span".into(),
             dependencies: Some(vec![]),
+            nominal: None,
         },
         Variable {
             name: "label".into(),
@@ -85,6 +87,7 @@ pub fn variables() -> Vec<Variable> {
             unit: None,
             description: "free text".into(),
             dependencies: None,
+            nominal: None,
         },
     ]
 }

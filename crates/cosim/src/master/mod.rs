@@ -4,20 +4,40 @@
 //!   `t`; then all outputs are exchanged.
 //! * **Gauss–Seidel** — components step in order; before stepping, a component's inputs are
 //!   refreshed from the latest outputs (already at `t + h` for the ones stepped before it).
-//! * **Iterative** — save every component's state, step all, exchange, and if an exchanged
-//!   value changed by more than the tolerance, restore the saved states and repeat the step
-//!   with the new inputs (fixed-point iteration with optional under-relaxation), up to a
-//!   maximum number of passes. Converged inputs are the end-of-step values, so the coupling
-//!   is implicit (Gauss–Seidel / Jacobi are explicit with an O(h) coupling error).
+//! * **Iterative** — save every component's state, make a Gauss–Seidel pass, and if a value
+//!   fed back to a component stepped earlier in the pass (a *backward* connection: source
+//!   at or after its destination in component order) differs from the one that component
+//!   used by more than the tolerance, restore the saved states and repeat the pass with
+//!   the new values (block Gauss–Seidel fixed-point iteration, optional under-relaxation),
+//!   up to a maximum number of passes. Converged inputs are the end-of-step values, so the
+//!   coupling is implicit (Gauss–Seidel / Jacobi are explicit with an O(h) coupling error).
 //!
-//! Convergence measure: for each connection the change between two passes divided by a
-//! scale = max(|value|, the largest |value| this connection has carried so far in the run,
-//! 1e-30). The step has converged when the largest scaled change is ≤ `tolerance`.
+//! **Extrapolation** (`set_extrapolation(order)`, 0–2): a value that a destination receives
+//! from the previous communication point (every input in Jacobi, the backward ones in
+//! Gauss–Seidel and in the first pass of the iterative algorithm) also carries its time
+//! derivatives, sent with `set_real_input_derivatives` to components that interpolate
+//! their inputs (FMI `canInterpolateInputs`), so they see u(t) + τ·u′ + τ²/2·u″ over the
+//! step (polynomial extrapolation: the explicit coupling error drops from O(h) to
+//! O(h^(order+1))). The derivatives come from the source (`get_real_output_derivatives`,
+//! FMI `maxOutputDerivativeOrder`) where it provides them, else from backward differences
+//! of the values at the last communication points (see [`extrapolation`]). In the
+//! iterative algorithm this is the predictor of the first pass (as `simulate`'s linear
+//! load extrapolation). Components that do not interpolate get the plain values.
+//!
+//! Convergence measure: for each backward connection the difference between the value
+//! its destination used and the source's new output, divided by the source variable's
+//! `nominal` when it declares one (our train declares the static axle load on its forces:
+//! `simulate`'s measure), else by max(|value|, the largest |value| this connection has
+//! carried so far in the run, 1e-30). The step has converged when the largest scaled
+//! difference is ≤ `tolerance`.
 //!
 //! Invariant between steps: every connected input holds its source output at the current
 //! communication point.
 
+mod extrapolation;
+
 use crate::{Causality, Result, Subsystem, SubsystemError, VarType};
+use extrapolation::History;
 
 /// A Real connection: output `from.1` of component `from.0` feeds input `to.1` of
 /// component `to.0` (value references).
@@ -34,8 +54,9 @@ pub enum Algorithm {
     Jacobi,
     /// Components step in order; each sees the outputs its predecessors just produced.
     GaussSeidel,
-    /// Repeat the step from saved states until the exchanged inputs change by less than
-    /// `tolerance` (scaled, see the module doc) or `max_iterations` passes were made.
+    /// Repeat the Gauss–Seidel pass from saved states until the values fed back change by
+    /// less than `tolerance` (scaled, see the module doc) or `max_iterations` passes were
+    /// made.
     Iterative {
         tolerance: f64,
         max_iterations: usize,
@@ -60,6 +81,10 @@ struct Batch {
     vrs: Vec<u32>,
     slots: Vec<usize>,
     buf: Vec<f64>,
+    /// Writes only: per input, whether its source steps at or after this component (a
+    /// backward connection), and all true.
+    fed_back: Vec<bool>,
+    all: Vec<bool>,
 }
 
 /// Connected components and the exchange plan.
@@ -71,9 +96,13 @@ pub struct System {
     reads: Vec<Batch>,
     writes: Vec<Batch>,
     values: Vec<f64>,
-    previous: Vec<f64>,
+    /// The value each destination used in the current pass (at the end of the step).
+    used: Vec<f64>,
     scale: Vec<f64>,
+    /// The source variable's nominal value per connection (0: none declared).
+    nominal: Vec<f64>,
     states: Vec<Vec<u8>>,
+    history: History,
 }
 
 impl System {
@@ -82,6 +111,7 @@ impl System {
     pub fn new(components: Vec<Box<dyn Subsystem>>, connections: Vec<Connection>) -> Result<Self> {
         let n = components.len();
         let mut fed = std::collections::HashSet::new();
+        let mut nominal = Vec::with_capacity(connections.len());
         for c in &connections {
             for (end, (comp, vr), want) in [
                 ("source", c.from, Causality::Output),
@@ -111,6 +141,9 @@ impl System {
                         want
                     )));
                 }
+                if want == Causality::Output {
+                    nominal.push(var.nominal.filter(|x| x.is_finite() && *x > 0.0).unwrap_or(0.0));
+                }
             }
             if !fed.insert(c.to) {
                 return Err(SubsystemError::Initialization(format!(
@@ -135,8 +168,13 @@ impl System {
             pairs.sort_unstable();
             (b.vrs, b.slots) = pairs.into_iter().unzip();
             b.buf = vec![0.0; b.vrs.len()];
+            b.all = vec![true; b.vrs.len()];
+        }
+        for (i, b) in writes.iter_mut().enumerate() {
+            b.fed_back = b.slots.iter().map(|&s| connections[s].from.0 >= i).collect();
         }
         let m = connections.len();
+        let history = History::new(&components, &connections);
         Ok(System {
             components,
             connections,
@@ -144,9 +182,11 @@ impl System {
             reads,
             writes,
             values: vec![0.0; m],
-            previous: vec![0.0; m],
+            used: vec![0.0; m],
             scale: vec![0.0; m],
+            nominal,
             states: vec![Vec::new(); n],
+            history,
         })
     }
 
@@ -191,6 +231,19 @@ impl System {
         Ok(())
     }
 
+    /// Set the extrapolation order of the exchanged values (0 = none, 1 = linear,
+    /// 2 = quadratic; module doc). Default 0.
+    pub fn set_extrapolation(&mut self, order: u32) -> Result<()> {
+        if order > extrapolation::MAX_ORDER {
+            return Err(SubsystemError::InvalidValue {
+                name: "extrapolation order".into(),
+                reason: format!("{order} is not 0, 1 or 2"),
+            });
+        }
+        self.history.order = order;
+        Ok(())
+    }
+
     /// Set up and initialise every component, then exchange the initial outputs.
     pub fn initialize(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         for c in self.components.iter_mut() {
@@ -200,6 +253,9 @@ impl System {
             c.initialize()?;
         }
         self.gather_all()?;
+        self.history.reset();
+        self.history
+            .accept(&self.components, &self.reads, &self.values, None)?;
         self.scatter_all()?;
         Ok(())
     }
@@ -212,18 +268,18 @@ impl System {
 
     /// Advance every component from `t` to `t + h`.
     pub fn step(&mut self, t: f64, h: f64, algorithm: Algorithm) -> Result<StepReport> {
+        let explicit = StepReport {
+            iterations: 1,
+            residual: 0.0,
+            converged: true,
+        };
         match algorithm {
             Algorithm::Jacobi => {
-                for c in self.components.iter_mut() {
-                    c.do_step(t, h)?;
+                for i in 0..self.components.len() {
+                    self.send_derivatives(i, h, true)?;
+                    self.components[i].do_step(t, h)?;
                 }
                 self.gather_all()?;
-                self.scatter_all()?;
-                Ok(StepReport {
-                    iterations: 1,
-                    residual: 0.0,
-                    converged: true,
-                })
             }
             Algorithm::GaussSeidel => {
                 // `values` holds every component's latest outputs: each component takes
@@ -231,20 +287,22 @@ impl System {
                 // after it (each output read once and each input written once per step).
                 for i in 0..self.components.len() {
                     self.scatter_one(i)?;
+                    self.send_derivatives(i, h, false)?;
                     self.components[i].do_step(t, h)?;
                     self.gather_one(i)?;
                 }
-                Ok(StepReport {
-                    iterations: 1,
-                    residual: 0.0,
-                    converged: true,
-                })
             }
             Algorithm::Iterative {
                 tolerance,
                 max_iterations,
-            } => self.step_iterative(t, h, tolerance, max_iterations.max(1)),
+            } => return self.step_iterative(t, h, tolerance, max_iterations.max(1)),
         }
+        self.history
+            .accept(&self.components, &self.reads, &self.values, Some(h))?;
+        if algorithm == Algorithm::Jacobi {
+            self.scatter_all()?;
+        }
+        Ok(explicit)
     }
 
     fn step_iterative(
@@ -259,24 +317,38 @@ impl System {
             c.save_state(s)?;
         }
         let mut report = StepReport::default();
+        let n = self.components.len();
         for k in 1..=max_iterations {
             if k > 1 {
                 for (c, s) in self.components.iter_mut().zip(self.states.iter()) {
                     c.restore_state(s)?;
                 }
-                self.scatter_all()?;
             }
-            self.previous.copy_from_slice(&self.values);
-            for c in self.components.iter_mut() {
-                c.do_step(t, h)?;
+            for i in 0..n {
+                self.scatter_one(i)?;
+                if k == 1 {
+                    self.send_derivatives(i, h, false)?;
+                } else {
+                    for &s in &self.writes[i].slots {
+                        self.used[s] = self.values[s];
+                    }
+                }
+                self.components[i].do_step(t, h)?;
+                self.gather_one(i)?;
             }
-            self.gather_all()?;
             let mut residual: f64 = 0.0;
-            for i in 0..self.values.len() {
-                let v = self.values[i];
-                self.scale[i] = self.scale[i].max(v.abs());
-                let d = (v - self.previous[i]).abs() / self.scale[i].max(1e-30);
-                residual = residual.max(d);
+            for (s, c) in self.connections.iter().enumerate() {
+                let v = self.values[s];
+                self.scale[s] = self.scale[s].max(v.abs());
+                if c.from.0 < c.to.0 {
+                    continue;
+                }
+                let scale = if self.nominal[s] > 0.0 {
+                    self.nominal[s]
+                } else {
+                    self.scale[s].max(1e-30)
+                };
+                residual = residual.max((v - self.used[s]).abs() / scale);
             }
             report = StepReport {
                 iterations: k,
@@ -288,14 +360,35 @@ impl System {
             }
             if self.relaxation < 1.0 {
                 let w = self.relaxation;
-                for (v, p) in self.values.iter_mut().zip(self.previous.iter()) {
-                    *v = w * *v + (1.0 - w) * *p;
+                for (s, c) in self.connections.iter().enumerate() {
+                    if c.from.0 >= c.to.0 {
+                        self.values[s] = w * self.values[s] + (1.0 - w) * self.used[s];
+                    }
                 }
             }
         }
+        self.history
+            .accept(&self.components, &self.reads, &self.values, Some(h))?;
         // The last pass's outputs become the inputs of the next step.
         self.scatter_all()?;
         Ok(report)
+    }
+
+    /// Send component `i` the extrapolation derivatives of its inputs (when it
+    /// interpolates and an order is set) and record the end-of-step values it will use:
+    /// of every input (`all`, Jacobi) or of the backward ones only (the others get zero
+    /// derivatives: their values are already the end-of-step ones).
+    fn send_derivatives(&mut self, i: usize, h: f64, all: bool) -> Result<()> {
+        let b = &mut self.writes[i];
+        let mask = if all { &b.all } else { &b.fed_back };
+        self.history.send(
+            self.components[i].as_mut(),
+            (&b.vrs, &b.slots, mask),
+            &mut b.buf,
+            &self.values,
+            &mut self.used,
+            h,
+        )
     }
 
     /// Read every connected output into `values`.
@@ -340,182 +433,4 @@ impl System {
 }
 
 #[cfg(test)]
-mod tests {
-    //! Two first-order components coupled in a loop, x' = -y, y' = x (a harmonic
-    //! oscillator split in two), each integrated exactly over the step for a constant
-    //! input. Reference: x = cos t, y = sin t.
-    use super::*;
-    use crate::Variable;
-    use crate::state::{StateReader, StateWriter};
-
-    struct Integrator {
-        name: String,
-        sign: f64,
-        x: f64,
-        u: f64,
-        vars: Vec<Variable>,
-        x0: f64,
-    }
-
-    impl Integrator {
-        fn new(name: &str, sign: f64, x0: f64) -> Self {
-            Integrator {
-                name: name.into(),
-                sign,
-                x: x0,
-                u: 0.0,
-                x0,
-                vars: vec![
-                    Variable::real("u", 0, Causality::Input),
-                    Variable::real("y", 1, Causality::Output),
-                ],
-            }
-        }
-    }
-
-    impl Subsystem for Integrator {
-        fn model_name(&self) -> &str {
-            &self.name
-        }
-        fn variables(&self) -> &[Variable] {
-            &self.vars
-        }
-        fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Result<()> {
-            for (&r, &x) in vr.iter().zip(v) {
-                match r {
-                    0 => self.u = x,
-                    _ => return Err(SubsystemError::UnknownValueReference(r)),
-                }
-            }
-            Ok(())
-        }
-        fn get_real(&self, vr: &[u32], out: &mut [f64]) -> Result<()> {
-            for (&r, o) in vr.iter().zip(out.iter_mut()) {
-                match r {
-                    1 => *o = self.x,
-                    0 => *o = self.u,
-                    _ => return Err(SubsystemError::UnknownValueReference(r)),
-                }
-            }
-            Ok(())
-        }
-        fn setup(&mut self, _t0: f64, _stop: Option<f64>) -> Result<()> {
-            Ok(())
-        }
-        fn initialize(&mut self) -> Result<()> {
-            Ok(())
-        }
-        fn do_step(&mut self, _t: f64, h: f64) -> Result<()> {
-            self.x += self.sign * self.u * h;
-            Ok(())
-        }
-        fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
-            StateWriter::new(out, *b"INTG", 1).f64(self.x).f64(self.u);
-            Ok(())
-        }
-        fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
-            let mut r = StateReader::new(bytes, *b"INTG", 1)?;
-            self.x = r.f64()?;
-            self.u = r.f64()?;
-            r.finish()
-        }
-        fn reset(&mut self) -> Result<()> {
-            self.x = self.x0;
-            Ok(())
-        }
-    }
-
-    fn oscillator() -> System {
-        let comps: Vec<Box<dyn Subsystem>> = vec![
-            Box::new(Integrator::new("x", -1.0, 1.0)),
-            Box::new(Integrator::new("y", 1.0, 0.0)),
-        ];
-        let conns = vec![
-            Connection {
-                from: (1, 1),
-                to: (0, 0),
-            },
-            Connection {
-                from: (0, 1),
-                to: (1, 0),
-            },
-        ];
-        System::new(comps, conns).unwrap()
-    }
-
-    fn run(alg: Algorithm, h: f64) -> (f64, f64) {
-        let mut sys = oscillator();
-        sys.initialize(0.0, None).unwrap();
-        let n = (1.0 / h).round() as usize;
-        for k in 0..n {
-            let r = sys.step(k as f64 * h, h, alg).unwrap();
-            assert!(r.converged);
-        }
-        (sys.connection_value(1), sys.connection_value(0))
-    }
-
-    /// Reference: x(1) = cos 1, y(1) = sin 1. Tolerances follow the first-order coupling
-    /// error O(h) of the explicit schemes (1e-3 at h = 1e-3 with margin) and the converged
-    /// implicit (backward-Euler-like) coupling, also O(h).
-    #[test]
-    fn coupled_oscillator_matches_closed_form() {
-        let h = 1e-3;
-        for alg in [
-            Algorithm::Jacobi,
-            Algorithm::GaussSeidel,
-            Algorithm::Iterative {
-                tolerance: 1e-12,
-                max_iterations: 50,
-            },
-        ] {
-            let (x, y) = run(alg, h);
-            assert!((x - 1f64.cos()).abs() < 2e-3, "{alg:?}: x = {x}");
-            assert!((y - 1f64.sin()).abs() < 2e-3, "{alg:?}: y = {y}");
-        }
-        // Gauss–Seidel on this split is symplectic Euler: energy stays bounded and the
-        // error is smaller than Jacobi's (which spirals out).
-        let (xj, yj) = run(Algorithm::Jacobi, h);
-        let (xg, yg) = run(Algorithm::GaussSeidel, h);
-        assert!((xj * xj + yj * yj) > 1.0);
-        assert!(((xg * xg + yg * yg) - 1.0).abs() < (xj * xj + yj * yj - 1.0).abs());
-    }
-
-    #[test]
-    fn bad_connections_are_rejected_with_names() {
-        let comps: Vec<Box<dyn Subsystem>> = vec![
-            Box::new(Integrator::new("x", -1.0, 1.0)),
-            Box::new(Integrator::new("y", 1.0, 0.0)),
-        ];
-        let err = System::new(
-            comps,
-            vec![Connection {
-                from: (0, 0),
-                to: (1, 0),
-            }],
-        )
-        .err()
-        .unwrap();
-        assert!(err.to_string().contains("causality"), "{err}");
-        let comps: Vec<Box<dyn Subsystem>> = vec![Box::new(Integrator::new("x", -1.0, 1.0))];
-        let err = System::new(
-            comps,
-            vec![Connection {
-                from: (0, 1),
-                to: (3, 0),
-            }],
-        )
-        .err()
-        .unwrap();
-        assert!(err.to_string().contains("component 3"), "{err}");
-    }
-
-    #[test]
-    fn connections_by_name_pairs_outputs_with_inputs() {
-        let comps: Vec<Box<dyn Subsystem>> = vec![
-            Box::new(Integrator::new("x", -1.0, 1.0)),
-            Box::new(Integrator::new("y", 1.0, 0.0)),
-        ];
-        // Outputs are named "y", inputs "u": nothing matches.
-        assert!(System::connections_by_name(&comps).is_empty());
-    }
-}
+mod tests;

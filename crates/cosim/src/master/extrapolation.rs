@@ -1,0 +1,156 @@
+//! The time derivatives of the exchanged values for extrapolating masters (module doc of
+//! [`super`]): at every accepted communication point, per connection, the first and
+//! second derivative — from the source's `get_real_output_derivatives` where it provides
+//! that order, else backward differences of the values at the last communication points,
+//! u′ ≈ (uₖ − uₖ₋₁)/h and u″ ≈ (u′ₖ − u′ₖ₋₁)/h (Kübler & Schiehlen 2000 and Arnold et al.
+//! 2014 on polynomial input extrapolation in co-simulation; docs/references.md). A linear
+//! input is then followed exactly by an order-1 extrapolation, a quadratic by order 2
+//! (from the third point on).
+
+use super::{Batch, Connection};
+use crate::{Result, Subsystem};
+
+/// Highest extrapolation order.
+pub const MAX_ORDER: u32 = 2;
+
+/// Derivative history of every connection.
+pub(super) struct History {
+    /// Extrapolation order in use (0 = none).
+    pub order: u32,
+    /// Per component: the highest output-derivative order it provides.
+    provides: Vec<u32>,
+    /// Per connection: value at the last point, first and second derivative there.
+    last: Vec<f64>,
+    d1: Vec<f64>,
+    d2: Vec<f64>,
+    /// Communication points accepted since initialisation.
+    points: usize,
+    /// Scratch for source derivatives.
+    buf: Vec<f64>,
+}
+
+impl History {
+    pub fn new(components: &[Box<dyn Subsystem>], connections: &[Connection]) -> History {
+        let m = connections.len();
+        History {
+            order: 0,
+            provides: components
+                .iter()
+                .map(|c| c.max_output_derivative_order())
+                .collect(),
+            last: vec![0.0; m],
+            d1: vec![0.0; m],
+            d2: vec![0.0; m],
+            points: 0,
+            buf: Vec::new(),
+        }
+    }
+
+    /// Forget every point (at initialisation).
+    pub fn reset(&mut self) {
+        self.points = 0;
+        self.d1.fill(0.0);
+        self.d2.fill(0.0);
+    }
+
+    /// A communication point is reached (after a step of `h`; `None` at initialisation):
+    /// update every connection's derivatives from its sources and `values`.
+    pub fn accept(
+        &mut self,
+        components: &[Box<dyn Subsystem>],
+        reads: &[Batch],
+        values: &[f64],
+        h: Option<f64>,
+    ) -> Result<()> {
+        if self.order == 0 {
+            return Ok(());
+        }
+        for (i, b) in reads.iter().enumerate() {
+            if b.vrs.is_empty() {
+                continue;
+            }
+            let own = self.provides[i];
+            let take = |order: u32, buf: &mut Vec<f64>| -> Result<bool> {
+                if own < order {
+                    return Ok(false);
+                }
+                buf.resize(b.vrs.len(), 0.0);
+                components[i].get_real_output_derivatives(&b.vrs, order, buf)?;
+                Ok(true)
+            };
+            let mut buf = std::mem::take(&mut self.buf);
+            // First derivative.
+            let d1_old: Vec<f64> = if self.order >= 2 && own < 2 {
+                b.slots.iter().map(|&s| self.d1[s]).collect()
+            } else {
+                Vec::new()
+            };
+            if take(1, &mut buf)? {
+                for (&s, &d) in b.slots.iter().zip(&buf) {
+                    self.d1[s] = d;
+                }
+            } else {
+                for &s in &b.slots {
+                    self.d1[s] = match h {
+                        Some(h) if self.points > 0 => (values[s] - self.last[s]) / h,
+                        _ => 0.0,
+                    };
+                }
+            }
+            if self.order >= 2 {
+                if take(2, &mut buf)? {
+                    for (&s, &d) in b.slots.iter().zip(&buf) {
+                        self.d2[s] = d;
+                    }
+                } else {
+                    for (k, &s) in b.slots.iter().enumerate() {
+                        self.d2[s] = match h {
+                            Some(h) if self.points > 1 || (own >= 1 && self.points > 0) => {
+                                (self.d1[s] - d1_old[k]) / h
+                            }
+                            _ => 0.0,
+                        };
+                    }
+                }
+            }
+            self.buf = buf;
+        }
+        self.last.copy_from_slice(values);
+        self.points += 1;
+        Ok(())
+    }
+
+    /// Send `component` (the destination of the write batch `(vrs, slots, mask)`) the
+    /// derivatives of the inputs with `mask[k]` (zero for the others), if it interpolates
+    /// and an order is set; record in `used` the value each input takes at the end of the
+    /// step of `h` (the plain value when not extrapolated).
+    pub fn send(
+        &mut self,
+        component: &mut dyn Subsystem,
+        (vrs, slots, mask): (&[u32], &[usize], &[bool]),
+        buf: &mut [f64],
+        values: &[f64],
+        used: &mut [f64],
+        h: f64,
+    ) -> Result<()> {
+        for &s in slots {
+            used[s] = values[s];
+        }
+        if self.order == 0 || vrs.is_empty() || !component.can_interpolate_inputs() {
+            return Ok(());
+        }
+        for order in 1..=self.order {
+            let d = if order == 1 { &self.d1 } else { &self.d2 };
+            for ((o, &s), &m) in buf.iter_mut().zip(slots).zip(mask) {
+                *o = if m { d[s] } else { 0.0 };
+            }
+            component.set_real_input_derivatives(vrs, order, buf)?;
+        }
+        for (&s, &m) in slots.iter().zip(mask) {
+            if m {
+                used[s] += h * self.d1[s] + if self.order >= 2 { 0.5 * h * h * self.d2[s] } else { 0.0 };
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,112 @@
+//! Time derivatives at the co-simulation seam (FMI 2.0.5 §4.2.1: `canInterpolateInputs`,
+//! `maxOutputDerivativeOrder` = 1), as in the track–bridge subsystem.
+//!
+//! Inputs: the derivatives of the rail inputs set before a step extrapolate them to the
+//! end of the step, r(t + h) = r + h r′ + h²/2 r″, the rails the vehicles are stepped to
+//! (`Vehicle::step` takes end-of-step rails); they hold for that step only.
+//!
+//! Outputs: the chainage's derivative is the speed (exact); the loads' and running
+//! peaks' are backward differences over the last step (0 before the first step), so an
+//! extrapolating master predicts the loads as `simulate` does, 2Fₖ − Fₖ₋₁.
+
+use super::TrainSubsystem;
+use super::variables::Role;
+use crate::bridge_subsystem::derivatives::{
+    check_input_derivatives, check_output_order, extrapolate,
+};
+use curvebridge_cosim::{Result, SubsystemError, check_len};
+
+impl TrainSubsystem {
+    /// `set_real_input_derivatives`: the rail inputs only.
+    pub(super) fn set_input_derivatives(
+        &mut self,
+        vr: &[u32],
+        order: u32,
+        values: &[f64],
+    ) -> Result<()> {
+        check_len("set_real_input_derivatives", vr.len(), values.len())?;
+        check_input_derivatives(order, values)?;
+        let d = if order == 1 {
+            &mut self.rail_d1
+        } else {
+            &mut self.rail_d2
+        };
+        if let Some(o) = self.input_block.offset(vr) {
+            d[o..o + vr.len()].copy_from_slice(values);
+        } else {
+            for (&r, &x) in vr.iter().zip(values) {
+                match self.table.role(r)? {
+                    Role::Input(j, k) => d[8 * j + k] = x,
+                    _ => return Err(self.table.not_settable(r, "with a derivative (not an input)")),
+                }
+            }
+        }
+        self.has_input_derivatives = true;
+        Ok(())
+    }
+
+    /// Before a step of `h`: extrapolate the rails with their derivatives, and keep the
+    /// loads and peaks of this communication point for the backward differences.
+    pub(super) fn begin_step(&mut self, h: f64) {
+        if self.has_input_derivatives {
+            let (mut d1, mut d2) = (
+                std::mem::take(&mut self.rail_d1),
+                std::mem::take(&mut self.rail_d2),
+            );
+            extrapolate(self.rail_values_mut(), &mut d1, &mut d2, h);
+            (self.rail_d1, self.rail_d2) = (d1, d2);
+            self.has_input_derivatives = false;
+        }
+        for (p, l) in self.prev_loads.iter_mut().zip(&self.loads) {
+            *p = [l.fy, l.fz, l.mx];
+        }
+        self.prev_peaks = self.peak_values();
+        self.prev_h = h;
+    }
+
+    /// Forget input derivatives (a restored state has none).
+    pub(super) fn clear_input_derivatives(&mut self) {
+        self.rail_d1.fill(0.0);
+        self.rail_d2.fill(0.0);
+        self.has_input_derivatives = false;
+    }
+
+    /// Rate of output k of wheelset j (see [`TrainSubsystem::output`]).
+    fn output_rate(&self, j: usize, k: usize) -> f64 {
+        if k == 0 {
+            return self.speed.m_s();
+        }
+        if self.prev_h > 0.0 {
+            (self.output(j, k) - self.prev_loads[j][k - 1]) / self.prev_h
+        } else {
+            0.0
+        }
+    }
+
+    /// `get_real_output_derivatives` of order 1.
+    pub(super) fn output_derivatives(&self, vr: &[u32], order: u32, out: &mut [f64]) -> Result<()> {
+        check_len("get_real_output_derivatives", vr.len(), out.len())?;
+        check_output_order(order)?;
+        if let Some(o) = self.output_block.offset(vr) {
+            for (i, d) in (o..).zip(out.iter_mut()) {
+                *d = self.output_rate(i / 4, i % 4);
+            }
+            return Ok(());
+        }
+        let peaks = self.peak_values();
+        for (&r, d) in vr.iter().zip(out.iter_mut()) {
+            *d = match self.table.role(r)? {
+                Role::Output(j, k) => self.output_rate(j, k),
+                Role::Peak(i) if self.prev_h > 0.0 => (peaks[i] - self.prev_peaks[i]) / self.prev_h,
+                Role::Peak(_) => 0.0,
+                _ => {
+                    return Err(SubsystemError::InvalidValue {
+                        name: self.table.name(r),
+                        reason: "not an output: it has no output derivative".into(),
+                    });
+                }
+            };
+        }
+        Ok(())
+    }
+}
