@@ -35,8 +35,12 @@ impl<'a> StateWriter<'a> {
     /// A length-prefixed f64 slice.
     pub fn f64s(&mut self, v: &[f64]) -> &mut Self {
         self.u64(v.len() as u64);
-        for &x in v {
-            self.out.extend_from_slice(&x.to_le_bytes());
+        // One resize, then a loop the compiler turns into a copy (states are written
+        // every coupling step by an iterating master).
+        let start = self.out.len();
+        self.out.resize(start + 8 * v.len(), 0);
+        for (c, &x) in self.out[start..].chunks_exact_mut(8).zip(v) {
+            c.copy_from_slice(&x.to_le_bytes());
         }
         self
     }
@@ -109,8 +113,9 @@ impl<'a> StateReader<'a> {
                 out.len()
             )));
         }
-        for x in out.iter_mut() {
-            *x = self.f64()?;
+        let b = self.take(8 * n)?;
+        for (x, c) in out.iter_mut().zip(b.chunks_exact(8)) {
+            *x = f64::from_le_bytes(c.try_into().expect("8 bytes"));
         }
         Ok(())
     }
@@ -120,7 +125,10 @@ impl<'a> StateReader<'a> {
         if n > (self.bytes.len() - self.pos) / 8 {
             return Err(SubsystemError::State("state truncated".into()));
         }
-        (0..n).map(|_| self.f64()).collect()
+        let b = self.take(8 * n)?;
+        Ok(b.chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+            .collect())
     }
     pub fn string(&mut self) -> Result<String> {
         let n = self.u64()? as usize;

@@ -43,6 +43,20 @@ impl SavedState {
         })
     }
 
+    /// Capture an instance into this state, reusing its buffer (`fmi2GetFMUstate` on a
+    /// state handed out before: no allocation once the buffer has grown).
+    pub fn capture_into(&mut self, inst: &Instance) -> Result<(), SubsystemError> {
+        self.model.clear();
+        inst.model.save_state(&mut self.model)?;
+        self.machine = inst.state;
+        self.setup_done = inst.setup_done;
+        self.initialized = inst.initialized;
+        self.start_time = inst.start_time;
+        self.stop_time = inst.stop_time;
+        self.time = inst.time;
+        Ok(())
+    }
+
     /// Put this state back into an instance (the subsystem first: if it refuses, nothing
     /// of the FMI-layer fields changes).
     pub fn restore(&self, inst: &mut Instance) -> Result<(), SubsystemError> {

@@ -56,6 +56,13 @@ pub unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2S
             if state.is_null() {
                 return inst.error(f, "FMUstate is NULL");
             }
+            if let Some(existing) = lookup(inst, *state) {
+                // Overwrite in place, reusing the buffer.
+                return match existing.capture_into(inst) {
+                    Ok(()) => fmi2Status::fmi2OK,
+                    Err(e) => inst.error(f, &e.to_string()),
+                };
+            }
             match SavedState::capture(inst) {
                 Ok(saved) => store(inst, f, state, saved),
                 Err(e) => inst.error(f, &e.to_string()),

@@ -62,6 +62,8 @@ pub struct FmuSubsystem {
     no_set_prior: bool,
     saved: Cell<fmi2FMUstate>,
     generation: Cell<u64>,
+    /// Made by PythonFMU (its saved states are not overwritten in place, see save_state).
+    python_fmu: bool,
     /// The order array of the derivative calls (one order per call).
     orders: std::cell::RefCell<Vec<fmi2Integer>>,
     // Drop order matters: the instance is freed in Drop, then these go.
@@ -99,11 +101,11 @@ impl FmuSubsystem {
                 path.display()
             )));
         }
-        if md
+        let python_fmu = md
             .generation_tool
             .as_deref()
-            .is_some_and(|t| t.starts_with("PythonFMU"))
-        {
+            .is_some_and(|t| t.starts_with("PythonFMU"));
+        if python_fmu {
             crate::python::ensure_libpython()
                 .map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
         }
@@ -161,6 +163,7 @@ impl FmuSubsystem {
             saved: Cell::new(std::ptr::null_mut()),
             generation: Cell::new(0),
             orders: Default::default(),
+            python_fmu,
             _callbacks: callbacks,
             log,
             api,
@@ -489,11 +492,24 @@ impl Subsystem for FmuSubsystem {
                 self.instance_name, self.md.model_name
             )));
         }
-        // Free the previous state and take a new one, rather than let the FMU overwrite
-        // it in place (which the standard allows): PythonFMU 0.7 leaks the old state when
-        // handed a non-null one (measured: ~500 B per step), and the extra call costs
-        // nothing next to a step.
+        // PythonFMU FMUs: free the previous state and take a new one, rather than let the
+        // FMU overwrite it in place (which the standard allows): PythonFMU 0.7 leaks the
+        // old state when handed a non-null one (measured: ~500 B per step).
         let mut state = self.saved.replace(std::ptr::null_mut());
+        if !state.is_null() && !self.python_fmu {
+            // Other FMUs overwrite the state in place (FMI 2.0.5 §2.1.8), reusing it.
+            // SAFETY: `state` is a state this instance returned and nobody else holds.
+            let s = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
+            self.saved.set(state);
+            self.check_ref("fmi2GetFMUstate", s)
+                .map_err(|e| SubsystemError::State(e.to_string()))?;
+            let g = self.generation.get() + 1;
+            self.generation.set(g);
+            StateWriter::new(out, TICKET_TAG, 1)
+                .u64(self.component as usize as u64)
+                .u64(g);
+            return Ok(());
+        }
         if !state.is_null() {
             // SAFETY: `state` is a state this instance returned and nobody else holds.
             let s = unsafe { (self.api.free_fmu_state)(self.component, &mut state) };

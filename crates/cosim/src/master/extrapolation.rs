@@ -1,11 +1,13 @@
 //! The time derivatives of the exchanged values for extrapolating masters (module doc of
 //! [`super`]): at every accepted communication point, per connection, the first and
 //! second derivative — from the source's `get_real_output_derivatives` where it provides
-//! that order, else backward differences of the values at the last communication points,
-//! u′ ≈ (uₖ − uₖ₋₁)/h and u″ ≈ (u′ₖ − u′ₖ₋₁)/h (Kübler & Schiehlen 2000 and Arnold et al.
-//! 2014 on polynomial input extrapolation in co-simulation; docs/references.md). A linear
-//! input is then followed exactly by an order-1 extrapolation, a quadratic by order 2
-//! (from the third point on).
+//! that order (the second, if not provided, as the backward difference of the first),
+//! else from the values at the last communication points: order 1 the backward
+//! difference dₖ = (uₖ − uₖ₋₁)/h, order 2 the derivatives at the newest point of the
+//! parabola through the last three, u″ = (dₖ − dₖ₋₁)/h and u′ = dₖ + h/2·u″ (polynomial
+//! extrapolation of the coupling values; docs/references.md §co-simulation). A linear
+//! input is then followed exactly by order 1, a quadratic by order 2 (from the third
+//! point on).
 
 use super::{Batch, Connection};
 use crate::{Result, Subsystem};
@@ -19,8 +21,10 @@ pub(super) struct History {
     pub order: u32,
     /// Per component: the highest output-derivative order it provides.
     provides: Vec<u32>,
-    /// Per connection: value at the last point, first and second derivative there.
+    /// Per connection: value at the last point, first and second derivative there, and
+    /// the last backward difference.
     last: Vec<f64>,
+    back: Vec<f64>,
     d1: Vec<f64>,
     d2: Vec<f64>,
     /// Communication points accepted since initialisation.
@@ -39,6 +43,7 @@ impl History {
                 .map(|c| c.max_output_derivative_order())
                 .collect(),
             last: vec![0.0; m],
+            back: vec![0.0; m],
             d1: vec![0.0; m],
             d2: vec![0.0; m],
             points: 0,
@@ -70,47 +75,38 @@ impl History {
                 continue;
             }
             let own = self.provides[i];
-            let take = |order: u32, buf: &mut Vec<f64>| -> Result<bool> {
-                if own < order {
-                    return Ok(false);
-                }
-                buf.resize(b.vrs.len(), 0.0);
-                components[i].get_real_output_derivatives(&b.vrs, order, buf)?;
-                Ok(true)
-            };
             let mut buf = std::mem::take(&mut self.buf);
-            // First derivative.
-            let d1_old: Vec<f64> = if self.order >= 2 && own < 2 {
-                b.slots.iter().map(|&s| self.d1[s]).collect()
-            } else {
-                Vec::new()
-            };
-            if take(1, &mut buf)? {
-                for (&s, &d) in b.slots.iter().zip(&buf) {
-                    self.d1[s] = d;
-                }
-            } else {
-                for &s in &b.slots {
-                    self.d1[s] = match h {
-                        Some(h) if self.points > 0 => (values[s] - self.last[s]) / h,
+            buf.resize(b.vrs.len(), 0.0);
+            let source_d1 = own >= 1;
+            if source_d1 {
+                components[i].get_real_output_derivatives(&b.vrs, 1, &mut buf)?;
+            }
+            for (k, &s) in b.slots.iter().enumerate() {
+                let step = h.filter(|_| self.points > 0);
+                if source_d1 {
+                    // Exact first derivative; the second by its backward difference.
+                    self.d2[s] = step.map_or(0.0, |h| (buf[k] - self.d1[s]) / h);
+                    self.d1[s] = buf[k];
+                } else {
+                    // Backward differences; with order 2, the slope at the newest point of
+                    // the parabola through the last three, d + h/2·u″.
+                    let d = step.map_or(0.0, |h| (values[s] - self.last[s]) / h);
+                    self.d2[s] = match h {
+                        Some(h) if self.points > 1 => (d - self.back[s]) / h,
                         _ => 0.0,
+                    };
+                    self.back[s] = d;
+                    self.d1[s] = d + if self.order >= 2 {
+                        0.5 * h.unwrap_or(0.0) * self.d2[s]
+                    } else {
+                        0.0
                     };
                 }
             }
-            if self.order >= 2 {
-                if take(2, &mut buf)? {
-                    for (&s, &d) in b.slots.iter().zip(&buf) {
-                        self.d2[s] = d;
-                    }
-                } else {
-                    for (k, &s) in b.slots.iter().enumerate() {
-                        self.d2[s] = match h {
-                            Some(h) if self.points > 1 || (own >= 1 && self.points > 0) => {
-                                (self.d1[s] - d1_old[k]) / h
-                            }
-                            _ => 0.0,
-                        };
-                    }
+            if own >= 2 && self.order >= 2 {
+                components[i].get_real_output_derivatives(&b.vrs, 2, &mut buf)?;
+                for (&s, &d) in b.slots.iter().zip(&buf) {
+                    self.d2[s] = d;
                 }
             }
             self.buf = buf;

@@ -175,3 +175,219 @@ fn connections_by_name_pairs_outputs_with_inputs() {
     // Outputs are named "y", inputs "u": nothing matches.
     assert!(System::connections_by_name(&comps).is_empty());
 }
+
+/// A source y(t) = c0 + c1 t + c2 t² that, if `derivatives`, provides dy/dt (order 1).
+struct Poly {
+    c: [f64; 3],
+    t: f64,
+    derivatives: bool,
+    vars: Vec<Variable>,
+}
+
+impl Poly {
+    fn new(c: [f64; 3], derivatives: bool) -> Self {
+        Poly {
+            c,
+            t: 0.0,
+            derivatives,
+            vars: vec![Variable::real("y", 0, Causality::Output)],
+        }
+    }
+}
+
+/// A destination that interpolates its input and outputs the value it used at the end of
+/// its last step, u(t) + h u′ + h²/2 u″.
+struct Follower {
+    u: f64,
+    d: [f64; 2],
+    used: f64,
+    vars: Vec<Variable>,
+}
+
+impl Subsystem for Poly {
+    fn model_name(&self) -> &str {
+        "poly"
+    }
+    fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+    fn set_real(&mut self, vr: &[u32], _: &[f64]) -> Result<()> {
+        vr.first()
+            .map_or(Ok(()), |&r| Err(SubsystemError::UnknownValueReference(r)))
+    }
+    fn get_real(&self, _: &[u32], out: &mut [f64]) -> Result<()> {
+        let t = self.t;
+        out[0] = self.c[0] + self.c[1] * t + self.c[2] * t * t;
+        Ok(())
+    }
+    fn max_output_derivative_order(&self) -> u32 {
+        u32::from(self.derivatives)
+    }
+    fn get_real_output_derivatives(&self, _: &[u32], order: u32, out: &mut [f64]) -> Result<()> {
+        assert!(self.derivatives && order == 1);
+        out[0] = self.c[1] + 2.0 * self.c[2] * self.t;
+        Ok(())
+    }
+    fn setup(&mut self, t0: f64, _: Option<f64>) -> Result<()> {
+        self.t = t0;
+        Ok(())
+    }
+    fn initialize(&mut self) -> Result<()> {
+        Ok(())
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        self.t = t + h;
+        Ok(())
+    }
+    fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        StateWriter::new(out, *b"POLY", 1).f64(self.t);
+        Ok(())
+    }
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        let mut r = StateReader::new(bytes, *b"POLY", 1)?;
+        self.t = r.f64()?;
+        r.finish()
+    }
+    fn reset(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+impl Subsystem for Follower {
+    fn model_name(&self) -> &str {
+        "follower"
+    }
+    fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+    fn set_real(&mut self, _: &[u32], v: &[f64]) -> Result<()> {
+        self.u = v[0];
+        Ok(())
+    }
+    fn get_real(&self, _: &[u32], out: &mut [f64]) -> Result<()> {
+        out[0] = self.used;
+        Ok(())
+    }
+    fn can_interpolate_inputs(&self) -> bool {
+        true
+    }
+    fn set_real_input_derivatives(&mut self, _: &[u32], order: u32, v: &[f64]) -> Result<()> {
+        self.d[order as usize - 1] = v[0];
+        Ok(())
+    }
+    fn setup(&mut self, _: f64, _: Option<f64>) -> Result<()> {
+        Ok(())
+    }
+    fn initialize(&mut self) -> Result<()> {
+        Ok(())
+    }
+    fn do_step(&mut self, _: f64, h: f64) -> Result<()> {
+        self.used = self.u + h * self.d[0] + 0.5 * h * h * self.d[1];
+        self.d = [0.0; 2];
+        Ok(())
+    }
+    fn save_state(&self, _: &mut Vec<u8>) -> Result<()> {
+        Ok(())
+    }
+    fn restore_state(&mut self, _: &[u8]) -> Result<()> {
+        Ok(())
+    }
+    fn reset(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Run a Poly source into a Follower with `order`; the largest |used − y(t + h)| over the
+/// steps from `skip` on.
+fn follow(c: [f64; 3], derivatives: bool, order: u32, alg: Algorithm, skip: usize) -> f64 {
+    let comps: Vec<Box<dyn Subsystem>> = vec![
+        Box::new(Follower {
+            u: 0.0,
+            d: [0.0; 2],
+            used: 0.0,
+            vars: vec![
+                Variable::real("u", 0, Causality::Input),
+                Variable::real("used", 1, Causality::Output),
+            ],
+        }),
+        Box::new(Poly::new(c, derivatives)),
+    ];
+    let conns = vec![Connection {
+        from: (1, 0),
+        to: (0, 0),
+    }];
+    let mut sys = System::new(comps, conns).unwrap();
+    sys.set_extrapolation(order).unwrap();
+    sys.initialize(0.0, None).unwrap();
+    let (h, mut worst) = (0.01, 0.0f64);
+    let mut out = [0.0];
+    for k in 0..100 {
+        let t = k as f64 * h;
+        sys.step(t, h, alg).unwrap();
+        sys.components[0].get_real(&[1], &mut out).unwrap();
+        let t1 = t + h;
+        let want = c[0] + c[1] * t1 + c[2] * t1 * t1;
+        if k >= skip {
+            worst = worst.max((out[0] - want).abs());
+        }
+    }
+    worst
+}
+
+/// Reference: a ramp y = 2 + 3t is followed exactly (to round-off, 1e-12) by first-order
+/// extrapolation — from the first step with the source's output derivative, from the
+/// second with backward differences — in Jacobi and in Gauss–Seidel with the follower
+/// first (its input comes from the previous point in both); without extrapolation it lags
+/// by h·3 = 0.03. A parabola 1 + t + 5t² is followed exactly by second-order extrapolation
+/// from the third step (backward differences), while first order leaves 5h² = 5e-4.
+#[test]
+fn extrapolating_master_follows_a_ramp_exactly() {
+    let ramp = [2.0, 3.0, 0.0];
+    for alg in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+        assert!(follow(ramp, true, 1, alg, 0) < 1e-12, "{alg:?}");
+        assert!(follow(ramp, false, 1, alg, 1) < 1e-12, "{alg:?}");
+        assert!((follow(ramp, true, 0, alg, 0) - 0.03).abs() < 1e-12, "{alg:?}");
+    }
+    let parabola = [1.0, 1.0, 5.0];
+    assert!(follow(parabola, false, 2, Algorithm::Jacobi, 2) < 1e-12);
+    let first = follow(parabola, true, 1, Algorithm::Jacobi, 0);
+    assert!((first - 5e-4).abs() < 1e-12, "{first}");
+}
+
+/// The iterative algorithm's first pass is the extrapolated one: a ramp fed back is
+/// predicted exactly, so every step converges in one pass.
+#[test]
+fn iterative_predictor_converges_a_ramp_in_one_pass() {
+    let comps: Vec<Box<dyn Subsystem>> = vec![
+        Box::new(Follower {
+            u: 0.0,
+            d: [0.0; 2],
+            used: 0.0,
+            vars: vec![
+                Variable::real("u", 0, Causality::Input),
+                Variable::real("used", 1, Causality::Output),
+            ],
+        }),
+        Box::new(Poly::new([2.0, 3.0, 0.0], true)),
+    ];
+    let conns = vec![Connection {
+        from: (1, 0),
+        to: (0, 0),
+    }];
+    let mut sys = System::new(comps, conns).unwrap();
+    sys.set_extrapolation(1).unwrap();
+    sys.initialize(0.0, None).unwrap();
+    for k in 0..50 {
+        let r = sys
+            .step(
+                k as f64 * 0.01,
+                0.01,
+                Algorithm::Iterative {
+                    tolerance: 1e-12,
+                    max_iterations: 5,
+                },
+            )
+            .unwrap();
+        assert_eq!(r.iterations, 1, "step {k}: {r:?}");
+    }
+}

@@ -55,6 +55,19 @@ impl BridgeSubsystem {
         pos
     }
 
+    /// Number of values [`BridgeSubsystem::snapshot`] writes.
+    fn snapshot_len(&self) -> usize {
+        1 + self.q.len() + self.qd.len() + self.qdd.len()
+            + self.mon.len()
+            + self.mon_peak.len()
+            + 4 * self.mon_filter.len()
+            + self.inputs.len()
+            + self.outputs.len()
+            + self.prev_outputs.len()
+            + self.prev_mon.len()
+            + 1
+    }
+
     /// Restore a [`BridgeSubsystem::snapshot`].
     pub fn restore_snapshot(&mut self, from: &[f64]) {
         let mut pos = self.restore_modal_state(from);
@@ -75,7 +88,7 @@ impl BridgeSubsystem {
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
         let mut w = StateWriter::new(out, TAG, VERSION);
         w.bool(self.built.is_some());
-        let mut flat = Vec::new();
+        let mut flat = Vec::with_capacity(self.snapshot_len());
         self.snapshot(&mut flat);
         w.f64s(&flat);
         w.f64(self.speed.kmh())
@@ -121,13 +134,11 @@ impl BridgeSubsystem {
                 "state was saved with other parameters".into(),
             ));
         }
-        let mut probe = Vec::new();
-        self.snapshot(&mut probe);
-        if probe.len() != flat.len() {
+        if self.snapshot_len() != flat.len() {
             return Err(SubsystemError::State(format!(
                 "state holds {} values, model has {}",
                 flat.len(),
-                probe.len()
+                self.snapshot_len()
             )));
         }
         self.restore_snapshot(&flat);

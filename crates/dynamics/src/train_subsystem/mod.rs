@@ -83,6 +83,17 @@ fn axle_loads_of(consist: &Consist) -> Vec<f64> {
     out
 }
 
+/// A vehicle's last step (window module doc): its end time, rails, start and end states
+/// and loads.
+#[derive(Debug, Clone)]
+struct Memo {
+    t_end: f64,
+    rails: Vec<RailInput>,
+    before: VehicleState,
+    after: VehicleState,
+    loads: Vec<WheelsetLoad>,
+}
+
 /// Default bounds of the dynamic window (m): effectively unbounded.
 pub const DYNAMIC_WINDOW_DEFAULT_M: (f64, f64) = (-1.0e9, 1.0e9);
 
@@ -120,6 +131,9 @@ pub struct TrainSubsystem {
     prev_loads: Vec<[f64; 3]>,
     prev_peaks: [f64; 5],
     prev_h: f64,
+    /// Per vehicle, its last step once a state has been restored (`memo_on`).
+    memo: Vec<Option<Memo>>,
+    memo_on: bool,
     /// Value references of `rails` (as flat `f64`s) and of the wheelset outputs (s, Fy,
     /// Fz, Mx per wheelset).
     input_block: VrBlock,
@@ -169,6 +183,8 @@ impl TrainSubsystem {
             prev_loads: vec![[0.0; 3]; n],
             prev_peaks: [0.0; 5],
             prev_h: 0.0,
+            memo: Vec::new(),
+            memo_on: false,
             input_block,
             output_block,
             h: 1e-3,

@@ -19,7 +19,8 @@ impl TrainSubsystem {
             .f64(self.t)
             .f64(self.h);
         w.bool(!self.vehicles.is_empty()).bool(self.equilibrated);
-        let mut flat = Vec::new();
+        let need: usize = self.vehicles.iter().map(|v| v.state.flat_len()).sum();
+        let mut flat = Vec::with_capacity(need);
         for v in &self.vehicles {
             v.state.flatten(&mut flat);
         }

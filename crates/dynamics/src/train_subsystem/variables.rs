@@ -273,6 +273,8 @@ impl Subsystem for TrainSubsystem {
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
         self.read_state(bytes)?;
         self.clear_input_derivatives();
+        self.memo.resize(self.vehicles.len(), None);
+        self.memo_on |= !self.vehicles.is_empty();
         Ok(())
     }
 

@@ -1,8 +1,15 @@
 //! The vehicles of the train through the dynamic window (module doc of the train
 //! subsystem): built at the step size, put in static / steady-curving equilibrium on the
 //! rails, then waiting, integrated or frozen as their wheelsets' chainages say.
+//!
+//! A master that iterates a step through restored FMU states re-steps the whole train;
+//! once a state has been restored, each integrated vehicle remembers its last step (start
+//! state, rails, result), and a vehicle asked to make the same step from the same state
+//! on the same rails (up to round-off, `same_rails`) — every vehicle off the bridge, on
+//! rigid track — takes that result instead of integrating again (what `simulate`'s
+//! partial re-step does).
 
-use super::{Phase, TrainSubsystem};
+use super::{Memo, Phase, TrainSubsystem};
 use crate::vehicle::Vehicle;
 use curvebridge_cosim::{Result, SubsystemError};
 
@@ -60,6 +67,32 @@ impl TrainSubsystem {
             Phase::Dynamic if trail > self.dyn_to => {
                 self.phase[i] = Phase::Done;
             }
+            Phase::Dynamic if self.memo_on => {
+                let memo = &mut self.memo[i];
+                if let Some(m) = memo.as_ref()
+                    && m.t_end == t1
+                    && same_rails(&m.rails, rails)
+                    && m.before == veh.state
+                {
+                    // The same step from the same state with the same rails: its result.
+                    veh.state.clone_from(&m.after);
+                    self.loads[f..f + n].copy_from_slice(&m.loads);
+                    return Ok(());
+                }
+                veh.step(rails);
+                let m = memo.get_or_insert_with(|| Memo {
+                    t_end: t1,
+                    rails: rails.to_vec(),
+                    before: self.checkpoint[i].clone(),
+                    after: veh.state.clone(),
+                    loads: veh.loads().to_vec(),
+                });
+                m.t_end = t1;
+                m.rails.copy_from_slice(rails);
+                m.before.clone_from(&self.checkpoint[i]);
+                m.after.clone_from(&veh.state);
+                m.loads.copy_from_slice(veh.loads());
+            }
             Phase::Dynamic => veh.step(rails),
             Phase::Waiting | Phase::Done => return Ok(()),
         }
@@ -79,4 +112,17 @@ impl TrainSubsystem {
         self.phase[i] = self.checkpoint_phase[i];
         self.step_vehicle(i)
     }
+}
+
+/// Whether two rail inputs are the same up to round-off (1e-12 relative, 1e-15 absolute):
+/// the rails a master hands back in a repeated pass differ from the first pass's only in
+/// the last bits of the chainage they were evaluated at (extrapolated s + h v against the
+/// train's own s(t + h)).
+fn same_rails(a: &[crate::vehicle::RailInput], b: &[crate::vehicle::RailInput]) -> bool {
+    let (a, b): (&[f64], &[f64]) = (bytemuck::cast_slice(a), bytemuck::cast_slice(b));
+    a.len() == b.len()
+        && a
+            .iter()
+            .zip(b)
+            .all(|(x, y)| (x - y).abs() <= 1e-12 * x.abs().max(y.abs()) + 1e-15)
 }
