@@ -134,7 +134,12 @@ pub trait Subsystem: Send {
     }
     /// The `order`-th time derivative of Real outputs at the current communication point.
     /// Default: not supported.
-    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+    fn get_real_output_derivatives(
+        &self,
+        vr: &[u32],
+        order: u32,
+        values: &mut [f64],
+    ) -> Result<()> {
         check_len("get_real_output_derivatives", vr.len(), values.len())?;
         let _ = order;
         Err(SubsystemError::Unsupported(format!(

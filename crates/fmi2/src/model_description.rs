@@ -343,7 +343,10 @@ fn write_xml(
                     ("modelIdentifier", info.model_identifier.as_str()),
                     ("needsExecutionTool", "false"),
                     ("canHandleVariableCommunicationStepSize", "true"),
-                    ("canInterpolateInputs", flag(derivatives.can_interpolate_inputs)),
+                    (
+                        "canInterpolateInputs",
+                        flag(derivatives.can_interpolate_inputs),
+                    ),
                     ("maxOutputDerivativeOrder", derivative_order.as_str()),
                     ("canRunAsynchronuously", "false"),
                     ("canBeInstantiatedOnlyOncePerProcess", "false"),
@@ -535,7 +538,10 @@ fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> std::io
     if let Some(u) = &v.unit {
         child.push(("unit", u.as_str()));
     }
-    let nominal = v.nominal.filter(|x| v.var_type == VarType::Real && *x > 0.0).map(num);
+    let nominal = v
+        .nominal
+        .filter(|x| v.var_type == VarType::Real && *x > 0.0)
+        .map(num);
     if let Some(x) = &nominal {
         child.push(("nominal", x.as_str()));
     }

@@ -386,7 +386,12 @@ impl Subsystem for FmuSubsystem {
             .map_err(|e| self.invalid(e))
     }
 
-    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+    fn get_real_output_derivatives(
+        &self,
+        vr: &[u32],
+        order: u32,
+        values: &mut [f64],
+    ) -> Result<()> {
         check_len("get_real_output_derivatives", vr.len(), values.len())?;
         if order > self.max_output_derivative_order() {
             return Err(SubsystemError::Unsupported(format!(

@@ -3,7 +3,8 @@
 //!
 //! 1. `curvebridge_dynamics::simulate_with` — the in-process run of `curvebridge simulate`;
 //! 2. `curvebridge_cosim::System` over the in-process `BridgeSubsystem` + `TrainSubsystem`
-//!    (generic iterative master, the same algorithm as 3.);
+//!    (the generic master with linear extrapolation of the exchanged values, the same
+//!    algorithm as 3.);
 //! 3. the same `System` over `bridge.fmu` + `train.fmu` loaded through their C ABI
 //!    (`curvebridge_master::FmuSubsystem`, i.e. dlopen + the 34 exported functions).
 //!
@@ -41,6 +42,8 @@ fn run_system(
     }
     let conns = System::connections_by_name(&parts);
     let mut sys = System::new(parts, conns).unwrap();
+    // Linear extrapolation of the exchanged values (both subsystems interpolate inputs).
+    sys.set_extrapolation(1).unwrap();
     sys.initialize(0.0, Some(steps as f64 * DT)).unwrap();
     let names: Vec<(String, u32)> = sys.components[1]
         .variables()

@@ -5,7 +5,7 @@
 //! else from the values at the last communication points: order 1 the backward
 //! difference dₖ = (uₖ − uₖ₋₁)/h, order 2 the derivatives at the newest point of the
 //! parabola through the last three, u″ = (dₖ − dₖ₋₁)/h and u′ = dₖ + h/2·u″ (polynomial
-//! extrapolation of the coupling values; docs/references.md §co-simulation). A linear
+//! extrapolation of the coupling values; docs/references.md §F4). A linear
 //! input is then followed exactly by order 1, a quadratic by order 2 (from the third
 //! point on).
 
@@ -144,7 +144,12 @@ impl History {
         }
         for (&s, &m) in slots.iter().zip(mask) {
             if m {
-                used[s] += h * self.d1[s] + if self.order >= 2 { 0.5 * h * h * self.d2[s] } else { 0.0 };
+                used[s] += h * self.d1[s]
+                    + if self.order >= 2 {
+                        0.5 * h * h * self.d2[s]
+                    } else {
+                        0.0
+                    };
             }
         }
         Ok(())

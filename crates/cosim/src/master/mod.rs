@@ -103,7 +103,13 @@ pub struct System {
     nominal: Vec<f64>,
     states: Vec<Vec<u8>>,
     history: History,
+    /// The backward connections (source at or after its destination in component order):
+    /// those the iterative algorithm's convergence is measured on.
+    backward: Vec<usize>,
 }
+
+/// Relative difference below which two values count as equal to round-off.
+const ROUND_OFF: f64 = 1e-13;
 
 impl System {
     /// Check every connection against the components' variable tables: the source must be
@@ -142,7 +148,11 @@ impl System {
                     )));
                 }
                 if want == Causality::Output {
-                    nominal.push(var.nominal.filter(|x| x.is_finite() && *x > 0.0).unwrap_or(0.0));
+                    nominal.push(
+                        var.nominal
+                            .filter(|x| x.is_finite() && *x > 0.0)
+                            .unwrap_or(0.0),
+                    );
                 }
             }
             if !fed.insert(c.to) {
@@ -171,10 +181,17 @@ impl System {
             b.all = vec![true; b.vrs.len()];
         }
         for (i, b) in writes.iter_mut().enumerate() {
-            b.fed_back = b.slots.iter().map(|&s| connections[s].from.0 >= i).collect();
+            b.fed_back = b
+                .slots
+                .iter()
+                .map(|&s| connections[s].from.0 >= i)
+                .collect();
         }
         let m = connections.len();
         let history = History::new(&components, &connections);
+        let backward = (0..m)
+            .filter(|&s| connections[s].from.0 >= connections[s].to.0)
+            .collect();
         Ok(System {
             components,
             connections,
@@ -187,6 +204,7 @@ impl System {
             nominal,
             states: vec![Vec::new(); n],
             history,
+            backward,
         })
     }
 
@@ -337,18 +355,21 @@ impl System {
                 self.gather_one(i)?;
             }
             let mut residual: f64 = 0.0;
-            for (s, c) in self.connections.iter().enumerate() {
-                let v = self.values[s];
-                self.scale[s] = self.scale[s].max(v.abs());
-                if c.from.0 < c.to.0 {
-                    continue;
-                }
+            for &s in &self.backward {
+                let (v, u) = (self.values[s], self.used[s]);
                 let scale = if self.nominal[s] > 0.0 {
                     self.nominal[s]
                 } else {
+                    self.scale[s] = self.scale[s].max(v.abs());
                     self.scale[s].max(1e-30)
                 };
-                residual = residual.max((v - self.used[s]).abs() / scale);
+                residual = residual.max((v - u).abs() / scale);
+                if (v - u).abs() <= ROUND_OFF * u.abs() {
+                    // Equal to round-off (an extrapolated chainage against the source's
+                    // own): hand the same bits back, so a model's caches keyed on the
+                    // value (rails at a chainage, a vehicle's last step) still hold.
+                    self.values[s] = u;
+                }
             }
             report = StepReport {
                 iterations: k,
@@ -360,10 +381,8 @@ impl System {
             }
             if self.relaxation < 1.0 {
                 let w = self.relaxation;
-                for (s, c) in self.connections.iter().enumerate() {
-                    if c.from.0 >= c.to.0 {
-                        self.values[s] = w * self.values[s] + (1.0 - w) * self.used[s];
-                    }
+                for &s in &self.backward {
+                    self.values[s] = w * self.values[s] + (1.0 - w) * self.used[s];
                 }
             }
         }

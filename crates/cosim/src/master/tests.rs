@@ -346,7 +346,10 @@ fn extrapolating_master_follows_a_ramp_exactly() {
     for alg in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
         assert!(follow(ramp, true, 1, alg, 0) < 1e-12, "{alg:?}");
         assert!(follow(ramp, false, 1, alg, 1) < 1e-12, "{alg:?}");
-        assert!((follow(ramp, true, 0, alg, 0) - 0.03).abs() < 1e-12, "{alg:?}");
+        assert!(
+            (follow(ramp, true, 0, alg, 0) - 0.03).abs() < 1e-12,
+            "{alg:?}"
+        );
     }
     let parabola = [1.0, 1.0, 5.0];
     assert!(follow(parabola, false, 2, Algorithm::Jacobi, 2) < 1e-12);

@@ -74,7 +74,11 @@ impl BridgeSubsystem {
             for (&r, &x) in vr.iter().zip(values) {
                 match self.table.role(r)? {
                     RealRole::Input(j, k) => d[4 * j + k] = x,
-                    _ => return Err(self.table.not_settable(r, "with a derivative (not an input)")),
+                    _ => {
+                        return Err(self
+                            .table
+                            .not_settable(r, "with a derivative (not an input)"));
+                    }
                 }
             }
         }
@@ -114,11 +118,24 @@ impl BridgeSubsystem {
                 0.0
             }
         };
+        let rate = |i: usize| {
+            let (j, k) = (i / 8, i % 8);
+            if k < 3 {
+                self.outputs[8 * j + 3 + k]
+            } else {
+                back(self.outputs[i], self.prev_outputs[i])
+            }
+        };
+        if let Some(o) = self.output_block.offset(vr) {
+            for (i, d) in (o..).zip(out.iter_mut()) {
+                *d = rate(i);
+            }
+            return Ok(());
+        }
         let n_mon = self.mon.len();
         for (&r, o) in vr.iter().zip(out.iter_mut()) {
             *o = match self.table.role(r)? {
-                RealRole::Output(j, k) if k < 3 => self.outputs[8 * j + 3 + k],
-                RealRole::Output(j, k) => back(self.outputs[8 * j + k], self.prev_outputs[8 * j + k]),
+                RealRole::Output(j, k) => rate(8 * j + k),
                 RealRole::Monitor(s, false) => back(self.mon[s], self.prev_mon[s]),
                 RealRole::Monitor(s, true) => back(self.mon_peak[s], self.prev_mon[n_mon + s]),
                 _ => {

@@ -57,7 +57,9 @@ impl BridgeSubsystem {
 
     /// Number of values [`BridgeSubsystem::snapshot`] writes.
     fn snapshot_len(&self) -> usize {
-        1 + self.q.len() + self.qd.len() + self.qdd.len()
+        1 + self.q.len()
+            + self.qd.len()
+            + self.qdd.len()
             + self.mon.len()
             + self.mon_peak.len()
             + 4 * self.mon_filter.len()

@@ -50,7 +50,6 @@ pub(super) fn default_speed() -> Speed {
     Speed::from_kmh(DEFAULT_SPEED_KMH).expect("the default speed is in range")
 }
 
-
 /// Monitor slots of `max_spans` spans: 4 per span, 2 per pier.
 pub(super) fn monitor_count(max_spans: usize) -> usize {
     SPAN_OUT.len() * max_spans + PIER_OUT.len() * max_spans.saturating_sub(1)
@@ -347,7 +346,12 @@ impl Subsystem for BridgeSubsystem {
         self.set_input_derivatives(vr, order, values)
     }
 
-    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+    fn get_real_output_derivatives(
+        &self,
+        vr: &[u32],
+        order: u32,
+        values: &mut [f64],
+    ) -> Result<()> {
         self.output_derivatives(vr, order, values)
     }
 

@@ -37,7 +37,11 @@ impl TrainSubsystem {
             for (&r, &x) in vr.iter().zip(values) {
                 match self.table.role(r)? {
                     Role::Input(j, k) => d[8 * j + k] = x,
-                    _ => return Err(self.table.not_settable(r, "with a derivative (not an input)")),
+                    _ => {
+                        return Err(self
+                            .table
+                            .not_settable(r, "with a derivative (not an input)"));
+                    }
                 }
             }
         }

@@ -199,7 +199,12 @@ impl Subsystem for TrainSubsystem {
         self.set_input_derivatives(vr, order, values)
     }
 
-    fn get_real_output_derivatives(&self, vr: &[u32], order: u32, values: &mut [f64]) -> Result<()> {
+    fn get_real_output_derivatives(
+        &self,
+        vr: &[u32],
+        order: u32,
+        values: &mut [f64],
+    ) -> Result<()> {
         self.output_derivatives(vr, order, values)
     }
 

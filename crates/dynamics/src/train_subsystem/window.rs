@@ -121,8 +121,7 @@ impl TrainSubsystem {
 fn same_rails(a: &[crate::vehicle::RailInput], b: &[crate::vehicle::RailInput]) -> bool {
     let (a, b): (&[f64], &[f64]) = (bytemuck::cast_slice(a), bytemuck::cast_slice(b));
     a.len() == b.len()
-        && a
-            .iter()
+        && a.iter()
             .zip(b)
             .all(|(x, y)| (x - y).abs() <= 1e-12 * x.abs().max(y.abs()) + 1e-15)
 }
