@@ -172,3 +172,59 @@ fn variables_are_consistent_and_bad_inputs_rejected() {
     ));
     assert!(b.restore_state(b"nonsense").is_err());
 }
+
+/// Reference: FMI 2.0.5 §4.2.1 — input derivatives extrapolate the inputs over the step.
+/// A bridge given the wheelset inputs u with derivatives u′ steps exactly (bit-identical
+/// outputs) as one given u + h·u′; the train's chainage derivative is its speed, its load
+/// derivatives the backward differences over the last step.
+#[test]
+fn input_derivatives_extrapolate_and_output_derivatives_are_rates() {
+    let (mut t, b0) = pair();
+    let h = 1e-3;
+    let real = |s: &dyn Subsystem, c: Causality| -> Vec<u32> {
+        s.variables()
+            .iter()
+            .filter(|v| v.var_type == curvebridge_cosim::VarType::Real && v.causality == c)
+            .map(|v| v.value_reference)
+            .collect()
+    };
+    let inputs = real(&b0, Causality::Input);
+    let mut u = vec![0.0; inputs.len()];
+    t.get_real(&real(&t, Causality::Output)[..inputs.len()], &mut u)
+        .unwrap();
+    let d: Vec<f64> = (0..u.len())
+        .map(|i| [16.7, 120.0, -3.0e3, 40.0][i % 4])
+        .collect();
+    let (mut b1, mut b2) = (b0.clone(), b0.clone());
+    b1.set_real(&inputs, &u).unwrap();
+    b1.set_real_input_derivatives(&inputs, 1, &d).unwrap();
+    let ext: Vec<f64> = u.iter().zip(&d).map(|(x, y)| x + h * y).collect();
+    b2.set_real(&inputs, &ext).unwrap();
+    b1.do_step(0.0, h).unwrap();
+    b2.do_step(0.0, h).unwrap();
+    let outputs = real(&b0, Causality::Output);
+    let (mut y1, mut y2) = (vec![0.0; outputs.len()], vec![0.0; outputs.len()]);
+    b1.get_real(&outputs, &mut y1).unwrap();
+    b2.get_real(&outputs, &mut y2).unwrap();
+    assert_eq!(y1, y2);
+    assert!(b1.set_real_input_derivatives(&inputs, 3, &d).is_err());
+    // Train: s′ = v exactly, F′ = (Fₖ − Fₖ₋₁)/h.
+    let outs = real(&t, Causality::Output);
+    let ws = &outs[..4 * t.n_wheelsets()];
+    t.do_step(0.0, h).unwrap();
+    let mut before = vec![0.0; ws.len()];
+    t.get_real(ws, &mut before).unwrap();
+    t.do_step(h, h).unwrap();
+    let (mut now, mut rate) = (vec![0.0; ws.len()], vec![0.0; ws.len()]);
+    t.get_real(ws, &mut now).unwrap();
+    t.get_real_output_derivatives(ws, 1, &mut rate).unwrap();
+    for i in 0..ws.len() {
+        let want = if i % 4 == 0 {
+            60.0 / 3.6
+        } else {
+            (now[i] - before[i]) / h
+        };
+        assert_eq!(rate[i], want, "output {i}");
+    }
+    assert!(t.get_real_output_derivatives(ws, 2, &mut rate).is_err());
+}
