@@ -50,6 +50,9 @@ pub(super) fn default_speed() -> Speed {
     Speed::from_kmh(DEFAULT_SPEED_KMH).expect("the default speed is in range")
 }
 
+/// A family of monitored outputs: its name, its (output, unit) pairs, how many members.
+type MonitorFamily = (&'static str, &'static [(&'static str, &'static str)], usize);
+
 /// Monitor slots of `max_spans` spans: 4 per span, 2 per pier.
 pub(super) fn monitor_count(max_spans: usize) -> usize {
     SPAN_OUT.len() * max_spans + PIER_OUT.len() * max_spans.saturating_sub(1)
@@ -126,7 +129,7 @@ pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<
     }
     // Monitored responses: every span's, then every pier's, each with its running peak.
     let mut slot = 0;
-    let families: [(&str, &[(&str, &str)], usize); 2] = [
+    let families: [MonitorFamily; 2] = [
         ("span", &SPAN_OUT, max_spans),
         ("pier", &PIER_OUT, max_spans.saturating_sub(1)),
     ];
