@@ -56,6 +56,13 @@ pub unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2S
             if state.is_null() {
                 return inst.error(f, "FMUstate is NULL");
             }
+            if let Some(existing) = lookup(inst, *state) {
+                // Overwrite in place, reusing the buffer.
+                return match existing.capture_into(inst) {
+                    Ok(()) => fmi2Status::fmi2OK,
+                    Err(e) => inst.error(f, &e.to_string()),
+                };
+            }
             match SavedState::capture(inst) {
                 Ok(saved) => store(inst, f, state, saved),
                 Err(e) => inst.error(f, &e.to_string()),
@@ -74,7 +81,9 @@ pub unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status
     // SAFETY: per the function contract.
     unsafe {
         guarded(c, f, mask::SET_FMU_STATE, |inst| {
-            let Some(saved) = lookup(inst, state).map(|s| s.clone()) else {
+            // Restored in place, not cloned first: the state is a separate allocation
+            // the instance only points to (the copy cost as much as the restore).
+            let Some(saved) = lookup(inst, state) else {
                 return inst.error(f, "FMUstate is NULL or not a state of this instance");
             };
             match saved.restore(inst) {

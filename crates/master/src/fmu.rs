@@ -64,6 +64,10 @@ pub struct FmuSubsystem {
     exit_pending: Cell<bool>,
     saved: Cell<fmi2FMUstate>,
     generation: Cell<u64>,
+    /// Made by PythonFMU (its saved states are not overwritten in place, see save_state).
+    python_fmu: bool,
+    /// The order array of the derivative calls (one order per call).
+    orders: std::cell::RefCell<Vec<fmi2Integer>>,
     // Drop order matters: the instance is freed in Drop, then these go.
     _callbacks: Box<fmi2CallbackFunctions>,
     log: Box<LogEnv>,
@@ -99,11 +103,11 @@ impl FmuSubsystem {
                 path.display()
             )));
         }
-        if md
+        let python_fmu = md
             .generation_tool
             .as_deref()
-            .is_some_and(|t| t.starts_with("PythonFMU"))
-        {
+            .is_some_and(|t| t.starts_with("PythonFMU"));
+        if python_fmu {
             crate::python::ensure_libpython()
                 .map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
         }
@@ -161,6 +165,8 @@ impl FmuSubsystem {
             no_set_prior: false,
             saved: Cell::new(std::ptr::null_mut()),
             generation: Cell::new(0),
+            orders: Default::default(),
+            python_fmu,
             _callbacks: callbacks,
             log,
             api,
@@ -250,6 +256,14 @@ impl FmuSubsystem {
             status: status_name(s),
             log: self.log.take_messages(),
         }
+    }
+
+    /// `n` copies of `order` for a derivative call (kept between calls).
+    fn order_array(&self, n: usize, order: u32) -> std::cell::RefMut<'_, Vec<fmi2Integer>> {
+        let mut o = self.orders.borrow_mut();
+        o.clear();
+        o.resize(n, order as fmi2Integer);
+        o
     }
 
     fn invalid(&self, reason: Error) -> SubsystemError {
@@ -362,6 +376,68 @@ impl Subsystem for FmuSubsystem {
         Ok(())
     }
 
+    fn can_interpolate_inputs(&self) -> bool {
+        self.md.co_simulation.can_interpolate_inputs
+    }
+
+    fn max_output_derivative_order(&self) -> u32 {
+        self.md.co_simulation.max_output_derivative_order
+    }
+
+    fn set_real_input_derivatives(&mut self, vr: &[u32], order: u32, values: &[f64]) -> Result<()> {
+        check_len("set_real_input_derivatives", vr.len(), values.len())?;
+        if !self.can_interpolate_inputs() {
+            return Err(SubsystemError::Unsupported(format!(
+                "FMU '{}' does not interpolate its inputs (canInterpolateInputs is not true)",
+                self.instance_name
+            )));
+        }
+        let orders = self.order_array(vr.len(), order);
+        // SAFETY: three arrays of vr.len() elements; the instance is alive.
+        let s = unsafe {
+            (self.api.set_real_input_derivatives)(
+                self.component,
+                vr.as_ptr(),
+                vr.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        };
+        drop(orders);
+        self.check("fmi2SetRealInputDerivatives", s)
+            .map_err(|e| self.invalid(e))
+    }
+
+    fn get_real_output_derivatives(
+        &self,
+        vr: &[u32],
+        order: u32,
+        values: &mut [f64],
+    ) -> Result<()> {
+        check_len("get_real_output_derivatives", vr.len(), values.len())?;
+        if order > self.max_output_derivative_order() {
+            return Err(SubsystemError::Unsupported(format!(
+                "FMU '{}' provides output derivatives up to order {} (maxOutputDerivativeOrder), not {order}",
+                self.instance_name,
+                self.max_output_derivative_order()
+            )));
+        }
+        let orders = self.order_array(vr.len(), order);
+        // SAFETY: as above, `values` writable.
+        let s = unsafe {
+            (self.api.get_real_output_derivatives)(
+                self.component,
+                vr.as_ptr(),
+                vr.len(),
+                orders.as_ptr(),
+                values.as_mut_ptr(),
+            )
+        };
+        drop(orders);
+        self.check_ref("fmi2GetRealOutputDerivatives", s)
+            .map_err(|e| self.invalid(e))
+    }
+
     fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         let init = |e: Error| SubsystemError::Initialization(e.to_string());
         let s = unsafe {
@@ -449,11 +525,24 @@ impl Subsystem for FmuSubsystem {
                 self.instance_name, self.md.model_name
             )));
         }
-        // Free the previous state and take a new one, rather than let the FMU overwrite
-        // it in place (which the standard allows): PythonFMU 0.7 leaks the old state when
-        // handed a non-null one (measured: ~500 B per step), and the extra call costs
-        // nothing next to a step.
+        // PythonFMU FMUs: free the previous state and take a new one, rather than let the
+        // FMU overwrite it in place (which the standard allows): PythonFMU 0.7 leaks the
+        // old state when handed a non-null one (measured: ~500 B per step).
         let mut state = self.saved.replace(std::ptr::null_mut());
+        if !state.is_null() && !self.python_fmu {
+            // Other FMUs overwrite the state in place (FMI 2.0.5 §2.1.8), reusing it.
+            // SAFETY: `state` is a state this instance returned and nobody else holds.
+            let s = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
+            self.saved.set(state);
+            self.check_ref("fmi2GetFMUstate", s)
+                .map_err(|e| SubsystemError::State(e.to_string()))?;
+            let g = self.generation.get() + 1;
+            self.generation.set(g);
+            StateWriter::new(out, TICKET_TAG, 1)
+                .u64(self.component as usize as u64)
+                .u64(g);
+            return Ok(());
+        }
         if !state.is_null() {
             // SAFETY: `state` is a state this instance returned and nobody else holds.
             let s = unsafe { (self.api.free_fmu_state)(self.component, &mut state) };

@@ -8,12 +8,15 @@ use curvebridge_cosim::{Result, SubsystemError};
 
 impl BridgeSubsystem {
     /// The whole dynamic state as numbers: the modal state of
-    /// [`BridgeSubsystem::save_modal_state`], then the inputs and outputs (what
-    /// `save_state` stores).
+    /// [`BridgeSubsystem::save_modal_state`], then the inputs and outputs, the outputs and
+    /// monitors of the previous point and the step since (what `save_state` stores).
     pub fn snapshot(&self, into: &mut Vec<f64>) {
         self.save_modal_state(into);
         into.extend_from_slice(&self.inputs);
         into.extend_from_slice(&self.outputs);
+        into.extend_from_slice(&self.prev_outputs);
+        into.extend_from_slice(&self.prev_mon);
+        into.push(self.prev_h);
     }
 
     /// Copy of the modal state alone (time, modal coordinates, monitors and their filters;
@@ -52,21 +55,42 @@ impl BridgeSubsystem {
         pos
     }
 
+    /// Number of values [`BridgeSubsystem::snapshot`] writes.
+    fn snapshot_len(&self) -> usize {
+        1 + self.q.len()
+            + self.qd.len()
+            + self.qdd.len()
+            + self.mon.len()
+            + self.mon_peak.len()
+            + 4 * self.mon_filter.len()
+            + self.inputs.len()
+            + self.outputs.len()
+            + self.prev_outputs.len()
+            + self.prev_mon.len()
+            + 1
+    }
+
     /// Restore a [`BridgeSubsystem::snapshot`].
     pub fn restore_snapshot(&mut self, from: &[f64]) {
         let mut pos = self.restore_modal_state(from);
-        for v in [&mut self.inputs, &mut self.outputs] {
+        for v in [
+            &mut self.inputs,
+            &mut self.outputs,
+            &mut self.prev_outputs,
+            &mut self.prev_mon,
+        ] {
             let n = v.len();
             v.copy_from_slice(&from[pos..pos + n]);
             pos += n;
         }
+        self.prev_h = from[pos];
     }
 
     /// The whole state as bytes (`save_state`): the snapshot, then the parameters.
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
         let mut w = StateWriter::new(out, TAG, VERSION);
         w.bool(self.built.is_some());
-        let mut flat = Vec::new();
+        let mut flat = Vec::with_capacity(self.snapshot_len());
         self.snapshot(&mut flat);
         w.f64s(&flat);
         w.f64(self.speed.kmh())
@@ -112,13 +136,11 @@ impl BridgeSubsystem {
                 "state was saved with other parameters".into(),
             ));
         }
-        let mut probe = Vec::new();
-        self.snapshot(&mut probe);
-        if probe.len() != flat.len() {
+        if self.snapshot_len() != flat.len() {
             return Err(SubsystemError::State(format!(
                 "state holds {} values, model has {}",
                 flat.len(),
-                probe.len()
+                self.snapshot_len()
             )));
         }
         self.restore_snapshot(&flat);

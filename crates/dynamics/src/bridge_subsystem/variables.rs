@@ -53,6 +53,9 @@ pub(super) fn default_speed() -> Speed {
     Speed::any_kmh(DEFAULT_SPEED_KMH)
 }
 
+/// A family of monitored outputs: its name, its (output, unit) pairs, how many members.
+type MonitorFamily = (&'static str, &'static [Named], usize);
+
 /// Monitor slots of `max_spans` spans: 4 per span, 2 per pier.
 pub(super) fn monitor_count(max_spans: usize) -> usize {
     SPAN_OUT.len() * max_spans + PIER_OUT.len() * max_spans.saturating_sub(1)
@@ -126,7 +129,7 @@ pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<
     );
     // Monitored responses: every span's, then every pier's, each with its running peak.
     let mut slot = 0;
-    let families: [(&str, &[Named], usize); 2] = [
+    let families: [MonitorFamily; 2] = [
         ("span", &SPAN_OUT, max_spans),
         ("pier", &PIER_OUT, max_spans.saturating_sub(1)),
     ];
@@ -334,6 +337,27 @@ impl Subsystem for BridgeSubsystem {
         Ok(())
     }
 
+    fn can_interpolate_inputs(&self) -> bool {
+        true
+    }
+
+    fn max_output_derivative_order(&self) -> u32 {
+        1
+    }
+
+    fn set_real_input_derivatives(&mut self, vr: &[u32], order: u32, values: &[f64]) -> Result<()> {
+        self.set_input_derivatives(vr, order, values)
+    }
+
+    fn get_real_output_derivatives(
+        &self,
+        vr: &[u32],
+        order: u32,
+        values: &mut [f64],
+    ) -> Result<()> {
+        self.output_derivatives(vr, order, values)
+    }
+
     fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         self.t = start_time;
         self.stop_time_hint = stop_time;
@@ -352,6 +376,7 @@ impl Subsystem for BridgeSubsystem {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         curvebridge_cosim::check_step(self.built.is_some(), t, h)?;
+        self.begin_step(h);
         self.advance(h);
         self.compute_outputs();
         self.update_monitors(h);
@@ -371,7 +396,9 @@ impl Subsystem for BridgeSubsystem {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
-        self.read_state(bytes)
+        self.read_state(bytes)?;
+        self.clear_input_derivatives();
+        Ok(())
     }
 
     fn reset(&mut self) -> Result<()> {

@@ -31,7 +31,9 @@
 //! | `variables` | the variable table and the `Subsystem` interface |
 //! | `window` | building the vehicles, equilibrium, stepping a vehicle through the dynamic window |
 //! | `state` | FMU state save/restore |
+//! | `derivatives` | input derivatives (extrapolated rails over a step) and output derivatives |
 
+mod derivatives;
 mod state;
 mod variables;
 mod window;
@@ -45,7 +47,7 @@ use curvebridge_cosim::{VarTable, VrBlock};
 use variables::Role;
 
 const TAG: [u8; 4] = *b"CBTR";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 
 /// Where a vehicle is relative to the dynamic window (module doc).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -71,6 +73,27 @@ impl Phase {
             .into_iter()
             .find(|p| p.code() == x)
     }
+}
+
+/// Static axle load of each wheelset of `consist` (N).
+fn axle_loads_of(consist: &Consist) -> Vec<f64> {
+    let mut out = Vec::new();
+    for v in &consist.vehicles {
+        let p0 = crate::vehicle::model::static_wheel_load(v);
+        out.extend(std::iter::repeat_n(2.0 * p0, v.n_wheelsets()));
+    }
+    out
+}
+
+/// A vehicle's last step (window module doc): its end time, rails, start and end states
+/// and loads.
+#[derive(Debug, Clone)]
+struct Memo {
+    t_end: f64,
+    rails: Vec<RailInput>,
+    before: VehicleState,
+    after: VehicleState,
+    loads: Vec<WheelsetLoad>,
 }
 
 /// Default bounds of the dynamic window (m): effectively unbounded.
@@ -102,6 +125,19 @@ pub struct TrainSubsystem {
     loads: Vec<WheelsetLoad>,
     /// First loss of contact of each wheel that lost it (at most `MAX_CONTACT_LOSSES`).
     contact_losses: Vec<ContactLoss>,
+    /// Derivatives (order 1 and 2) of the rail inputs for the next step only, flat as
+    /// `rails` (`derivatives`).
+    rail_d1: Vec<f64>,
+    rail_d2: Vec<f64>,
+    has_input_derivatives: bool,
+    /// Loads and running peaks at the previous communication point and the step since
+    /// (output derivatives by backward difference).
+    prev_loads: Vec<[f64; 3]>,
+    prev_peaks: [f64; 5],
+    prev_h: f64,
+    /// Per vehicle, its last step once a state has been restored (`memo_on`).
+    memo: Vec<Option<Memo>>,
+    memo_on: bool,
     /// Value references of `rails` (as flat `f64`s) and of the wheelset outputs (s, Fy,
     /// Fz, Mx per wheelset).
     input_block: VrBlock,
@@ -124,7 +160,8 @@ impl TrainSubsystem {
             k += v.n_wheelsets();
         }
         let n = offsets.len();
-        let table = variables::table(n);
+        let axle = axle_loads_of(&consist);
+        let table = variables::table(&axle);
         let first = |names: &[&str]| format!("wheelset[0].{}", names[0]);
         let input_block = table.block(&first(&WHEELSET_OUTPUTS), WHEELSET_OUTPUTS.len() * n);
         let output_block = table.block(&first(&WHEELSET_INPUTS), WHEELSET_INPUTS.len() * n);
@@ -148,6 +185,14 @@ impl TrainSubsystem {
             rails: vec![RailInput::default(); n],
             loads: vec![WheelsetLoad::default(); n],
             contact_losses: Vec::new(),
+            rail_d1: vec![0.0; 8 * n],
+            rail_d2: vec![0.0; 8 * n],
+            has_input_derivatives: false,
+            prev_loads: vec![[0.0; 3]; n],
+            prev_peaks: [0.0; 5],
+            prev_h: 0.0,
+            memo: Vec::new(),
+            memo_on: false,
             input_block,
             output_block,
             h: 1e-3,
@@ -189,12 +234,7 @@ impl TrainSubsystem {
 
     /// Static axle load of each wheelset (N).
     pub fn axle_loads(&self) -> Vec<f64> {
-        let mut out = Vec::new();
-        for v in &self.consist.vehicles {
-            let p0 = crate::vehicle::model::static_wheel_load(v);
-            out.extend(std::iter::repeat_n(2.0 * p0, v.n_wheelsets()));
-        }
-        out
+        axle_loads_of(&self.consist)
     }
 
     /// Vehicle index of wheelset j.
@@ -219,6 +259,18 @@ impl TrainSubsystem {
         self.vehicles
             .iter()
             .fold(SafetyPeaks::default(), |a, v| a.max(v.state.peaks))
+    }
+
+    /// The running peaks as the `train.*_peak` outputs, in their order.
+    pub(super) fn peak_values(&self) -> [f64; 5] {
+        let p = self.safety_peaks();
+        [
+            p.derailment_coefficient,
+            p.wheel_unloading,
+            p.wheelset_lateral_force_n,
+            p.carbody_lateral_acc,
+            p.carbody_vertical_acc,
+        ]
     }
 
     /// The rail inputs as one flat array in value-reference order (8 per wheelset, the
