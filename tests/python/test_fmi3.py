@@ -98,8 +98,10 @@ def test_fmpy_simulates_each_fmi3_fmu_as_its_fmi2_twin(fmi2, fmi3, name):
 
 
 def run(system, algorithm, stop, out):
+    # FMI 3.0 co-simulation has no input derivatives: both pairs are coupled with held
+    # inputs (--extrapolation 0), the one coupling the two versions share.
     r = cosim(system, "--step", "0.001", "--stop", repr(stop), "--algorithm", algorithm,
-              "--tolerance", "1e-4", "--out", str(out), "--json")
+              "--tolerance", "1e-4", "--extrapolation", "0", "--out", str(out), "--json")
     return json.loads(r.stdout), read_csv(out)
 
 

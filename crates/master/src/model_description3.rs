@@ -72,6 +72,10 @@ fn parse_text(xml: &str, origin: &str) -> Result<ModelDescription, String> {
                 .unwrap_or(false),
             can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state.unwrap_or(false),
             can_serialize_fmu_state: cs.can_serialize_fmu_state.unwrap_or(false),
+            // FMI 3.0 co-simulation has no input derivatives, and the FMI 3.0 importer
+            // does not read output derivatives: the master extrapolates nothing into it.
+            can_interpolate_inputs: false,
+            max_output_derivative_order: 0,
         },
         default_experiment: DefaultExperiment {
             start_time: de.start_time,
@@ -277,6 +281,7 @@ impl Untyped {
             },
             description: self.description.unwrap_or_default(),
             dependencies: None,
+            nominal: None,
         })
     }
 }
