@@ -231,7 +231,8 @@ pub fn read_entry(fmu: &Path, name: &str) -> Result<Vec<u8>> {
 
 fn open_zip(fmu: &Path) -> Result<zip::ZipArchive<std::fs::File>> {
     let file = std::fs::File::open(fmu).map_err(|e| Error::io("open", fmu, e))?;
-    zip::ZipArchive::new(file).map_err(|e| Error::zip("not a zip archive", fmu, e))
+    zip::ZipArchive::new(file)
+        .map_err(|e| Error::zip("not a valid FMU (not a zip archive)", fmu, e))
 }
 
 /// Names and compression methods (0 store, 8 deflate) of the entries of an `.fmu`.

@@ -4,12 +4,22 @@
 use crate::error::Error;
 use std::path::{Path, PathBuf};
 
-/// Extract the zip archive `path` into a new temporary directory named `prefix…`.
+/// Extract the zip archive `path` into a new temporary directory named `prefix…`. A file
+/// that is no zip archive is reported as not being an SSP archive or not a valid FMU, by
+/// its extension.
 pub fn unzip_to_tempdir(path: &Path, prefix: &str) -> crate::Result<tempfile::TempDir> {
+    let what = match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("ssp") => "not an SSP archive",
+        _ => "not a valid FMU",
+    };
     let file = std::fs::File::open(path)
         .map_err(|e| Error::Archive(format!("cannot open {}: {e}", path.display())))?;
-    let mut zip = zip::ZipArchive::new(file)
-        .map_err(|e| Error::Archive(format!("{}: not a valid zip archive: {e}", path.display())))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| {
+        Error::Archive(format!(
+            "{}: {what} (not a zip archive: {e})",
+            path.display()
+        ))
+    })?;
     let tmp = tempfile::Builder::new()
         .prefix(prefix)
         .tempdir()
