@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_bridge" guid="{d03a24f3-2645-df7a-b4f0-3ab92c7062bd}" description="curvebridge track–bridge subsystem: route, track irregularity and a multi-span bridge on a curve (modal superposition), loaded by the wheel–rail forces of N wheelsets" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="bridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_bridge" guid="{c50736a9-79ba-1c97-9742-c76b04e34755}" description="curvebridge track–bridge subsystem: route, track irregularity and a multi-span bridge on a curve (modal superposition), loaded by the wheel–rail forces of N wheelsets" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="bridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
