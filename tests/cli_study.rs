@@ -56,7 +56,10 @@ fn quick_study_schema_resume_and_shards() {
     let dataset = read(&Path::new(&whole).join("dataset.csv"));
     let header = dataset.lines().next().unwrap();
     assert!(header.starts_with("bridge_id,speed_kmh,span_m,pier_height_m,radius_m,"));
-    assert!(header.ends_with(",midspan_lateral_disp_mm,pier_top_lateral_disp_mm,midspan_lateral_acc_m_s2,midspan_vertical_acc_m_s2,ratio_midspan_lateral_disp,ratio_pier_top_lateral_disp,ratio_lateral_acc,ratio_vertical_acc,max_ratio,level"));
+    assert!(header.contains(",midspan_lateral_disp_mm,pier_top_lateral_disp_mm,midspan_lateral_acc_m_s2,midspan_vertical_acc_m_s2,ratio_midspan_lateral_disp,ratio_pier_top_lateral_disp,ratio_lateral_acc,ratio_vertical_acc,midspan_lateral_disp_max_mm,"));
+    // The raw extremes and both readings are kept (relabelling), then the realisation
+    // statistics and the label.
+    assert!(header.ends_with(",max_ratio_max_abs,max_ratio_half_peak_to_peak,realisations,exceedance_share,ln_spread,max_ratio,level"));
     assert_eq!(dataset.lines().count(), 1 + 8);
     assert!(Path::new(&whole).join("report.md").is_file());
     assert!(Path::new(&whole).join("cases/B04@80kmh.json").is_file());
@@ -188,10 +191,10 @@ fn quick_study_with_the_solver() {
     let dataset = read(&out.join("dataset.csv"));
     let mut lines = dataset.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(header.len(), 33);
+    assert_eq!(header.len(), 46);
     assert_eq!(
-        (header[0], header[1], header[32]),
-        ("bridge_id", "speed_kmh", "level")
+        (header[0], header[1], header[44], header[45]),
+        ("bridge_id", "speed_kmh", "max_ratio", "level")
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').skip(1).map(|v| v.parse().unwrap()).collect())
@@ -201,7 +204,7 @@ fn quick_study_with_the_solver() {
         // Every feature and response is finite; frequencies positive; level = ⌊10·max ratio⌋.
         assert!(r.iter().all(|v| v.is_finite()), "{r:?}");
         assert!(r[4..22].iter().all(|&f| f > 0.0), "{r:?}");
-        let (max_ratio, level) = (r[30], r[31]);
+        let (max_ratio, level) = (r[43], r[44]);
         assert_eq!(level, (10.0 * max_ratio + 1e-9).floor().min(10.0));
     }
     let svg = t.path().join("field.svg");
