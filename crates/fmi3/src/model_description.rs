@@ -228,6 +228,12 @@ fn write_variable<W: std::io::Write>(w: &mut Writer<W>, v: &Variable) -> XmlResu
     if let Some(u) = &v.unit {
         attrs.push(("unit", u.clone()));
     }
+    if let Some(x) = v
+        .nominal
+        .filter(|x| v.var_type == VarType::Real && *x > 0.0)
+    {
+        attrs.push(("nominal", num(x)));
+    }
     let tag = match v.var_type {
         VarType::Real => "Float64",
         VarType::Integer => "Int32",

@@ -169,6 +169,9 @@ struct RawTyped {
     start: Option<String>,
     #[serde(rename = "@unit", default)]
     unit: Option<String>,
+    /// Float64 `nominal`: the scale of the value (the master's convergence measure).
+    #[serde(rename = "@nominal", default)]
+    nominal: Option<f64>,
     /// `<Start value>` of String (and Binary) variables.
     #[serde(rename = "Start", default)]
     start_elements: Vec<RawStart>,
@@ -209,6 +212,7 @@ struct Untyped {
     initial: Option<String>,
     start: Option<String>,
     unit: Option<String>,
+    nominal: Option<f64>,
     dimensions: usize,
 }
 
@@ -225,6 +229,7 @@ impl RawTyped {
             variability: self.variability,
             initial: self.initial,
             unit: self.unit,
+            nominal: self.nominal,
             dimensions: self.dimensions.len(),
         }
     }
@@ -281,7 +286,11 @@ impl Untyped {
             },
             description: self.description.unwrap_or_default(),
             dependencies: None,
-            nominal: None,
+            nominal: if var_type == VarType::Real {
+                self.nominal
+            } else {
+                None
+            },
         })
     }
 }
