@@ -16,10 +16,15 @@ use curvebridge_cosim::{Result, SubsystemError};
 impl TrainSubsystem {
     pub(super) fn build(&mut self, h: f64) -> Result<()> {
         let v = self.speed.m_s();
-        let mut vehicles = Vec::with_capacity(self.consist.vehicles.len());
+        let mut vehicles: Vec<Vehicle> = Vec::with_capacity(self.consist.vehicles.len());
         for (i, p) in self.consist.vehicles.iter().enumerate() {
-            let mut veh = Vehicle::new(p, v, h)
-                .map_err(|e| SubsystemError::Initialization(format!("vehicle {i}: {e}")))?;
+            // Equal vehicles share one model (matrices and operators): one copy in cache.
+            let twin = self.consist.vehicles[..i].iter().position(|q| q == p);
+            let mut veh = match twin {
+                Some(k) => vehicles[k].fresh(),
+                None => Vehicle::new(p, v, h)
+                    .map_err(|e| SubsystemError::Initialization(format!("vehicle {i}: {e}")))?,
+            };
             if let Some(old) = self.vehicles.get(i) {
                 veh.state = old.state.clone();
             }

@@ -20,15 +20,15 @@ impl Vehicle {
         }
         self.assemble_force(still, false);
         resid.copy_from_slice(&self.force);
-        let nf = self.nf;
-        matvec_add(&self.kff.a, nf, nf, &self.state.u, resid, -1.0);
+        let nf = self.m.nf;
+        matvec_add(&self.m.kff.a, nf, nf, &self.state.u, resid, -1.0);
         resid.iter().fold(0.0f64, |m, x| m.max(x.abs()))
     }
 
     /// Put the vehicle in static / steady-curving equilibrium on rails `rails` (rail
     /// velocities ignored): K u = F(u) by fixed-point iteration on the contact terms.
     pub fn equilibrate(&mut self, rails: &[RailInput]) -> Result<(), DynamicsError> {
-        let nf = self.nf;
+        let nf = self.m.nf;
         {
             let st = &mut self.state;
             st.u.fill(0.0);
@@ -63,7 +63,7 @@ impl Vehicle {
         let mut resid = vec![0.0; nf];
         let mut norm = self.residual(&still, &mut resid);
         for _ in 0..200 {
-            let mut kt = self.kff.clone();
+            let mut kt = self.m.kff.clone();
             for (w, r) in still.iter().enumerate() {
                 let i = self.wheelset_lateral(w);
                 let base = WheelsetKinematics {
@@ -73,9 +73,9 @@ impl Vehicle {
                     vpsi: 0.0,
                     roll: r.roll,
                     curvature: r.curvature,
-                    speed: self.speed,
+                    speed: self.m.speed,
                 };
-                let f0 = self.contact.forces(&base, self.fyt[w], self.fyd[w]);
+                let f0 = self.m.contact.forces(&base, self.fyt[w], self.fyd[w]);
                 for (col, d) in [(0usize, 1e-7), (1usize, 1e-8)] {
                     let mut kin = base;
                     if col == 0 {
@@ -83,11 +83,11 @@ impl Vehicle {
                     } else {
                         kin.psi += d
                     }
-                    let f1 = self.contact.forces(&kin, self.fyt[w], self.fyd[w]);
+                    let f1 = self.m.contact.forces(&kin, self.fyt[w], self.fyd[w]);
                     let dfz = (f1.fz - f0.fz) / d;
                     let dmy = (f1.my - f0.my) / d;
-                    kt.add(i, i + col, -(self.k_nom[col] + dfz));
-                    kt.add(i + 1, i + col, -(self.k_nom[2 + col] + dmy));
+                    kt.add(i, i + col, -(self.m.k_nom[col] + dfz));
+                    kt.add(i + 1, i + col, -(self.m.k_nom[2 + col] + dmy));
                 }
             }
             let kinv = kt.inverse().ok_or_else(|| {
@@ -115,7 +115,7 @@ impl Vehicle {
             }
             let diff = du.iter().fold(0.0f64, |m, d| m.max(alpha * d.abs()));
             let scale = self.state.u.iter().fold(1e-3f64, |m, u| m.max(u.abs()));
-            if diff <= 1e-12 * scale || norm <= 1e-9 * self.p0 {
+            if diff <= 1e-12 * scale || norm <= 1e-9 * self.m.p0 {
                 converged = true;
                 break;
             }
@@ -130,9 +130,9 @@ impl Vehicle {
         // Consistent (zero) accelerations: K u = F at equilibrium.
         self.assemble_force(&still, false);
         let mut r = self.force.clone();
-        matvec_add(&self.kff.a, nf, nf, &self.state.u, &mut r, -1.0);
+        matvec_add(&self.m.kff.a, nf, nf, &self.state.u, &mut r, -1.0);
         let res = r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let fscale = self.p0;
+        let fscale = self.m.p0;
         if res > 1e-6 * fscale {
             return Err(DynamicsError::Invalid(format!(
                 "{}: equilibrium residual {res} N",

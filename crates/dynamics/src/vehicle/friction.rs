@@ -9,11 +9,10 @@
 
 use super::model::{Coord, FrictionUnit};
 
+/// Σ w·x[g] over the terms of `c`, in their order, over one array of every coordinate.
 #[inline]
-fn eval(c: &Coord, nf: usize, x: &[f64], xp: &[f64]) -> f64 {
-    c.iter()
-        .map(|&(g, w)| w * if g < nf { x[g] } else { xp[g - nf] })
-        .sum()
+fn eval(c: &Coord, x: &[f64]) -> f64 {
+    c.iter().map(|&(g, w)| w * x[g]).sum()
 }
 
 /// Smoothed sign x/√(1 + x²).
@@ -22,24 +21,31 @@ pub fn smooth_sign(x: f64) -> f64 {
     x / (1.0 + x * x).sqrt()
 }
 
-/// Generalised friction forces of `units` at displacements `x` = [u, up] and
-/// velocities `xd` = [v, vp] (free, prescribed): `out(global index, force)` for each.
+/// Generalised friction forces of `units` at displacements `x` and velocities `xd`, each
+/// over every coordinate (free, then prescribed): `out(global index, force)` for each.
 #[inline]
 pub(crate) fn add_forces(
     units: &[FrictionUnit],
-    nf: usize,
-    x: [&[f64]; 2],
-    xd: [&[f64]; 2],
+    x: &[f64],
+    xd: &[f64],
     mut out: impl FnMut(usize, f64),
 ) {
     for fu in units {
-        let n = (fu.load0 + fu.load_rate * eval(&fu.load, nf, x[0], x[1])).max(0.0);
-        let vs = eval(&fu.slide, nf, xd[0], xd[1]);
+        let n = (fu.load0 + fu.load_rate * eval(&fu.load, x)).max(0.0);
+        let vs = eval(&fu.slide, xd);
         let force = -fu.ratio * n * smooth_sign(vs / fu.v_eps);
         for &(g, w) in &fu.slide {
             out(g, w * force);
         }
     }
+}
+
+/// Scratch for [`add_at_state`]: the state's displacements and velocities gathered into
+/// one array each (free, then prescribed), so that every term is one indexed load.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Gathered {
+    x: Vec<f64>,
+    xd: Vec<f64>,
 }
 
 /// [`add_forces`] at the state `st`, the free part added to `free` and the prescribed
@@ -48,16 +54,23 @@ pub(crate) fn add_at_state(
     units: &[FrictionUnit],
     nf: usize,
     st: &super::VehicleState,
+    scratch: &mut Gathered,
     mut free: Option<&mut [f64]>,
     mut presc: Option<&mut [f64]>,
 ) {
-    add_forces(units, nf, [&st.u, &st.up], [&st.v, &st.vp], |g, x| {
+    let Gathered { x, xd } = scratch;
+    for (all, (a, b)) in [(&mut *x, (&st.u, &st.up)), (&mut *xd, (&st.v, &st.vp))] {
+        all.clear();
+        all.extend_from_slice(a);
+        all.extend_from_slice(b);
+    }
+    add_forces(units, x, xd, |g, f| {
         if g < nf {
-            if let Some(f) = free.as_deref_mut() {
-                f[g] += x;
+            if let Some(free) = free.as_deref_mut() {
+                free[g] += f;
             }
         } else if let Some(p) = presc.as_deref_mut() {
-            p[g - nf] += x;
+            p[g - nf] += f;
         }
     });
 }
@@ -92,7 +105,7 @@ mod tests {
         };
         let mut f = [0.0; 2];
         let u = [-0.01, 0.0]; // bolster 10 mm down: nest load 1e5 + 4e4 N
-        add_forces(&[unit], 2, [&u, &[]], [&[1.0, 0.0], &[]], |g, x| f[g] += x);
+        add_forces(&[unit], &u, &[1.0, 0.0], |g, x| f[g] += x);
         let full = 0.1 * 1.4e5;
         assert!((f[0] + full).abs() < 1e-6 * full, "{f:?}");
         assert!((f[1] - full).abs() < 1e-6 * full, "{f:?}");

@@ -71,11 +71,14 @@ struct Block {
     op: Panels,
 }
 
-/// One vehicle ready to integrate at a fixed speed and step.
-#[derive(Debug, Clone)]
-pub struct Vehicle {
-    pub params: VehicleParams,
+/// What a vehicle's integration needs and never changes: its matrices, Newmark operators,
+/// contact constants and friction elements, for one speed and step. Vehicles of equal
+/// parameters share one (`Vehicle::clone`), so a train of many equal wagons keeps one
+/// copy of these in the cache.
+#[derive(Debug)]
+struct Model {
     nf: usize,
+    np: usize,
     nw: usize,
     /// Free index of wheelset 0's lateral coordinate.
     ws_base: usize,
@@ -102,6 +105,15 @@ pub struct Vehicle {
     friction: Vec<FrictionUnit>,
     /// Static wheel load P₀ (N).
     p0: f64,
+}
+
+/// One vehicle ready to integrate at a fixed speed and step: its shared [`Model`], its
+/// state and its scratch. A clone shares the model and copies the state.
+#[derive(Debug, Clone)]
+pub struct Vehicle {
+    pub params: VehicleParams,
+    m: std::sync::Arc<Model>,
+    friction_scratch: friction::Gathered,
     pub state: VehicleState,
     /// Scratch.
     force: Vec<f64>,
@@ -242,22 +254,9 @@ impl Vehicle {
                 params.name
             )));
         }
-        let state = VehicleState {
-            u: vec![0.0; nf],
-            v: vec![0.0; nf],
-            a: vec![0.0; nf],
-            up: vec![0.0; np],
-            vp: vec![0.0; np],
-            rail_z: vec![0.0; nw],
-            rail_vz: vec![0.0; nw],
-            fz: vec![0.0; nw],
-            my: vec![0.0; nw],
-            ap: vec![0.0; np],
-            peaks: SafetyPeaks::default(),
-        };
-        Ok(Vehicle {
-            params: params.clone(),
+        let model = Model {
             nf,
+            np,
             nw,
             ws_base: layout.ws_base,
             speed,
@@ -277,16 +276,11 @@ impl Vehicle {
             bodies: layout.bodies,
             friction: layout.friction,
             p0,
-            state,
-            force: vec![0.0; nf],
-            ustar: vec![0.0; nf],
-            vstar: vec![0.0; nf],
-            fp: vec![0.0; np],
-            loads: vec![WheelsetLoad::default(); nw],
-            fyt: vec![0.0; nw],
-            fyd: vec![0.0; nw],
-            lost: vec![0; nw],
-        })
+        };
+        Ok(Vehicle::from_model(
+            params.clone(),
+            std::sync::Arc::new(model),
+        ))
     }
 
     /// The explicit friction law is stable while its steepest rate c = μ_r N₀/v_ε obeys
@@ -319,14 +313,39 @@ impl Vehicle {
         Ok(())
     }
 
+    /// A vehicle of the same model (shared, not rebuilt) at rest: what `Vehicle::new`
+    /// with the same parameters, speed and step gives.
+    pub fn fresh(&self) -> Vehicle {
+        Vehicle::from_model(self.params.clone(), self.m.clone())
+    }
+
+    /// A vehicle of `model` at rest, with its scratch.
+    fn from_model(params: VehicleParams, m: std::sync::Arc<Model>) -> Vehicle {
+        let (nf, np, nw) = (m.nf, m.np, m.nw);
+        Vehicle {
+            params,
+            m,
+            friction_scratch: friction::Gathered::default(),
+            state: VehicleState::at_rest(nf, np, nw),
+            force: vec![0.0; nf],
+            ustar: vec![0.0; nf],
+            vstar: vec![0.0; nf],
+            fp: vec![0.0; np],
+            loads: vec![WheelsetLoad::default(); nw],
+            fyt: vec![0.0; nw],
+            fyd: vec![0.0; nw],
+            lost: vec![0; nw],
+        }
+    }
+
     /// Number of wheelsets.
     pub fn n_wheelsets(&self) -> usize {
-        self.nw
+        self.m.nw
     }
 
     /// Static wheel load P₀ (N).
     pub fn static_wheel_load(&self) -> f64 {
-        self.p0
+        self.m.p0
     }
 
     /// Wheels whose tight contact would have needed tension (vertical load < 0) at the
@@ -343,7 +362,7 @@ impl Vehicle {
 
     /// Free index of wheelset k's lateral coordinate (its yaw is the next one).
     pub(crate) fn wheelset_lateral(&self, k: usize) -> usize {
-        self.ws_base + 2 * k
+        self.m.ws_base + 2 * k
     }
 
     /// Mean curvature and cant angle over `n` wheelsets from `first`.
@@ -359,11 +378,11 @@ impl Vehicle {
     /// Curving (seed eq. 9–10), friction and nominal-creep right-hand side for the free
     /// coordinates, plus the coupling to the prescribed rail motion, into `self.force`.
     fn assemble_force(&mut self, rails: &[RailInput], with_velocity: bool) {
-        let v2 = self.speed * self.speed;
-        let nf = self.nf;
+        let v2 = self.m.speed * self.m.speed;
+        let nf = self.m.nf;
         let f = &mut self.force;
         f.fill(0.0);
-        for b in &self.bodies {
+        for b in &self.m.bodies {
             let (rho, gam) = Self::mean_geometry(rails, b.first_wheelset, b.n_wheelsets);
             let (sg, cg) = sin_cos_small(gam);
             let lat = b.mass * (rho * v2 - G * sg);
@@ -383,13 +402,20 @@ impl Vehicle {
         if with_velocity {
             // The prescribed part of the friction forces goes to the wheel loads (in
             // `prescribed_loads`); here only the free part.
-            friction::add_at_state(&self.friction, nf, st, Some(f), None);
+            friction::add_at_state(
+                &self.m.friction,
+                nf,
+                st,
+                &mut self.friction_scratch,
+                Some(f),
+                None,
+            );
         }
         for (w, r) in rails.iter().enumerate() {
-            let i = self.ws_base + 2 * w;
+            let i = self.m.ws_base + 2 * w;
             // Contact at the last state, shifted linearly to the new rail position.
             let dz = r.z - st.rail_z[w];
-            let (c, k) = (&self.c_nom, &self.k_nom);
+            let (c, k) = (&self.m.c_nom, &self.m.k_nom);
             let q = [st.u[i] + dz, st.u[i + 1]];
             f[i] += st.fz[w] + k[0] * q[0] + k[1] * q[1];
             f[i + 1] += st.my[w] + k[2] * q[0] + k[3] * q[1];
@@ -405,13 +431,13 @@ impl Vehicle {
             up[2 * w] = r.y;
             up[2 * w + 1] = r.roll;
         }
-        self.k_fp.sub_from(&up, f);
+        self.m.k_fp.sub_from(&up, f);
         if with_velocity {
             for (w, r) in rails.iter().enumerate() {
                 up[2 * w] = r.vy;
                 up[2 * w + 1] = r.vroll;
             }
-            self.c_fp.sub_from(&up, f);
+            self.m.c_fp.sub_from(&up, f);
         }
         self.fp = up;
     }
@@ -421,11 +447,18 @@ impl Vehicle {
     /// fp = M_pp a_p − (suspension + friction + cant forces on the prescribed bodies).
     fn prescribed_loads(&mut self, rails: &[RailInput], ap: Option<&[f64]>) {
         let st = &self.state;
-        let nf = self.nf;
+        let nf = self.m.nf;
         let fp = &mut self.fp;
         fp.fill(0.0);
-        friction::add_at_state(&self.friction, nf, st, None, Some(fp));
-        for b in &self.bodies {
+        friction::add_at_state(
+            &self.m.friction,
+            nf,
+            st,
+            &mut self.friction_scratch,
+            None,
+            Some(fp),
+        );
+        for b in &self.m.bodies {
             if b.vertical.iter().all(|&(g, _)| g < nf) {
                 continue;
             }
@@ -437,16 +470,16 @@ impl Vehicle {
                 }
             }
         }
-        self.k_pf.sub_from(&st.u, fp);
-        self.k_pp.sub_from(&st.up, fp);
-        self.c_pf.sub_from(&st.v, fp);
-        self.c_pp.sub_from(&st.vp, fp);
+        self.m.k_pf.sub_from(&st.u, fp);
+        self.m.k_pp.sub_from(&st.up, fp);
+        self.m.c_pf.sub_from(&st.v, fp);
+        self.m.c_pp.sub_from(&st.vp, fp);
         // fp holds the forces on the prescribed bodies; the rails carry M_pp a_p − fp.
         for x in fp.iter_mut() {
             *x = -*x;
         }
         if let Some(a) = ap {
-            self.m_pp.add_to(a, fp);
+            self.m.m_pp.add_to(a, fp);
         }
     }
 
@@ -461,8 +494,8 @@ impl Vehicle {
         let b = p.wheel.contact_semi_spacing_m;
         let mut peaks = st.peaks;
         for (w, r) in rails.iter().enumerate() {
-            let i = self.ws_base + 2 * w;
-            let fy_total = 2.0 * self.p0 + fp[2 * w];
+            let i = self.m.ws_base + 2 * w;
+            let fy_total = 2.0 * self.m.p0 + fp[2 * w];
             let fy_diff = (fp[2 * w + 1] + r0 * st.fz[w]) / b;
             let kin = WheelsetKinematics {
                 y: st.u[i] - r.z,
@@ -471,11 +504,11 @@ impl Vehicle {
                 vpsi: st.v[i + 1],
                 roll: r.roll,
                 curvature: r.curvature,
-                speed: self.speed,
+                speed: self.m.speed,
             };
             self.fyt[w] = fy_total;
             self.fyd[w] = fy_diff;
-            let cf: ContactForces = self.contact.forces(&kin, fy_total, fy_diff);
+            let cf: ContactForces = self.m.contact.forces(&kin, fy_total, fy_diff);
             st.fz[w] = cf.fz;
             st.my[w] = cf.my;
             st.rail_z[w] = r.z;
@@ -493,7 +526,7 @@ impl Vehicle {
                 } else {
                     lost |= 1 << j;
                 }
-                unl = unl.max((self.p0 - pj.max(0.0)) / self.p0);
+                unl = unl.max((self.m.p0 - pj.max(0.0)) / self.m.p0);
             }
             self.loads[w] = WheelsetLoad {
                 fy: -(cf.wheel_fy[0] + cf.wheel_fy[1]),
@@ -515,7 +548,7 @@ impl Vehicle {
     /// (prescribed vertical and roll rates, lateral velocity), so that integration started
     /// from here on irregular track does not begin with a creep or inertia kick.
     pub fn adopt_rail_velocities(&mut self, rails: &[RailInput]) {
-        let base = self.ws_base;
+        let base = self.m.ws_base;
         let st = &mut self.state;
         for (w, r) in rails.iter().enumerate() {
             st.vp[2 * w] = r.vy;
@@ -527,16 +560,16 @@ impl Vehicle {
 
     /// Advance one step `h` to the rail inputs `rails` (values at the end of the step).
     pub fn step(&mut self, rails: &[RailInput]) {
-        let h = self.h;
+        let h = self.m.h;
         self.assemble_force(rails, true);
         let st = &mut self.state;
-        for i in 0..self.nf {
+        for i in 0..self.m.nf {
             self.vstar[i] = st.v[i] + 0.5 * h * st.a[i];
             self.ustar[i] = st.u[i] + h * st.v[i] + 0.25 * h * h * st.a[i];
         }
         let mut x = [0.0f64; 3 * 64];
         let mut acc = [0.0f64; 64];
-        for b in &self.blocks {
+        for b in &self.m.blocks {
             let n = b.idx.len();
             for (l, &g) in b.idx.iter().enumerate() {
                 x[l] = self.force[g];
@@ -549,7 +582,7 @@ impl Vehicle {
                 st.a[g] = a;
             }
         }
-        for i in 0..self.nf {
+        for i in 0..self.m.nf {
             st.v[i] = self.vstar[i] + 0.5 * h * st.a[i];
             st.u[i] = self.ustar[i] + 0.25 * h * h * st.a[i];
         }
@@ -574,7 +607,7 @@ impl Vehicle {
         let (al, av) = (st.a[0].abs(), st.a[1].abs());
         st.peaks.carbody_lateral_acc = st.peaks.carbody_lateral_acc.max(al);
         st.peaks.carbody_vertical_acc = st.peaks.carbody_vertical_acc.max(av);
-        self.update_contact(rails, Some(&ap[..2 * self.nw]));
+        self.update_contact(rails, Some(&ap[..2 * self.m.nw]));
     }
 }
 

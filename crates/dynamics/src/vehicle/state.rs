@@ -80,6 +80,26 @@ pub struct VehicleState {
     pub peaks: SafetyPeaks,
 }
 
+impl VehicleState {
+    /// At rest: every coordinate, rate and force zero, no peaks yet (`nf` free and `np`
+    /// prescribed coordinates, `nw` wheelsets).
+    pub fn at_rest(nf: usize, np: usize, nw: usize) -> VehicleState {
+        VehicleState {
+            u: vec![0.0; nf],
+            v: vec![0.0; nf],
+            a: vec![0.0; nf],
+            up: vec![0.0; np],
+            vp: vec![0.0; np],
+            rail_z: vec![0.0; nw],
+            rail_vz: vec![0.0; nw],
+            fz: vec![0.0; nw],
+            my: vec![0.0; nw],
+            ap: vec![0.0; np],
+            peaks: SafetyPeaks::default(),
+        }
+    }
+}
+
 impl Clone for VehicleState {
     fn clone(&self) -> Self {
         VehicleState {
