@@ -158,6 +158,9 @@ pub struct BridgeSubsystem {
     /// Chainage at which `shapes`/`slopes` of each wheelset were evaluated (NaN: never).
     shapes_at: Vec<f64>,
     modal_force: Vec<f64>,
+    /// Wheelsets whose rail outputs are computed (empty: every one; see
+    /// [`BridgeSubsystem::set_rails_needed`]).
+    rails_needed: Vec<bool>,
 }
 
 impl BridgeSubsystem {
@@ -254,6 +257,7 @@ impl BridgeSubsystem {
             slopes: Vec::new(),
             shapes_at: Vec::new(),
             modal_force: Vec::new(),
+            rails_needed: Vec::new(),
         }
     }
 
@@ -297,6 +301,14 @@ impl BridgeSubsystem {
     #[inline]
     pub fn wheelset_inputs(&self, j: usize) -> &[f64] {
         &self.inputs[4 * j..4 * j + 4]
+    }
+
+    /// In-process use: compute the rail outputs only of the wheelsets marked in `needed`
+    /// (one flag per wheelset; empty: every wheelset, the default and what an FMU does).
+    /// The outputs of the others keep their last values until they are needed again.
+    pub fn set_rails_needed(&mut self, needed: &[bool]) {
+        self.rails_needed.clear();
+        self.rails_needed.extend_from_slice(needed);
     }
 
     /// The 8 outputs of wheelset `j` (see [`WHEELSET_OUTPUTS`]).

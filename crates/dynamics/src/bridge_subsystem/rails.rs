@@ -44,6 +44,9 @@ impl BridgeSubsystem {
             .iter_mut()
             .for_each(|c| c.0 = if b.h == 0.0 { f64::NAN } else { c.0 });
         for j in 0..self.n_ws {
+            if self.rails_needed.get(j) == Some(&false) {
+                continue;
+            }
             let s = self.inputs[4 * j];
             let out = &mut self.outputs[8 * j..8 * j + 8];
             let cache = &mut self.track_cache[j];

@@ -33,6 +33,9 @@ pub(super) struct CoupledPair {
     last_loads: Vec<[f64; 3]>,
     /// Vehicles touching the bridge in this step.
     on_vehicle: Vec<bool>,
+    /// Wheelsets of the vehicles that read their rails in this step (the bridge computes
+    /// only their rail outputs).
+    rails_needed: Vec<bool>,
     pub stats: CouplingStats,
 }
 
@@ -58,6 +61,7 @@ impl CoupledPair {
         Ok(CoupledPair {
             axle: train.axle_loads(),
             on_vehicle: vec![false; train.n_vehicles()],
+            rails_needed: vec![true; n_ws],
             bridge,
             train,
             h: settings.dt,
@@ -78,6 +82,7 @@ impl CoupledPair {
         if any_on {
             self.bridge.save_modal_state(&mut self.snap);
         }
+        self.mark_rails_needed(t + self.h);
         let mut iters = 0;
         loop {
             iters += 1;
@@ -124,6 +129,18 @@ impl CoupledPair {
             }
         }
         any_on
+    }
+
+    /// Tell the bridge which wheelsets' rails the train reads in the step ending at `t1`
+    /// (a vehicle waiting before the dynamic window or done with it reads none).
+    fn mark_rails_needed(&mut self, t1: f64) {
+        for i in 0..self.train.n_vehicles() {
+            let need = self.train.needs_rails(i, t1);
+            for j in self.train.vehicle_wheelsets(i) {
+                self.rails_needed[j] = need;
+            }
+        }
+        self.bridge.set_rails_needed(&self.rails_needed);
     }
 
     /// One coupling pass: the bridge with the current loads, then the whole train (first

@@ -109,6 +109,18 @@ impl TrainSubsystem {
         Ok(())
     }
 
+    /// Whether vehicle `i` reads its rails in the step ending at `t1`: integrated, or
+    /// entering the dynamic window then (what `step_vehicle` does), or before the train's
+    /// first equilibrium.
+    pub fn needs_rails(&self, i: usize, t1: f64) -> bool {
+        !self.equilibrated
+            || match self.phase[i] {
+                Phase::Dynamic => true,
+                Phase::Waiting => self.chainage(self.first_ws[i], t1) >= self.dyn_from,
+                Phase::Done => false,
+            }
+    }
+
     /// Note the wheels of vehicle `i` that lost contact in its last step for the first
     /// time. (A coupling iterate later replaced may note one: it is then within the
     /// coupling tolerance of the accepted step.)
