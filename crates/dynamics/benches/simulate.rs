@@ -1,7 +1,10 @@
 //! Benchmark (plain timing, no harness): the default 21-vehicle train over one 32 m span
 //! at 40 km/h (the longest run) with dt = 1 ms and class-5 irregularity, R = 400 m.
 //! Run: `cargo bench -p curvebridge-dynamics --bench simulate`. Prints the best wall
-//! time of 3 runs, the steps, and the cost per step and per wheelset-step.
+//! and CPU time of `BENCH_RUNS` runs (default 5), the steps, and the cost per step and per
+//! wheelset-step. On a shared virtual machine one binary's CPU time varies by up to 1.6×
+//! from run to run (measured 2026-12-17: 1.04–1.61 s): compare two builds by alternating
+//! them and taking each one's minimum.
 
 use curvebridge_bridge::BridgeSpec;
 use curvebridge_dynamics::{RunOptions, SimulationCase, Speed, simulate_with};
@@ -48,7 +51,12 @@ fn main() {
     let mut steps = 0;
     let mut iters = 0.0;
     let mut best_cpu = f64::INFINITY;
-    for _ in 0..3 {
+    let runs = std::env::var("BENCH_RUNS")
+        .ok()
+        .and_then(|r| r.parse::<usize>().ok())
+        .unwrap_or(5)
+        .max(1);
+    for _ in 0..runs {
         let t = std::time::Instant::now();
         let c = cpu_time_s();
         let out = simulate_with(&case, &opts, &mut |_, _| {}).expect("run");
@@ -58,7 +66,7 @@ fn main() {
         iters = out.mean_coupling_iterations;
     }
     println!(
-        "default train (21 vehicles, {n_ws} wheelsets), 1 × 32 m span, 40 km/h, dt = 1 ms: best of 3 = {best:.3} s wall ({best_cpu:.2} s CPU), {steps} steps, {:.1} µs/step, {:.3} µs per wheelset-step (CPU), {iters:.2} coupling passes/step",
+        "default train (21 vehicles, {n_ws} wheelsets), 1 × 32 m span, 40 km/h, dt = 1 ms: best of {runs} = {best:.3} s wall ({best_cpu:.3} s CPU), {steps} steps, {:.1} µs/step, {:.3} µs per wheelset-step (CPU), {iters:.2} coupling passes/step",
         1e6 * best_cpu / steps as f64,
         1e6 * best_cpu / (steps * n_ws) as f64
     );
