@@ -143,14 +143,14 @@ impl SolverRunner {
 
     /// The simulation case of a study case on its realisation of irregularity seed `seed`
     /// (its speed checked here, where it enters; the irregularity laid as `setup` says).
-    pub fn simulation_case(
+    fn simulation_case(
         &self,
         case: &Case,
+        solved: &SolvedBridge,
         seed: u64,
     ) -> Result<curvebridge_dynamics::SimulationCase> {
         let speed = curvebridge_dynamics::Speed::from_kmh(case.speed_kmh)
             .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))?;
-        let solved = self.solved(case)?;
         let local = &solved.local_row;
         let mut sim = curvebridge_dynamics::SimulationCase::new(local.to_spec(), speed);
         // The sample keeps the full route's length (one grid for every bridge); its origin
@@ -165,23 +165,25 @@ impl SolverRunner {
         Ok(sim)
     }
 
-    /// The solver options of a case: its bridge's window of this runner's route, the train
-    /// and settings at the case's time step.
-    pub fn run_options(
+    /// The solver options of a case: its bridge's window of this runner's route and its
+    /// modes, the train and settings at the case's time step.
+    fn run_options(
         &self,
         case: &Case,
+        solved: &SolvedBridge,
         history: bool,
-    ) -> Result<curvebridge_dynamics::RunOptions> {
+    ) -> curvebridge_dynamics::RunOptions {
         let mut settings = self.settings.clone();
         settings.dt = case.dt_s;
-        Ok(curvebridge_dynamics::RunOptions {
-            route: self.solved(case)?.window.clone(),
+        curvebridge_dynamics::RunOptions {
+            route: solved.window.clone(),
+            modes: Some(solved.modes.clone()),
             consist: self.consist.clone(),
             settings,
             record_history: history,
             irregularity_cache: Some(self.irregularity.clone()),
             ..Default::default()
-        })
+        }
     }
 
     /// The case's bridge solved once: one modal analysis gives the design features and
@@ -260,11 +262,10 @@ impl SolverRunner {
         seed: u64,
         history: bool,
     ) -> Result<curvebridge_dynamics::SimulationOutput> {
-        let mut opts = self.run_options(case, history)?;
-        opts.modes = Some(self.solved(case)?.modes.clone());
+        let solved = self.solved(case)?;
         curvebridge_dynamics::simulate_with(
-            &self.simulation_case(case, seed)?,
-            &opts,
+            &self.simulation_case(case, &solved, seed)?,
+            &self.run_options(case, &solved, history),
             &mut |_, _| {},
         )
         .map_err(|e| StudyError::Run(format!("case {}: {e}", case.key())))
