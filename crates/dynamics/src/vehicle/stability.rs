@@ -8,6 +8,21 @@
 use super::{RailInput, Vehicle, VehicleParams};
 use crate::DynamicsError;
 
+/// Time step of the stability runs (s): the coupled runs' default.
+const STEP_S: f64 = 1e-3;
+
+/// Vehicle `p` at `speed_m_s` in equilibrium on straight, level, smooth rigid rails, and
+/// those rails.
+fn on_tangent_track(
+    p: &VehicleParams,
+    speed_m_s: f64,
+) -> Result<(Vehicle, Vec<RailInput>), DynamicsError> {
+    let mut veh = Vehicle::new(p, speed_m_s, STEP_S)?;
+    let rails = vec![RailInput::default(); veh.n_wheelsets()];
+    veh.equilibrate(&rails)?;
+    Ok((veh, rails))
+}
+
 /// Largest wheelset lateral displacement over the last second of `seconds`, over `y0`.
 pub fn lateral_decay(
     p: &VehicleParams,
@@ -15,11 +30,8 @@ pub fn lateral_decay(
     y0: f64,
     seconds: f64,
 ) -> Result<f64, DynamicsError> {
-    let h = 1e-3;
-    let mut veh = Vehicle::new(p, speed_m_s, h)?;
-    let nw = veh.n_wheelsets();
-    let rails = vec![RailInput::default(); nw];
-    veh.equilibrate(&rails)?;
+    let (mut veh, rails) = on_tangent_track(p, speed_m_s)?;
+    let (h, nw) = (STEP_S, veh.n_wheelsets());
     for w in 0..nw {
         let i = veh.wheelset_lateral(w);
         veh.state.u[i] = y0;
@@ -48,10 +60,8 @@ pub fn lateral_frequency_hz(
     seconds: f64,
     tail_s: f64,
 ) -> Result<Option<f64>, DynamicsError> {
-    let h = 1e-3;
-    let mut veh = Vehicle::new(p, speed_m_s, h)?;
-    let rails = vec![RailInput::default(); veh.n_wheelsets()];
-    veh.equilibrate(&rails)?;
+    let (mut veh, rails) = on_tangent_track(p, speed_m_s)?;
+    let h = STEP_S;
     let i = veh.wheelset_lateral(0);
     let y_eq = veh.state.u[i];
     veh.state.u[i] = y_eq + y0;
