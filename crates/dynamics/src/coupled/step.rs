@@ -35,7 +35,10 @@ pub(super) struct CoupledPair {
     on_vehicle: Vec<bool>,
     /// Wheelsets of the vehicles that read their rails in this step (the bridge computes
     /// only their rail outputs).
-    rails_needed: Vec<bool>,
+    pub(super) rails_needed: Vec<bool>,
+    /// Whether the bridge is told `rails_needed` (else it computes every wheelset's rails,
+    /// as for an FMU: the reference of the test that the mask moves no bit).
+    pub mask_rails: bool,
     pub stats: CouplingStats,
 }
 
@@ -62,6 +65,7 @@ impl CoupledPair {
             axle: train.axle_loads(),
             on_vehicle: vec![false; train.n_vehicles()],
             rails_needed: vec![true; n_ws],
+            mask_rails: true,
             bridge,
             train,
             h: settings.dt,
@@ -134,6 +138,9 @@ impl CoupledPair {
     /// Tell the bridge which wheelsets' rails the train reads in the step ending at `t1`
     /// (a vehicle waiting before the dynamic window or done with it reads none).
     fn mark_rails_needed(&mut self, t1: f64) {
+        if !self.mask_rails {
+            return;
+        }
         for i in 0..self.train.n_vehicles() {
             let need = self.train.needs_rails(i, t1);
             for j in self.train.vehicle_wheelsets(i) {

@@ -74,6 +74,43 @@ fn vehicle_window_matches_integrating_every_vehicle_0p1pct() {
 }
 
 #[test]
+fn rail_outputs_only_for_vehicles_that_read_them_change_no_bit() {
+    // Pure speed-up: the bridge skipping the rails of vehicles waiting before the dynamic
+    // window or done with it must leave every load and monitor value bit-identical to
+    // computing every wheelset's rails. Default train, so that vehicles wait, run and
+    // finish during the run.
+    let (mut c, mut o) = small(60.0, Some(5));
+    c.irregularity = Some(IrregularityParams::fra(5, 2000.0, 3));
+    o.consist = Consist::default_train();
+    let pair = |mask: bool| {
+        let modes = modes_of(&c, &o).unwrap();
+        let (bridge, train, plan) = subsystems(&c, &o, modes).unwrap();
+        let mut p = CoupledPair::initialise(bridge, train, plan.t_end_s, &o.settings).unwrap();
+        p.mask_rails = mask;
+        (p, plan.steps)
+    };
+    let ((mut masked, steps), (mut full, _)) = (pair(true), pair(false));
+    let bits = |p: &CoupledPair| -> Vec<u64> {
+        let loads = (0..p.train.n_wheelsets()).flat_map(|j| {
+            let l = p.train.load(j);
+            [l.fy, l.fz, l.mx]
+        });
+        loads
+            .chain(p.bridge.monitor_values().iter().copied())
+            .map(f64::to_bits)
+            .collect()
+    };
+    let mut skipped = 0;
+    for n in 0..steps {
+        masked.step(n).unwrap();
+        full.step(n).unwrap();
+        assert_eq!(bits(&masked), bits(&full), "step {n}");
+        skipped += masked.rails_needed.iter().filter(|&&x| !x).count();
+    }
+    assert!(skipped > 0, "the mask never skipped a wheelset");
+}
+
+#[test]
 fn stable_at_80_kmh_class_5_with_converged_coupling() {
     // Acceptance: no instability at 80 km/h with class-5 irregularity; every step's
     // coupling converged; responses of physical size (< 10 mm lateral, < 5 m/s²).
