@@ -122,3 +122,33 @@ fn equilibrium_at_142_mm_cant_deficiency_with_flange_contact_converges_1e6() {
         );
     }
 }
+
+#[test]
+fn a_vehicle_sharing_its_model_steps_bitwise_as_one_built_alone() {
+    // Pure re-use: `fresh` (the train's twin of an earlier equal vehicle, sharing its
+    // model) must give the same bits as `Vehicle::new`, from the same equilibrium over
+    // the same curve, even after the model's first user has stepped on its own.
+    let p = VehicleParams::embedded("c62-empty").unwrap();
+    let mut first = Vehicle::new(&p, 60.0 / 3.6, 1e-3).unwrap();
+    let rails = curve(first.n_wheelsets(), 400.0, 0.06);
+    first.equilibrate(&rails).unwrap();
+    for _ in 0..100 {
+        first.step(&rails);
+    }
+    let mut twin = first.fresh();
+    let mut alone = Vehicle::new(&p, 60.0 / 3.6, 1e-3).unwrap();
+    assert_eq!(twin.state, alone.state);
+    let mut bumpy = rails.clone();
+    for (k, r) in bumpy.iter_mut().enumerate() {
+        r.z = 1e-3 * (k as f64 + 1.0);
+        r.vz = 0.02;
+    }
+    for v in [&mut twin, &mut alone] {
+        v.equilibrate(&rails).unwrap();
+        for _ in 0..500 {
+            v.step(&bumpy);
+        }
+    }
+    assert_eq!(twin.state, alone.state);
+    assert_eq!(twin.loads(), alone.loads());
+}
