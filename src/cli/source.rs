@@ -116,16 +116,14 @@ impl BridgeSource {
         }
         let route =
             Route::single_curve(radius, span * spans as f64).context("building the test curve")?;
-        let mut spec = BridgeSpec {
-            id: String::new(),
-            start_chainage_m: Route::single_curve_bridge_start_m(),
-            n_spans: spans,
-            span_m: span,
-            pier_heights_m: vec![pier_height; spans - 1],
-            girder_b2_m: self.b2,
-            pier_b2_m: self.b2,
-            delta_h_m: self.delta_h,
-        };
+        let mut spec = BridgeSpec::on_test_curve(
+            "",
+            spans,
+            span,
+            vec![pier_height; spans - 1],
+            self.b2,
+            self.delta_h,
+        );
         spec.id = (defaults.id)(&spec, pier_height, radius);
         Ok((spec, route))
     }

@@ -57,6 +57,31 @@ pub struct BridgeSpec {
     pub delta_h_m: f64,
 }
 
+impl BridgeSpec {
+    /// A bridge of `n_spans` equal catalogue spans on the track crate's test curve
+    /// (`Route::single_curve`, whose bridge starts at `Route::single_curve_bridge_start_m`),
+    /// with girder and pier B2 `b2_m` and the corrected height `delta_h_m`.
+    pub fn on_test_curve(
+        id: &str,
+        n_spans: usize,
+        span_m: f64,
+        pier_heights_m: Vec<f64>,
+        b2_m: f64,
+        delta_h_m: f64,
+    ) -> BridgeSpec {
+        BridgeSpec {
+            id: id.to_string(),
+            start_chainage_m: curvebridge_track::Route::single_curve_bridge_start_m(),
+            n_spans,
+            span_m,
+            pier_heights_m,
+            girder_b2_m: b2_m,
+            pier_b2_m: b2_m,
+            delta_h_m,
+        }
+    }
+}
+
 /// Modal-analysis settings. Defaults: every mode below 30 Hz, at least 20 (30 Hz covers
 /// the excitation of 40–80 km/h freight traffic — wheel and bogie passing, FRA
 /// irregularity of 1–50 m wavelengths up to ≈ 22 Hz — and the 20 Hz low-pass of the

@@ -26,16 +26,7 @@ fn cpu_time_s() -> f64 {
 
 fn main() {
     let route = Route::single_curve(400.0, 32.0).expect("route");
-    let spec = BridgeSpec {
-        id: "bench".into(),
-        start_chainage_m: Route::single_curve_bridge_start_m(),
-        n_spans: 1,
-        span_m: 32.0,
-        pier_heights_m: vec![],
-        girder_b2_m: 1.8,
-        pier_b2_m: 1.8,
-        delta_h_m: 0.0,
-    };
+    let spec = BridgeSpec::on_test_curve("bench", 1, 32.0, vec![], 1.8, 0.0);
     let mut case = SimulationCase::new(spec, Speed::from_kmh(40.0).expect("speed"));
     case.irregularity = Some(IrregularityParams::fra(5, route.length(), 1));
     let mut opts = RunOptions {

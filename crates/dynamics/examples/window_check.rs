@@ -26,16 +26,7 @@ fn main() {
         (3, 24.0, vec![12.0, 18.0], 60.0, 3),
         (3, 32.0, vec![25.0, 25.0], 80.0, 4),
     ] {
-        let spec = BridgeSpec {
-            id: "w".into(),
-            start_chainage_m: Route::single_curve_bridge_start_m(),
-            n_spans: spans,
-            span_m: span,
-            pier_heights_m: piers,
-            girder_b2_m: 1.8,
-            pier_b2_m: 1.8,
-            delta_h_m: 1.0,
-        };
+        let spec = BridgeSpec::on_test_curve("w", spans, span, piers, 1.8, 1.0);
         let mut case = SimulationCase::new(spec, Speed::from_kmh(kmh).expect("speed"));
         case.irregularity = Some(IrregularityParams::fra(5, route.length(), seed));
         let mut out = Vec::new();
