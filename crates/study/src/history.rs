@@ -31,13 +31,7 @@ pub struct Signal {
 impl History {
     /// Parse CSV text (`origin` names it in errors). The first column is the time (s).
     pub fn from_csv_str(text: &str, origin: &str) -> Result<History> {
-        let mut reader = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .from_reader(text.as_bytes());
-        let headers = reader
-            .headers()
-            .map_err(|e| StudyError::Input(format!("{origin}: header: {e}")))?
-            .clone();
+        let (mut reader, headers) = crate::csv_with_headers(text, origin)?;
         if headers.len() < 2 {
             return Err(StudyError::Input(format!(
                 "{origin}: needs a time column and at least one response column"

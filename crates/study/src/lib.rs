@@ -44,6 +44,22 @@ pub enum StudyError {
     Run(String),
 }
 
+/// A CSV reader over `text` (fields trimmed) and its header row; `origin` names the text
+/// in the error.
+pub(crate) fn csv_with_headers<'a>(
+    text: &'a str,
+    origin: &str,
+) -> Result<(csv::Reader<&'a [u8]>, csv::StringRecord)> {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let headers = reader
+        .headers()
+        .map_err(|e| StudyError::Input(format!("{origin}: header: {e}")))?
+        .clone();
+    Ok((reader, headers))
+}
+
 impl StudyError {
     /// An I/O error on `path`.
     pub fn io(path: impl AsRef<std::path::Path>, source: std::io::Error) -> StudyError {

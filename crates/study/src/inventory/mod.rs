@@ -201,13 +201,7 @@ impl Inventory {
 
     /// Parse inventory CSV text; `origin` (a file name) is used in error messages.
     pub fn from_csv_str(text: &str, origin: &str) -> Result<Inventory> {
-        let mut reader = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .from_reader(text.as_bytes());
-        let headers = reader
-            .headers()
-            .map_err(|e| StudyError::Input(format!("{origin}: header: {e}")))?
-            .clone();
+        let (mut reader, headers) = crate::csv_with_headers(text, origin)?;
         let mut rows: Vec<InventoryRow> = Vec::new();
         for result in reader.deserialize::<Record>() {
             let record = result.map_err(|e| csv_error(origin, &headers, &e))?;
