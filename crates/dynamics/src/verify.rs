@@ -75,20 +75,22 @@ fn e(err: SubsystemError) -> DynamicsError {
     DynamicsError::Invalid(err.to_string())
 }
 
+/// A bridge subsystem over `modes` on straight level track, carrying one wheelset.
+fn one_wheelset_on_straight_track(modes: BridgeModes) -> BridgeSubsystem {
+    let straight = TrackGeometry::Uniform {
+        curvature: 0.0,
+        cant: 0.0,
+    };
+    BridgeSubsystem::with_modes(straight, modes, 1)
+}
+
 /// (a) Frýba: midspan DAF of a moving constant force, through the bridge subsystem.
 pub fn fryba(alpha: f64) -> Result<f64, DynamicsError> {
     let (l, m, f1, p) = (20.0, 10_000.0, 5.0, 1.0e5);
     let ei = m * (2.0 * f1 * l * l / std::f64::consts::PI).powi(2);
     let v = alpha * 2.0 * f1 * l;
     let modes = BridgeModes::analytic(AnalyticBeam::vertical_only(l, m, ei, 15));
-    let mut b = BridgeSubsystem::with_modes(
-        TrackGeometry::Uniform {
-            curvature: 0.0,
-            cant: 0.0,
-        },
-        modes,
-        1,
-    );
+    let mut b = one_wheelset_on_straight_track(modes);
     let (vs, vf, vd) = (
         vr(&b, "wheelset[0].s"),
         vr(&b, "wheelset[0].Fy"),
@@ -227,14 +229,7 @@ pub fn yang_yau() -> Result<(f64, f64), DynamicsError> {
     let (l, ei, m) = (25.0, 2.87e9 * 2.9, 2303.0);
     let v = 100.0 / 3.6;
     let modes = BridgeModes::analytic(AnalyticBeam::vertical_only(l, m, ei, 10));
-    let mut bridge = BridgeSubsystem::with_modes(
-        TrackGeometry::Uniform {
-            curvature: 0.0,
-            cant: 0.0,
-        },
-        modes,
-        1,
-    );
+    let mut bridge = one_wheelset_on_straight_track(modes);
     bridge
         .set_real(&[vr(&bridge, "speed_kmh")], &[100.0])
         .map_err(e)?;
