@@ -161,6 +161,16 @@ pub trait Subsystem: Send {
     /// See [`state`] for the encoding helpers.
     fn save_state(&self, out: &mut Vec<u8>) -> Result<()>;
 
+    /// Make `out` — empty, or holding a state this subsystem (or another instance of its
+    /// model) wrote earlier — the complete current state: the bytes
+    /// [`Subsystem::save_state`] appends to an empty buffer. A model may rewrite only the
+    /// parts that changed since `out` was written (an iterating master saves a state every
+    /// step into the same buffer). Default: clear and save.
+    fn update_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        out.clear();
+        self.save_state(out)
+    }
+
     /// Restore a state written by [`Subsystem::save_state`] of the same model.
     fn restore_state(&mut self, bytes: &[u8]) -> Result<()>;
 

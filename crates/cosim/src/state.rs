@@ -16,6 +16,11 @@ impl<'a> StateWriter<'a> {
         out.extend_from_slice(&version.to_le_bytes());
         StateWriter { out }
     }
+    /// Go on appending to a state begun earlier (no tag: a model that rewrites only part of
+    /// a state keeps its head and appends the rest again).
+    pub fn append(out: &'a mut Vec<u8>) -> Self {
+        StateWriter { out }
+    }
     pub fn f64(&mut self, v: f64) -> &mut Self {
         self.out.extend_from_slice(&v.to_le_bytes());
         self
@@ -39,8 +44,17 @@ impl<'a> StateWriter<'a> {
         // every coupling step by an iterating master).
         let start = self.out.len();
         self.out.resize(start + 8 * v.len(), 0);
-        for (c, &x) in self.out[start..].chunks_exact_mut(8).zip(v) {
-            c.copy_from_slice(&x.to_le_bytes());
+        put_f64s(&mut self.out[start..], v);
+        self
+    }
+    /// A length-prefixed f64 slice made of `parts` one after the other (one prefix: the
+    /// same bytes as [`StateWriter::f64s`] of their concatenation, without building it).
+    pub fn f64s_parts(&mut self, parts: &[&[f64]]) -> &mut Self {
+        self.u64(parts.iter().map(|p| p.len()).sum::<usize>() as u64);
+        for p in parts {
+            let start = self.out.len();
+            self.out.resize(start + 8 * p.len(), 0);
+            put_f64s(&mut self.out[start..], p);
         }
         self
     }
@@ -49,6 +63,15 @@ impl<'a> StateWriter<'a> {
         self.u64(s.len() as u64);
         self.out.extend_from_slice(s.as_bytes());
         self
+    }
+}
+
+/// Write `v` as little-endian f64s over the first `8 · v.len()` bytes of `out` (a model
+/// that updates a state in place rewrites a block of it).
+#[inline]
+pub fn put_f64s(out: &mut [u8], v: &[f64]) {
+    for (c, &x) in out.chunks_exact_mut(8).zip(v) {
+        c.copy_from_slice(&x.to_le_bytes());
     }
 }
 
@@ -86,6 +109,14 @@ impl<'a> StateReader<'a> {
         self.pos += n;
         Ok(s)
     }
+    /// Position of the next read (bytes from the start of the state).
+    pub fn pos(&self) -> usize {
+        self.pos
+    }
+    /// Skip `n` bytes.
+    pub fn skip(&mut self, n: usize) -> Result<()> {
+        self.take(n).map(|_| ())
+    }
     pub fn f64(&mut self) -> Result<f64> {
         Ok(f64::from_le_bytes(
             self.take(8)?.try_into().expect("8 bytes"),
@@ -117,6 +148,20 @@ impl<'a> StateReader<'a> {
         for (x, c) in out.iter_mut().zip(b.chunks_exact(8)) {
             *x = f64::from_le_bytes(c.try_into().expect("8 bytes"));
         }
+        Ok(())
+    }
+    /// A length-prefixed f64 slice into `out`, replacing its contents (reusing its buffer).
+    pub fn f64s_into_vec(&mut self, out: &mut Vec<f64>) -> Result<()> {
+        let n = self.u64()? as usize;
+        if n > (self.bytes.len() - self.pos) / 8 {
+            return Err(SubsystemError::State("state truncated".into()));
+        }
+        let b = self.take(8 * n)?;
+        out.clear();
+        out.extend(
+            b.chunks_exact(8)
+                .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))),
+        );
         Ok(())
     }
     /// A length-prefixed f64 vector.

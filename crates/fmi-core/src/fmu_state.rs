@@ -66,10 +66,12 @@ impl<M: StateSet> SavedState<M> {
     }
 
     /// Capture an instance into this state, reusing its buffer (`GetFMUState` on a state
-    /// handed out before: no allocation once the buffer has grown).
+    /// handed out before: no allocation once the buffer has grown, and only the parts of
+    /// the model state that changed since are copied).
     pub fn capture_into<H: Holder<Machine = M>>(&mut self, inst: &H) -> Result<(), SubsystemError> {
-        self.model.clear();
-        inst.subsystem().save_state(&mut self.model)?;
+        // The model rewrites what changed since it wrote this state (`update_state`): the
+        // result is the complete state all the same, as serialisation hands it out.
+        inst.subsystem().update_state(&mut self.model)?;
         self.progress = inst.progress();
         Ok(())
     }

@@ -119,7 +119,7 @@ impl History {
     /// Send `component` (the destination of the write batch `(vrs, slots, mask)`) the
     /// derivatives of the inputs with `mask[k]` (zero for the others), if it interpolates
     /// and an order is set; record in `used` the value each input takes at the end of the
-    /// step of `h` (the plain value when not extrapolated).
+    /// step of `h` (the plain value when not extrapolated). Whether derivatives were sent.
     pub fn send(
         &mut self,
         component: &mut dyn Subsystem,
@@ -128,12 +128,18 @@ impl History {
         values: &[f64],
         used: &mut [f64],
         h: f64,
-    ) -> Result<()> {
+    ) -> Result<bool> {
         for &s in slots {
             used[s] = values[s];
         }
-        if self.order == 0 || vrs.is_empty() || !component.can_interpolate_inputs() {
-            return Ok(());
+        // No derivative to send (a component all of whose inputs come from components
+        // stepped before it, in Gauss–Seidel): not set means zero (FMI 2.0.5 §4.2.1).
+        if self.order == 0
+            || vrs.is_empty()
+            || !mask.contains(&true)
+            || !component.can_interpolate_inputs()
+        {
+            return Ok(false);
         }
         for order in 1..=self.order {
             let d = if order == 1 { &self.d1 } else { &self.d2 };
@@ -152,6 +158,6 @@ impl History {
                     };
             }
         }
-        Ok(())
+        Ok(true)
     }
 }

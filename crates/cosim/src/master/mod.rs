@@ -106,6 +106,13 @@ pub struct System {
     /// The backward connections (source at or after its destination in component order):
     /// those the iterative algorithm's convergence is measured on.
     backward: Vec<usize>,
+    /// Per component: whether its connected inputs hold the entries of `values` (set when
+    /// they are written, cleared when a source's outputs are read again, when the
+    /// component steps with input derivatives — it then moves its inputs along them — and
+    /// when its state is restored), so an exchange that would change nothing is skipped.
+    fresh: Vec<bool>,
+    /// Per component: the components its outputs feed.
+    feeds: Vec<Vec<usize>>,
 }
 
 impl System {
@@ -189,6 +196,12 @@ impl System {
         let backward = (0..m)
             .filter(|&s| connections[s].from.0 >= connections[s].to.0)
             .collect();
+        let mut feeds = vec![Vec::new(); n];
+        for c in &connections {
+            if !feeds[c.from.0].contains(&c.to.0) {
+                feeds[c.from.0].push(c.to.0);
+            }
+        }
         Ok(System {
             components,
             connections,
@@ -202,6 +215,8 @@ impl System {
             states: vec![Vec::new(); n],
             history,
             backward,
+            fresh: vec![false; n],
+            feeds,
         })
     }
 
@@ -275,6 +290,7 @@ impl System {
         // step). The extrapolation history starts from the last pass's values.
         // The derivative history is taken after the last exchange: an FMU may answer
         // output derivatives only once it has left initialization mode.
+        self.fresh.fill(false);
         for _ in 0..self.components.len().max(1) {
             self.gather_all()?;
             self.scatter_all()?;
@@ -300,8 +316,7 @@ impl System {
         match algorithm {
             Algorithm::Jacobi => {
                 for i in 0..self.components.len() {
-                    self.send_derivatives(i, h, true)?;
-                    self.components[i].do_step(t, h)?;
+                    self.step_one(i, t, h, Some(true))?;
                 }
                 self.gather_all()?;
             }
@@ -311,8 +326,7 @@ impl System {
                 // after it (each output read once and each input written once per step).
                 for i in 0..self.components.len() {
                     self.scatter_one(i)?;
-                    self.send_derivatives(i, h, false)?;
-                    self.components[i].do_step(t, h)?;
+                    self.step_one(i, t, h, Some(false))?;
                     self.gather_one(i)?;
                 }
             }
@@ -337,27 +351,25 @@ impl System {
         max_iterations: usize,
     ) -> Result<StepReport> {
         for (c, s) in self.components.iter().zip(self.states.iter_mut()) {
-            s.clear();
-            c.save_state(s)?;
+            c.update_state(s)?;
         }
+        // A restored state holds the inputs of the step's start.
+        let restore = |sys: &mut Self| -> Result<()> {
+            for (c, s) in sys.components.iter_mut().zip(sys.states.iter()) {
+                c.restore_state(s)?;
+            }
+            sys.fresh.fill(false);
+            Ok(())
+        };
         let mut report = StepReport::default();
         let n = self.components.len();
         for k in 1..=max_iterations {
             if k > 1 {
-                for (c, s) in self.components.iter_mut().zip(self.states.iter()) {
-                    c.restore_state(s)?;
-                }
+                restore(self)?;
             }
             for i in 0..n {
                 self.scatter_one(i)?;
-                if k == 1 {
-                    self.send_derivatives(i, h, false)?;
-                } else {
-                    for &s in &self.writes[i].slots {
-                        self.used[s] = self.values[s];
-                    }
-                }
-                self.components[i].do_step(t, h)?;
+                self.step_one(i, t, h, (k == 1).then_some(false))?;
                 self.gather_one(i)?;
             }
             let mut residual: f64 = 0.0;
@@ -388,6 +400,7 @@ impl System {
                 for &s in &self.backward {
                     self.values[s] = w * self.values[s] + (1.0 - w) * self.used[s];
                 }
+                self.fresh.fill(false);
             }
         }
         self.history
@@ -397,21 +410,32 @@ impl System {
         Ok(report)
     }
 
-    /// Send component `i` the extrapolation derivatives of its inputs (when it
-    /// interpolates and an order is set) and record the end-of-step values it will use:
-    /// of every input (`all`, Jacobi) or of the backward ones only (the others get zero
-    /// derivatives: their values are already the end-of-step ones).
-    fn send_derivatives(&mut self, i: usize, h: f64, all: bool) -> Result<()> {
+    /// Step component `i` from `t` by `h`. With `derivatives = Some(all)`, first send it
+    /// the extrapolation derivatives of its inputs (when it interpolates and an order is
+    /// set): of every input (`all`, Jacobi) or of the backward ones only (the others get
+    /// zero derivatives: their values are already the end-of-step ones); with `None`, the
+    /// plain values (a repeated pass). Records the end-of-step values it uses in `used`.
+    fn step_one(&mut self, i: usize, t: f64, h: f64, derivatives: Option<bool>) -> Result<()> {
         let b = &mut self.writes[i];
-        let mask = if all { &b.all } else { &b.fed_back };
-        self.history.send(
-            self.components[i].as_mut(),
-            (&b.vrs, &b.slots, mask),
-            &mut b.buf,
-            &self.values,
-            &mut self.used,
-            h,
-        )
+        let sent = match derivatives {
+            Some(all) => self.history.send(
+                self.components[i].as_mut(),
+                (&b.vrs, &b.slots, if all { &b.all } else { &b.fed_back }),
+                &mut b.buf,
+                &self.values,
+                &mut self.used,
+                h,
+            )?,
+            None => {
+                for &s in &b.slots {
+                    self.used[s] = self.values[s];
+                }
+                false
+            }
+        };
+        // An interpolating component moves its inputs along the derivatives.
+        self.fresh[i] &= !sent;
+        self.components[i].do_step(t, h)
     }
 
     /// Read every connected output into `values`.
@@ -432,6 +456,9 @@ impl System {
         for (&slot, &v) in b.slots.iter().zip(b.buf.iter()) {
             self.values[slot] = v;
         }
+        for &d in &self.feeds[i] {
+            self.fresh[d] = false;
+        }
         Ok(())
     }
 
@@ -443,15 +470,18 @@ impl System {
         Ok(())
     }
 
+    /// Write `values` into the connected inputs of component `i`, unless they hold them.
     fn scatter_one(&mut self, i: usize) -> Result<()> {
         let b = &mut self.writes[i];
-        if b.vrs.is_empty() {
+        if b.vrs.is_empty() || self.fresh[i] {
             return Ok(());
         }
         for (&slot, v) in b.slots.iter().zip(b.buf.iter_mut()) {
             *v = self.values[slot];
         }
-        self.components[i].set_real(&b.vrs, &b.buf)
+        self.components[i].set_real(&b.vrs, &b.buf)?;
+        self.fresh[i] = true;
+        Ok(())
     }
 }
 

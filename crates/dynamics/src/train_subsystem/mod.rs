@@ -30,7 +30,7 @@
 //! |---|---|
 //! | `variables` | the variable table and the `Subsystem` interface |
 //! | `window` | building the vehicles, equilibrium, stepping a vehicle through the dynamic window |
-//! | `state` | FMU state save/restore |
+//! | `state` | FMU state save/restore, by vehicle (only the changed ones) |
 //! | `derivatives` | input derivatives (extrapolated rails over a step) and output derivatives |
 
 mod derivatives;
@@ -47,7 +47,7 @@ use curvebridge_cosim::{VarTable, VrBlock};
 use variables::Role;
 
 const TAG: [u8; 4] = *b"CBTR";
-const VERSION: u32 = 3;
+const VERSION: u32 = 4;
 
 /// Where a vehicle is relative to the dynamic window (module doc).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -85,14 +85,15 @@ fn axle_loads_of(consist: &Consist) -> Vec<f64> {
     out
 }
 
-/// A vehicle's last step (window module doc): its end time, rails, start and end states
-/// and loads.
+/// A vehicle's last step (window module doc): its end time, rails, the stamp of its start
+/// state (`state`), its end state with its stamp, and loads.
 #[derive(Debug, Clone)]
 struct Memo {
     t_end: f64,
     rails: Vec<RailInput>,
-    before: VehicleState,
+    before: u64,
     after: VehicleState,
+    after_stamp: u64,
     loads: Vec<WheelsetLoad>,
 }
 
@@ -117,7 +118,11 @@ pub struct TrainSubsystem {
     /// End time of the step in progress.
     t_end: f64,
     vehicles: Vec<Vehicle>,
+    /// Per vehicle, the stamp of its state's content (`state` module doc), and that of
+    /// its checkpoint.
+    stamps: Vec<u64>,
     checkpoint: Vec<VehicleState>,
+    checkpoint_stamps: Vec<u64>,
     phase: Vec<Phase>,
     checkpoint_phase: Vec<Phase>,
     equilibrated: bool,
@@ -143,6 +148,10 @@ pub struct TrainSubsystem {
     input_block: VrBlock,
     output_block: VrBlock,
     h: f64,
+    /// Scratch of `restore_state` (no allocation per restore).
+    restore_blocks: Vec<(u64, usize, usize)>,
+    restore_io: Vec<f64>,
+    restore_flat: Vec<f64>,
 }
 
 /// How many first losses of contact a run keeps (the count covers all).
@@ -178,7 +187,9 @@ impl TrainSubsystem {
             t: 0.0,
             t_end: 0.0,
             vehicles: Vec::new(),
+            stamps: Vec::new(),
             checkpoint: Vec::new(),
+            checkpoint_stamps: Vec::new(),
             phase: Vec::new(),
             checkpoint_phase: Vec::new(),
             equilibrated: false,
@@ -196,6 +207,9 @@ impl TrainSubsystem {
             input_block,
             output_block,
             h: 1e-3,
+            restore_blocks: Vec::new(),
+            restore_io: Vec::new(),
+            restore_flat: Vec::new(),
         }
     }
 

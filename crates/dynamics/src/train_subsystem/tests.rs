@@ -68,6 +68,12 @@ fn advance_and_save(
     (st, sb)
 }
 
+/// The physical part of a train state (`TrainSubsystem::without_stamps`) and the bridge
+/// state: what must be bit-identical between a run and its redo.
+fn physical(t: &TrainSubsystem, (st, sb): (Vec<u8>, Vec<u8>)) -> (Vec<u8>, Vec<u8>) {
+    (t.without_stamps(&st), sb)
+}
+
 /// Restore both subsystems.
 fn restore(t: &mut TrainSubsystem, b: &mut BridgeSubsystem, (st, sb): &(Vec<u8>, Vec<u8>)) {
     t.restore_state(st).unwrap();
@@ -78,13 +84,18 @@ fn restore(t: &mut TrainSubsystem, b: &mut BridgeSubsystem, (st, sb): &(Vec<u8>,
 fn save_restore_and_redo_is_bit_identical_for_both_subsystems() {
     let (mut t, mut b) = pair();
     let saved = advance_and_save(&mut t, &mut b, 0..1500);
-    let first = advance_and_save(&mut t, &mut b, 1500..1800);
+    let first = {
+        let s = advance_and_save(&mut t, &mut b, 1500..1800);
+        physical(&t, s)
+    };
     restore(&mut t, &mut b, &saved);
-    assert_eq!(first, advance_and_save(&mut t, &mut b, 1500..1800));
+    let redo = advance_and_save(&mut t, &mut b, 1500..1800);
+    assert_eq!(first, physical(&t, redo));
     // Restoring into a fresh, initialised pair works too.
     let (mut t2, mut b2) = pair();
     restore(&mut t2, &mut b2, &saved);
-    assert_eq!(first, advance_and_save(&mut t2, &mut b2, 1500..1800));
+    let redo = advance_and_save(&mut t2, &mut b2, 1500..1800);
+    assert_eq!(first, physical(&t2, redo));
 }
 
 #[test]
@@ -95,10 +106,14 @@ fn dynamic_window_phases_survive_save_restore_bit_identically() {
     let (mut t, mut b) = pair_with_window((26.0, 30.0));
     let saved = advance_and_save(&mut t, &mut b, 0..1500);
     assert!(t.is_dynamic(0) && !t.is_dynamic(1));
-    let first = advance_and_save(&mut t, &mut b, 1500..1800);
+    let first = {
+        let s = advance_and_save(&mut t, &mut b, 1500..1800);
+        physical(&t, s)
+    };
     assert!(!t.is_dynamic(0) && t.is_dynamic(1));
     restore(&mut t, &mut b, &saved);
-    assert_eq!(first, advance_and_save(&mut t, &mut b, 1500..1800));
+    let redo = advance_and_save(&mut t, &mut b, 1500..1800);
+    assert_eq!(first, physical(&t, redo));
     // A vehicle that entered the window starts from equilibrium: its wheel loads sum
     // to its weight reduced by the cant (seed eq. 9–10), within 2 % one step later.
     let n1 = t.vehicle_wheelsets(1);
@@ -106,6 +121,42 @@ fn dynamic_window_phases_survive_save_restore_bit_identically() {
     let w = p.total_mass_kg() * crate::vehicle::model::G * 0.05f64.cos();
     let fy: f64 = n1.map(|j| t.load(j).fy).sum();
     assert!((fy + w).abs() / w < 0.02, "{fy} vs {w}");
+}
+
+#[test]
+fn updated_state_equals_a_fresh_save_and_restores_bit_identically() {
+    // `update_state` over an older state rewrites only the vehicles that changed (state
+    // module doc); the bytes must be exactly a fresh `save_state`'s, through a phase change
+    // (vehicle 1 enters the window, vehicle 0 leaves it within steps 1500–1800).
+    let (mut t, mut b) = pair_with_window((26.0, 30.0));
+    let (mut kept, _) = advance_and_save(&mut t, &mut b, 0..1500);
+    let saved = kept.clone();
+    let mut bridge = Vec::new();
+    for k in [1500..1501, 1501..1650, 1650..1800] {
+        let fresh;
+        (fresh, bridge) = advance_and_save(&mut t, &mut b, k);
+        t.update_state(&mut kept).unwrap();
+        assert_eq!(kept, fresh);
+    }
+    // A restore that skips the vehicles holding their block already (all but the stepped
+    // ones), then the same steps again.
+    let after = {
+        let s = advance_and_save(&mut t, &mut b, 1800..1900);
+        physical(&t, s)
+    };
+    restore(&mut t, &mut b, &(kept, bridge));
+    let redo = advance_and_save(&mut t, &mut b, 1800..1900);
+    assert_eq!(after, physical(&t, redo));
+    // Back to an older state, then updated to it from a newer one.
+    t.restore_state(&saved).unwrap();
+    let (mut other, _) = advance_and_save(&mut t, &mut b, 1500..1501);
+    t.restore_state(&saved).unwrap();
+    t.update_state(&mut other).unwrap();
+    assert_eq!(other, saved);
+    // Not a state of this train: written whole.
+    let mut junk = b"CBTRjunk".to_vec();
+    t.update_state(&mut junk).unwrap();
+    assert_eq!(junk, saved);
 }
 
 #[test]

@@ -244,14 +244,16 @@ impl Subsystem for TrainSubsystem {
             }
         }
         // Only an integrated vehicle needs its state kept for `restep_vehicle`.
-        for ((c, v), p) in self
+        for (i, ((c, v), p)) in self
             .checkpoint
             .iter_mut()
             .zip(&self.vehicles)
             .zip(&self.phase)
+            .enumerate()
         {
             if *p == Phase::Dynamic {
                 c.clone_from(&v.state);
+                self.checkpoint_stamps[i] = self.stamps[i];
             }
         }
         self.checkpoint_phase.clone_from(&self.phase);
@@ -275,6 +277,11 @@ impl Subsystem for TrainSubsystem {
 
     fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
         self.write_state(out);
+        Ok(())
+    }
+
+    fn update_state(&self, out: &mut Vec<u8>) -> Result<()> {
+        self.rewrite_state(out);
         Ok(())
     }
 

@@ -7,8 +7,10 @@
 //! state, rails, result), and a vehicle asked to make the same step from the same state
 //! on the same rails (up to round-off, `same_rails`) — every vehicle off the bridge, on
 //! rigid track — takes that result instead of integrating again (what `simulate`'s
-//! partial re-step does).
+//! partial re-step does). "The same state" is the same state stamp (`state` module doc):
+//! every change of a vehicle's state gives it a new stamp, and a restore the saved one.
 
+use super::state::fresh_stamp;
 use super::{MAX_CONTACT_LOSSES, Memo, Phase, TrainSubsystem};
 use crate::vehicle::{ContactLoss, Vehicle};
 use curvebridge_cosim::{Result, SubsystemError};
@@ -26,6 +28,8 @@ impl TrainSubsystem {
             vehicles.push(veh);
         }
         self.checkpoint = vehicles.iter().map(|v| v.state.clone()).collect();
+        self.stamps = vehicles.iter().map(|_| fresh_stamp()).collect();
+        self.checkpoint_stamps.clone_from(&self.stamps);
         if self.phase.len() != vehicles.len() {
             self.phase = vec![Phase::Waiting; vehicles.len()];
         }
@@ -42,6 +46,7 @@ impl TrainSubsystem {
             veh.equilibrate(rails)
                 .map_err(|e| SubsystemError::Initialization(e.to_string()))?;
             self.loads[f..f + veh.n_wheelsets()].copy_from_slice(veh.loads());
+            self.stamps[i] = fresh_stamp();
         }
         Ok(())
     }
@@ -63,6 +68,7 @@ impl TrainSubsystem {
                 })?;
                 veh.adopt_rail_velocities(rails);
                 self.phase[i] = Phase::Dynamic;
+                self.stamps[i] = fresh_stamp();
             }
             Phase::Dynamic if trail > self.dyn_to => {
                 self.phase[i] = Phase::Done;
@@ -72,30 +78,36 @@ impl TrainSubsystem {
                 if let Some(m) = memo.as_ref()
                     && m.t_end == t1
                     && same_rails(&m.rails, rails)
-                    && m.before == veh.state
+                    && m.before == self.stamps[i]
                 {
                     // The same step from the same state with the same rails: its result.
                     veh.state.clone_from(&m.after);
+                    self.stamps[i] = m.after_stamp;
                     self.loads[f..f + n].copy_from_slice(&m.loads);
                     return Ok(());
                 }
+                let before = self.stamps[i];
                 veh.step(rails);
+                self.stamps[i] = fresh_stamp();
                 let m = memo.get_or_insert_with(|| Memo {
                     t_end: t1,
                     rails: rails.to_vec(),
-                    before: self.checkpoint[i].clone(),
+                    before,
                     after: veh.state.clone(),
+                    after_stamp: self.stamps[i],
                     loads: veh.loads().to_vec(),
                 });
                 m.t_end = t1;
                 m.rails.copy_from_slice(rails);
-                m.before.clone_from(&self.checkpoint[i]);
+                m.before = before;
                 m.after.clone_from(&veh.state);
+                m.after_stamp = self.stamps[i];
                 m.loads.copy_from_slice(veh.loads());
                 self.record_contact_losses(i);
             }
             Phase::Dynamic => {
                 veh.step(rails);
+                self.stamps[i] = fresh_stamp();
                 self.record_contact_losses(i);
             }
             Phase::Waiting | Phase::Done => return Ok(()),
@@ -130,7 +142,10 @@ impl TrainSubsystem {
     /// current step and step it again with the current inputs (same code as `do_step`).
     pub fn restep_vehicle(&mut self, i: usize) -> Result<()> {
         match self.checkpoint_phase[i] {
-            Phase::Dynamic => self.vehicles[i].state.clone_from(&self.checkpoint[i]),
+            Phase::Dynamic => {
+                self.vehicles[i].state.clone_from(&self.checkpoint[i]);
+                self.stamps[i] = self.checkpoint_stamps[i];
+            }
             // Entering the window re-equilibrates from scratch: nothing to restore.
             Phase::Waiting => {}
             Phase::Done => return Ok(()),
