@@ -5,6 +5,7 @@
 //! 4th-order Butterworth at 20 Hz).
 
 use super::rails::Table;
+use super::rails::same_chainage;
 use super::{BridgeSubsystem, Built, IRREGULARITY_BAND_M, TrackGeometry};
 use crate::filter::Butterworth4;
 use crate::modes::BridgeModes;
@@ -162,9 +163,18 @@ impl BridgeSubsystem {
             p.class = self.irr_class as u8;
             p.seed = self.irr_seed as u64;
             p.length_m = p.length_m.max(hi - lo.min(0.0)).max(1.0);
-            let sample = match &self.irr_cache {
-                Some(cache) => cache.get(&p),
-                None => Irregularity::generate(&p).map(Arc::new),
+            // An FMU initialises again whenever a value is set in initialization mode: the
+            // sample of the last build serves when its parameters are the same (it is
+            // deterministic, so bit-identical to a new one).
+            let previous = self
+                .built
+                .as_ref()
+                .and_then(|b| b.irregularity.clone())
+                .filter(|s| s.params().as_ref() == Some(&p));
+            let sample = match (&self.irr_cache, previous) {
+                (_, Some(s)) => Ok(s),
+                (Some(cache), None) => cache.get(&p),
+                (None, None) => Irregularity::generate(&p).map(Arc::new),
             };
             sample.map(Some).map_err(|e| SubsystemError::InvalidValue {
                 name: "irregularity_class".into(),
@@ -220,7 +230,7 @@ impl BridgeSubsystem {
             ];
             let row = &mut self.shapes[n * j..n * (j + 1)];
             let drow = &mut self.slopes[n * j..n * (j + 1)];
-            if self.shapes_at[j] != s {
+            if !same_chainage(self.shapes_at[j], s) {
                 b.modes.track_shapes_and_slopes(s, row, drow);
                 self.shapes_at[j] = s;
             }

@@ -47,7 +47,7 @@ impl BridgeSubsystem {
             let s = self.inputs[4 * j];
             let out = &mut self.outputs[8 * j..8 * j + 8];
             let cache = &mut self.track_cache[j];
-            if cache.0 != s {
+            if !same_chainage(cache.0, s) {
                 b.geometry.at(s, &mut geo);
                 let mut irr = [0.0; 6];
                 if let Some(irreg) = &b.irregularity {
@@ -93,7 +93,7 @@ impl BridgeSubsystem {
             if s > b.range.0 && s < b.range.1 && n > 0 {
                 let row = &mut self.shapes[n * j..n * (j + 1)];
                 let drow = &mut self.slopes[n * j..n * (j + 1)];
-                if self.shapes_at[j] != s {
+                if !same_chainage(self.shapes_at[j], s) {
                     b.modes.track_shapes_and_slopes(s, row, drow);
                     self.shapes_at[j] = s;
                 }
@@ -125,4 +125,14 @@ fn smooth_ramp_slope(x: f64) -> f64 {
     } else {
         0.0
     }
+}
+
+/// Whether the values cached at chainage `cached` (NaN: none) serve at `s`: equal up to
+/// round-off, 1e-12 of the chainage and at least 1e-12 m (a master hands the bridge an extrapolated chainage,
+/// s + h·v, in one pass and the train's own s(t + h) in the next; they differ in the last
+/// bits). Between steps a wheelset moves by v·h, many orders more, so a run that hands the
+/// same chainage to every pass (`simulate`) evaluates exactly as with an exact test.
+#[inline]
+pub(super) fn same_chainage(cached: f64, s: f64) -> bool {
+    (cached - s).abs() <= 1e-12 * s.abs().max(1.0)
 }
