@@ -27,8 +27,9 @@ pub(super) struct History {
     back: Vec<f64>,
     d1: Vec<f64>,
     d2: Vec<f64>,
-    /// Communication points accepted since initialisation.
-    points: usize,
+    /// Per component: communication points accepted in its outputs' history (since
+    /// initialisation, or since it was skipped, see [`History::accept`]).
+    points: Vec<usize>,
     /// Scratch for source derivatives.
     buf: Vec<f64>,
 }
@@ -46,26 +47,30 @@ impl History {
             back: vec![0.0; m],
             d1: vec![0.0; m],
             d2: vec![0.0; m],
-            points: 0,
+            points: vec![0; components.len()],
             buf: Vec::new(),
         }
     }
 
     /// Forget every point (at initialisation).
     pub fn reset(&mut self) {
-        self.points = 0;
+        self.points.fill(0);
         self.d1.fill(0.0);
         self.d2.fill(0.0);
     }
 
     /// A communication point is reached (after a step of `h`; `None` at initialisation):
-    /// update every connection's derivatives from its sources and `values`.
+    /// update every connection's derivatives from its sources and `values`. With
+    /// `backward_only` (Gauss–Seidel and iterative steps extrapolate only the values fed
+    /// back), a component none of whose outputs is fed back is skipped: its connections'
+    /// derivatives become zero until a full point restarts their history.
     pub fn accept(
         &mut self,
         components: &[Box<dyn Subsystem>],
         reads: &[Batch],
         values: &[f64],
         h: Option<f64>,
+        backward_only: bool,
     ) -> Result<()> {
         if self.order == 0 {
             return Ok(());
@@ -74,6 +79,17 @@ impl History {
             if b.vrs.is_empty() {
                 continue;
             }
+            if backward_only && !b.fed_back.contains(&true) {
+                if self.points[i] > 0 {
+                    for &s in &b.slots {
+                        (self.d1[s], self.d2[s]) = (0.0, 0.0);
+                    }
+                    self.points[i] = 0;
+                }
+                continue;
+            }
+            let points = self.points[i];
+            self.points[i] += 1;
             let own = self.provides[i];
             let mut buf = std::mem::take(&mut self.buf);
             buf.resize(b.vrs.len(), 0.0);
@@ -82,7 +98,7 @@ impl History {
                 components[i].get_real_output_derivatives(&b.vrs, 1, &mut buf)?;
             }
             for (k, &s) in b.slots.iter().enumerate() {
-                let step = h.filter(|_| self.points > 0);
+                let step = h.filter(|_| points > 0);
                 if source_d1 {
                     // Exact first derivative; the second by its backward difference.
                     self.d2[s] = step.map_or(0.0, |h| (buf[k] - self.d1[s]) / h);
@@ -92,7 +108,7 @@ impl History {
                     // the parabola through the last three, d + h/2·u″.
                     let d = step.map_or(0.0, |h| (values[s] - self.last[s]) / h);
                     self.d2[s] = match h {
-                        Some(h) if self.points > 1 => (d - self.back[s]) / h,
+                        Some(h) if points > 1 => (d - self.back[s]) / h,
                         _ => 0.0,
                     };
                     self.back[s] = d;
@@ -112,7 +128,6 @@ impl History {
             self.buf = buf;
         }
         self.last.copy_from_slice(values);
-        self.points += 1;
         Ok(())
     }
 

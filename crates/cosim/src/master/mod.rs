@@ -81,8 +81,8 @@ struct Batch {
     vrs: Vec<u32>,
     slots: Vec<usize>,
     buf: Vec<f64>,
-    /// Writes only: per input, whether its source steps at or after this component (a
-    /// backward connection), and all true.
+    /// Per value, whether its connection is backward (source at or after its destination
+    /// in component order: fed back); writes also hold all true.
     fed_back: Vec<bool>,
     all: Vec<bool>,
 }
@@ -191,6 +191,13 @@ impl System {
                 .map(|&s| connections[s].from.0 >= i)
                 .collect();
         }
+        for (i, b) in reads.iter_mut().enumerate() {
+            b.fed_back = b
+                .slots
+                .iter()
+                .map(|&s| connections[s].to.0 <= i)
+                .collect();
+        }
         let m = connections.len();
         let history = History::new(&components, &connections);
         let backward = (0..m)
@@ -297,7 +304,7 @@ impl System {
         }
         self.history.reset();
         self.history
-            .accept(&self.components, &self.reads, &self.values, None)
+            .accept(&self.components, &self.reads, &self.values, None, false)
     }
 
     /// The value currently carried by connection `i` (the source output at the last
@@ -335,8 +342,14 @@ impl System {
                 max_iterations,
             } => return self.step_iterative(t, h, tolerance, max_iterations.max(1)),
         }
-        self.history
-            .accept(&self.components, &self.reads, &self.values, Some(h))?;
+        let backward_only = algorithm != Algorithm::Jacobi;
+        self.history.accept(
+            &self.components,
+            &self.reads,
+            &self.values,
+            Some(h),
+            backward_only,
+        )?;
         if algorithm == Algorithm::Jacobi {
             self.scatter_all()?;
         }
@@ -404,7 +417,7 @@ impl System {
             }
         }
         self.history
-            .accept(&self.components, &self.reads, &self.values, Some(h))?;
+            .accept(&self.components, &self.reads, &self.values, Some(h), true)?;
         // The last pass's outputs become the inputs of the next step.
         self.scatter_all()?;
         Ok(report)

@@ -158,6 +158,8 @@ pub struct BridgeSubsystem {
     /// Chainage at which `shapes`/`slopes` of each wheelset were evaluated (NaN: never).
     shapes_at: Vec<f64>,
     modal_force: Vec<f64>,
+    /// Scratch of `restore_state` (no allocation per restore).
+    restore_flat: Vec<f64>,
 }
 
 impl BridgeSubsystem {
@@ -254,6 +256,7 @@ impl BridgeSubsystem {
             slopes: Vec::new(),
             shapes_at: Vec::new(),
             modal_force: Vec::new(),
+            restore_flat: Vec::new(),
         }
     }
 

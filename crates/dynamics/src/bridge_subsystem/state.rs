@@ -90,9 +90,22 @@ impl BridgeSubsystem {
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
         let mut w = StateWriter::new(out, TAG, VERSION);
         w.bool(self.built.is_some());
-        let mut flat = Vec::with_capacity(self.snapshot_len());
-        self.snapshot(&mut flat);
-        w.f64s(&flat);
+        // The snapshot's pieces in its order, without building it.
+        let filters: &[f64] = bytemuck::cast_slice(&self.mon_filter);
+        w.f64s_parts(&[
+            &[self.t],
+            &self.q,
+            &self.qd,
+            &self.qdd,
+            &self.mon,
+            &self.mon_peak,
+            filters,
+            &self.inputs,
+            &self.outputs,
+            &self.prev_outputs,
+            &self.prev_mon,
+            &[self.prev_h],
+        ]);
         w.f64(self.speed.kmh())
             .f64(self.modal.damping_ratio)
             .f64(self.modal.cutoff_hz)
@@ -108,7 +121,15 @@ impl BridgeSubsystem {
     pub(super) fn read_state(&mut self, bytes: &[u8]) -> Result<()> {
         let mut r = StateReader::new(bytes, TAG, VERSION)?;
         let built = r.bool()?;
-        let flat = r.f64s()?;
+        let mut flat = std::mem::take(&mut self.restore_flat);
+        let read = r.f64s_into_vec(&mut flat);
+        let result = read.and_then(|()| self.read_rest(&mut r, built, &flat));
+        self.restore_flat = flat;
+        result
+    }
+
+    /// The rest of [`BridgeSubsystem::read_state`] once the snapshot `flat` is read.
+    fn read_rest(&mut self, r: &mut StateReader, built: bool, flat: &[f64]) -> Result<()> {
         let params = (r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?);
         let ints = (r.i32()?, r.i32()?, r.i32()?);
         let id = r.string()?;
@@ -143,7 +164,7 @@ impl BridgeSubsystem {
                 self.snapshot_len()
             )));
         }
-        self.restore_snapshot(&flat);
+        self.restore_snapshot(flat);
         Ok(())
     }
 }

@@ -243,7 +243,8 @@ impl Subsystem for TrainSubsystem {
                 }
             }
         }
-        // Only an integrated vehicle needs its state kept for `restep_vehicle`.
+        // Only an integrated vehicle needs its state kept for `restep_vehicle`; a master
+        // that restores saved states (`memo_on`) repeats steps through those instead.
         for (i, ((c, v), p)) in self
             .checkpoint
             .iter_mut()
@@ -251,7 +252,7 @@ impl Subsystem for TrainSubsystem {
             .zip(&self.phase)
             .enumerate()
         {
-            if *p == Phase::Dynamic {
+            if *p == Phase::Dynamic && !self.memo_on {
                 c.clone_from(&v.state);
                 self.checkpoint_stamps[i] = self.stamps[i];
             }

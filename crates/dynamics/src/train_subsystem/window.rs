@@ -140,7 +140,16 @@ impl TrainSubsystem {
 
     /// In-process coupling iteration: restore vehicle `i` to its state at the start of the
     /// current step and step it again with the current inputs (same code as `do_step`).
+    /// Not after `restore_state` (a master iterating through saved states keeps no
+    /// checkpoints).
     pub fn restep_vehicle(&mut self, i: usize) -> Result<()> {
+        if self.memo_on {
+            return Err(SubsystemError::Step {
+                t: self.t,
+                reason: "restep_vehicle after restore_state: repeat the step from a saved state"
+                    .into(),
+            });
+        }
         match self.checkpoint_phase[i] {
             Phase::Dynamic => {
                 self.vehicles[i].state.clone_from(&self.checkpoint[i]);
