@@ -40,11 +40,12 @@ impl<'a> StateWriter<'a> {
     /// A length-prefixed f64 slice.
     pub fn f64s(&mut self, v: &[f64]) -> &mut Self {
         self.u64(v.len() as u64);
-        // One resize, then a loop the compiler turns into a copy (states are written
-        // every coupling step by an iterating master).
-        let start = self.out.len();
-        self.out.resize(start + 8 * v.len(), 0);
-        put_f64s(&mut self.out[start..], v);
+        extend_f64s(self.out, v);
+        self
+    }
+    /// f64s without a length prefix (the parts of a block whose length was written).
+    pub fn raw_f64s(&mut self, v: &[f64]) -> &mut Self {
+        extend_f64s(self.out, v);
         self
     }
     /// A length-prefixed f64 slice made of `parts` one after the other (one prefix: the
@@ -52,9 +53,7 @@ impl<'a> StateWriter<'a> {
     pub fn f64s_parts(&mut self, parts: &[&[f64]]) -> &mut Self {
         self.u64(parts.iter().map(|p| p.len()).sum::<usize>() as u64);
         for p in parts {
-            let start = self.out.len();
-            self.out.resize(start + 8 * p.len(), 0);
-            put_f64s(&mut self.out[start..], p);
+            extend_f64s(self.out, p);
         }
         self
     }
@@ -70,8 +69,37 @@ impl<'a> StateWriter<'a> {
 /// that updates a state in place rewrites a block of it).
 #[inline]
 pub fn put_f64s(out: &mut [u8], v: &[f64]) {
+    #[cfg(target_endian = "little")]
+    out[..8 * v.len()].copy_from_slice(bytemuck::cast_slice(v));
+    #[cfg(not(target_endian = "little"))]
     for (c, &x) in out.chunks_exact_mut(8).zip(v) {
         c.copy_from_slice(&x.to_le_bytes());
+    }
+}
+
+/// Append `v` as little-endian f64s (one copy on a little-endian machine: states are
+/// written every coupling step by an iterating master).
+#[inline]
+fn extend_f64s(out: &mut Vec<u8>, v: &[f64]) {
+    #[cfg(target_endian = "little")]
+    out.extend_from_slice(bytemuck::cast_slice(v));
+    #[cfg(not(target_endian = "little"))]
+    for &x in v {
+        out.extend_from_slice(&x.to_le_bytes());
+    }
+}
+
+/// Decode little-endian f64s from `b` into `out` (as many as fit).
+#[inline]
+pub fn get_f64s(b: &[u8], out: &mut [f64]) {
+    #[cfg(target_endian = "little")]
+    {
+        let n = out.len().min(b.len() / 8);
+        bytemuck::cast_slice_mut::<f64, u8>(&mut out[..n]).copy_from_slice(&b[..8 * n]);
+    }
+    #[cfg(not(target_endian = "little"))]
+    for (x, c) in out.iter_mut().zip(b.chunks_exact(8)) {
+        *x = f64::from_le_bytes(c.try_into().expect("8 bytes"));
     }
 }
 
@@ -145,10 +173,19 @@ impl<'a> StateReader<'a> {
             )));
         }
         let b = self.take(8 * n)?;
-        for (x, c) in out.iter_mut().zip(b.chunks_exact(8)) {
-            *x = f64::from_le_bytes(c.try_into().expect("8 bytes"));
-        }
+        get_f64s(b, out);
         Ok(())
+    }
+    /// Skip a length-prefixed f64 slice; where its values start and how many there are
+    /// (to be read later with [`get_f64s`], once a whole state has been checked).
+    pub fn f64s_place(&mut self) -> Result<(usize, usize)> {
+        let n = self.u64()? as usize;
+        let at = self.pos;
+        self.skip(
+            n.checked_mul(8)
+                .ok_or_else(|| SubsystemError::State(format!("state truncated at byte {at}")))?,
+        )?;
+        Ok((at, n))
     }
     /// A length-prefixed f64 slice into `out`, replacing its contents (reusing its buffer).
     pub fn f64s_into_vec(&mut self, out: &mut Vec<f64>) -> Result<()> {
@@ -157,11 +194,8 @@ impl<'a> StateReader<'a> {
             return Err(SubsystemError::State("state truncated".into()));
         }
         let b = self.take(8 * n)?;
-        out.clear();
-        out.extend(
-            b.chunks_exact(8)
-                .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))),
-        );
+        out.resize(n, 0.0);
+        get_f64s(b, out);
         Ok(())
     }
     /// A length-prefixed f64 vector.

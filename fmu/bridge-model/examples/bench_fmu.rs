@@ -56,15 +56,56 @@ fn run_system(
     let vrs: Vec<u32> = names.iter().map(|n| n.1).collect();
     let mut peak = vec![0.0f64; vrs.len()];
     let mut y = vec![0.0; vrs.len()];
+    let mut passes = 0;
     for n in 0..steps {
-        sys.step(n as f64 * DT, DT, algorithm).unwrap();
+        if n == steps / 2 && STATE_COST.load(std::sync::atomic::Ordering::Relaxed) {
+            // The measurement steps on with stale inputs: the run ends here.
+            state_cost(&mut sys, n as f64 * DT);
+            break;
+        }
+        passes += sys.step(n as f64 * DT, DT, algorithm).unwrap().iterations;
         sys.components[1].get_real(&vrs, &mut y).unwrap();
         for (p, v) in peak.iter_mut().zip(&y) {
             *p = p.max(v.abs());
         }
     }
+    PASSES.store(passes, std::sync::atomic::Ordering::Relaxed);
     names.into_iter().map(|n| n.0).zip(peak).collect()
 }
+
+/// Whether `run_system` measures the state save/restore cost halfway (`state_cost`).
+static STATE_COST: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Cost of one FMU-state save into the kept state (`update_state`) and one restore of it,
+/// per component, with the train on the bridge, in the iterative master's pattern: save,
+/// step, restore, step again, then the next step's save (the stepped vehicles rewritten).
+fn state_cost(sys: &mut System, t0: f64) {
+    let reps = 500;
+    for (i, c) in sys.components.iter_mut().enumerate() {
+        let mut st = Vec::new();
+        let (mut save, mut restore) = (0.0, 0.0);
+        for k in 0..reps {
+            let t = t0 + k as f64 * DT;
+            let clock = Instant::now();
+            c.update_state(&mut st).unwrap();
+            save += clock.elapsed().as_secs_f64();
+            c.do_step(t, DT).unwrap();
+            let clock = Instant::now();
+            c.restore_state(&st).unwrap();
+            restore += clock.elapsed().as_secs_f64();
+            c.do_step(t, DT).unwrap();
+        }
+        println!(
+            "  state of component {i} ({}): save {:.2} µs, restore {:.2} µs",
+            c.model_name(),
+            1e6 * save / reps as f64,
+            1e6 * restore / reps as f64
+        );
+    }
+}
+
+/// Passes of the last `run_system`.
+static PASSES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 fn pack(out: &Path, lib_dir: &Path) -> (PathBuf, PathBuf) {
     let train = train_model::default_train_toml();
@@ -166,9 +207,10 @@ fn main() {
     if std::env::args().any(|a| a == "--iterative") {
         algorithms.push((
             "iterative",
+            // `simulate`'s tolerance and pass limit.
             Algorithm::Iterative {
-                tolerance: 1e-5,
-                max_iterations: 20,
+                tolerance: opts.settings.coupling_tolerance,
+                max_iterations: opts.settings.max_iterations,
             },
         ));
     }
@@ -196,6 +238,7 @@ fn main() {
         });
         // Loading (unzip, dlopen, instantiate) is part of the FMU figure.
         let mut fmus = Vec::new();
+        let cost = matches!(algorithm, Algorithm::Iterative { .. });
         let t_fmu = best_of_3(&mut || {
             let load = curvebridge_master::LoadOptions::default();
             fmus = run_system(
@@ -207,7 +250,22 @@ fn main() {
                 &plan,
                 algorithm,
             );
+            // Once, after the timed runs: the state cost through the C ABI.
+            STATE_COST.store(false, std::sync::atomic::Ordering::Relaxed);
         });
+        if cost {
+            STATE_COST.store(true, std::sync::atomic::Ordering::Relaxed);
+            let load = curvebridge_master::LoadOptions::default();
+            run_system(
+                vec![
+                    Box::new(curvebridge_master::FmuSubsystem::load(&tf, "train", &load).unwrap())
+                        as Box<dyn Subsystem>,
+                    Box::new(curvebridge_master::FmuSubsystem::load(&bf, "bridge", &load).unwrap()),
+                ],
+                &plan,
+                algorithm,
+            );
+        }
         let (mut worst_sys, mut worst_sim) = (0.0f64, 0.0f64);
         for (n, b) in &fmus {
             let (Some(&a), Some(&r)) = (inproc.get(n), reference.get(n)) else {
@@ -218,8 +276,9 @@ fn main() {
             worst_sim = worst_sim.max((b - r).abs() / r.abs().max(1e-6));
             println!("{label:12} {n:32} simulate {r:.6e}  System {a:.6e}  FMU {b:.6e}");
         }
+        let per_step = PASSES.load(std::sync::atomic::Ordering::Relaxed) as f64 / steps as f64;
         println!(
-            "{label}: System over in-process subsystems {t_system:.2} s, over the FMUs (C ABI) {t_fmu:.2} s; \
+            "{label}: {per_step:.3} passes per step; System over in-process subsystems {t_system:.2} s, over the FMUs (C ABI) {t_fmu:.2} s; \
              FMU / simulate = {:.2}x, FMU / in-process System = {:.3}x; peaks FMU vs System {worst_sys:.1e} (relative), \
              FMU vs simulate {:.3} % (of max(|peak|, 1 µm))",
             t_fmu / t_simulate,

@@ -192,11 +192,7 @@ impl System {
                 .collect();
         }
         for (i, b) in reads.iter_mut().enumerate() {
-            b.fed_back = b
-                .slots
-                .iter()
-                .map(|&s| connections[s].to.0 <= i)
-                .collect();
+            b.fed_back = b.slots.iter().map(|&s| connections[s].to.0 <= i).collect();
         }
         let m = connections.len();
         let history = History::new(&components, &connections);

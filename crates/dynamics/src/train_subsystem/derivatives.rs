@@ -24,6 +24,8 @@ impl TrainSubsystem {
         order: u32,
         values: &[f64],
     ) -> Result<()> {
+        // Set first: even a refused call may have stored some (`clear_input_derivatives`).
+        self.has_input_derivatives = true;
         store_input_derivatives(
             &mut self.rail_d1,
             &mut self.rail_d2,
@@ -36,9 +38,7 @@ impl TrainSubsystem {
             vr,
             order,
             values,
-        )?;
-        self.has_input_derivatives = true;
-        Ok(())
+        )
     }
 
     /// Before a step of `h`: extrapolate the rails with their derivatives, and keep the
@@ -62,9 +62,13 @@ impl TrainSubsystem {
 
     /// Forget input derivatives (a restored state has none).
     pub(super) fn clear_input_derivatives(&mut self) {
-        self.rail_d1.fill(0.0);
-        self.rail_d2.fill(0.0);
-        self.has_input_derivatives = false;
+        // Without derivatives set since the last step they are zero already (`begin_step`
+        // zeroes them as it uses them).
+        if self.has_input_derivatives {
+            self.rail_d1.fill(0.0);
+            self.rail_d2.fill(0.0);
+            self.has_input_derivatives = false;
+        }
     }
 
     /// Rate of output k of wheelset j (see [`TrainSubsystem::output`]).

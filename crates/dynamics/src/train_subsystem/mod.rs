@@ -150,7 +150,6 @@ pub struct TrainSubsystem {
     h: f64,
     /// Scratch of `restore_state` (no allocation per restore).
     restore_blocks: Vec<(u64, usize, usize)>,
-    restore_io: Vec<f64>,
     restore_flat: Vec<f64>,
 }
 
@@ -208,7 +207,6 @@ impl TrainSubsystem {
             output_block,
             h: 1e-3,
             restore_blocks: Vec::new(),
-            restore_io: Vec::new(),
             restore_flat: Vec::new(),
         }
     }

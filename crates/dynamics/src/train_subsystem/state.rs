@@ -12,12 +12,13 @@
 //! (another epoch) is read whole. Either way the bytes are a complete state: serialised,
 //! restored anywhere, they give the same model as a fresh `save_state`.
 
+use std::cell::RefCell;
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::{Phase, TAG, TrainSubsystem, VERSION};
-use crate::vehicle::{RailInput, WheelsetLoad};
-use curvebridge_cosim::state::{StateReader, StateWriter, put_f64s};
+use crate::vehicle::{VehicleState, WheelsetLoad};
+use curvebridge_cosim::state::{StateReader, StateWriter, get_f64s, put_f64s};
 use curvebridge_cosim::{Result, SubsystemError};
 
 static NEXT_STAMP: AtomicU64 = AtomicU64::new(1);
@@ -42,16 +43,32 @@ fn epoch() -> u64 {
 /// Bytes before the first vehicle block: tag, version, epoch, vehicle count.
 const HEAD: usize = 8 + 8 + 8;
 
+/// `f` with a vehicle state flattened (a per-thread buffer: no allocation per save).
+fn with_flat<R>(v: &VehicleState, f: impl FnOnce(&[f64]) -> R) -> R {
+    thread_local! {
+        static FLAT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    }
+    FLAT.with_borrow_mut(|flat| {
+        flat.clear();
+        v.flatten(flat);
+        f(flat)
+    })
+}
+
+/// The loads of a wheelset as stored.
+fn load_values(l: &WheelsetLoad) -> [f64; 5] {
+    [l.fy, l.fz, l.mx, l.q_over_p, l.unloading]
+}
+
 impl TrainSubsystem {
     /// The whole state as bytes (`save_state`).
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
         let mut w = StateWriter::new(out, TAG, VERSION);
         w.u64(epoch()).u64(self.vehicles.len() as u64);
-        let mut flat = Vec::new();
         for (v, &stamp) in self.vehicles.iter().zip(&self.stamps) {
-            flat.clear();
-            v.state.flatten(&mut flat);
-            w.u64(stamp).f64s(&flat);
+            with_flat(&v.state, |flat| {
+                w.u64(stamp).f64s(flat);
+            });
         }
         self.write_tail(out);
     }
@@ -59,43 +76,40 @@ impl TrainSubsystem {
     /// Make `out` the current state, rewriting only the vehicle blocks whose stamp
     /// changed when `out` is a state of this process with the same vehicles (module doc).
     pub(super) fn rewrite_state(&self, out: &mut Vec<u8>) {
-        let Some(blocks) = self.vehicle_blocks(out) else {
+        if !self.same_layout(out) {
             out.clear();
             return self.write_state(out);
-        };
-        let mut flat = Vec::new();
-        for ((v, &stamp), (at, held)) in self.vehicles.iter().zip(&self.stamps).zip(blocks) {
-            if held != stamp {
-                flat.clear();
-                v.state.flatten(&mut flat);
-                out[at..at + 8].copy_from_slice(&stamp.to_le_bytes());
-                put_f64s(&mut out[at + 16..], &flat);
-            }
         }
-        let end = self.vehicles_end();
-        out.truncate(end);
+        let mut at = HEAD;
+        for (v, &stamp) in self.vehicles.iter().zip(&self.stamps) {
+            let n = v.state.flat_len();
+            if out[at..at + 8] != stamp.to_le_bytes() {
+                out[at..at + 8].copy_from_slice(&stamp.to_le_bytes());
+                with_flat(&v.state, |flat| put_f64s(&mut out[at + 16..], flat));
+            }
+            at += 16 + 8 * n;
+        }
+        out.truncate(at);
         self.write_tail(out);
     }
 
-    /// Offset of every vehicle block in `bytes` and the stamp it holds, when `bytes` is a
-    /// state of this process (epoch) whose blocks have this train's lengths; else `None`.
-    fn vehicle_blocks(&self, bytes: &[u8]) -> Option<Vec<(usize, u64)>> {
-        let mut r = StateReader::new(bytes, TAG, VERSION).ok()?;
-        if r.u64().ok()? != epoch() || r.u64().ok()? != self.vehicles.len() as u64 {
-            return None;
-        }
-        let mut out = Vec::with_capacity(self.vehicles.len());
-        for v in &self.vehicles {
-            let at = r.pos();
-            let stamp = r.u64().ok()?;
-            let n = r.u64().ok()? as usize;
-            if n != v.state.flat_len() {
-                return None;
+    /// Whether `bytes` is a state of this process (epoch) whose vehicle blocks have this
+    /// train's lengths.
+    fn same_layout(&self, bytes: &[u8]) -> bool {
+        let check = || -> Result<bool> {
+            let mut r = StateReader::new(bytes, TAG, VERSION)?;
+            if r.u64()? != epoch() || r.u64()? != self.vehicles.len() as u64 {
+                return Ok(false);
             }
-            r.skip(8 * n).ok()?;
-            out.push((at, stamp));
-        }
-        Some(out)
+            for v in &self.vehicles {
+                r.u64()?;
+                if r.f64s_place()?.1 != v.state.flat_len() {
+                    return Ok(false);
+                }
+            }
+            Ok(true)
+        };
+        check().unwrap_or(false)
     }
 
     /// `bytes`, a state of this train, with the epoch and the stamps zeroed: the physical
@@ -112,15 +126,6 @@ impl TrainSubsystem {
         out
     }
 
-    /// Where the vehicle blocks end in a state of this train.
-    fn vehicles_end(&self) -> usize {
-        HEAD + self
-            .vehicles
-            .iter()
-            .map(|v| 16 + 8 * v.state.flat_len())
-            .sum::<usize>()
-    }
-
     /// Everything after the vehicle blocks.
     fn write_tail(&self, out: &mut Vec<u8>) {
         let mut w = StateWriter::append(out);
@@ -132,169 +137,86 @@ impl TrainSubsystem {
             .f64(self.t)
             .f64(self.h);
         w.bool(!self.vehicles.is_empty()).bool(self.equilibrated);
-        let phases: Vec<f64> = self.phase.iter().map(|p| p.code()).collect();
-        w.f64s(&phases);
-        let mut io = Vec::with_capacity(13 * self.rails.len());
-        for (r, l) in self.rails.iter().zip(&self.loads) {
-            io.extend_from_slice(&[
-                r.y,
-                r.z,
-                r.roll,
-                r.vy,
-                r.vz,
-                r.vroll,
-                r.curvature,
-                r.cant,
-                l.fy,
-                l.fz,
-                l.mx,
-                l.q_over_p,
-                l.unloading,
-            ]);
+        w.u64(self.phase.len() as u64);
+        for p in &self.phase {
+            w.f64(p.code());
+        }
+        w.f64s(self.rail_values());
+        w.u64(5 * self.loads.len() as u64);
+        for l in &self.loads {
+            w.raw_f64s(&load_values(l));
         }
         let prev: &[f64] = bytemuck::cast_slice(&self.prev_loads);
-        w.f64s(&io)
-            .f64s_parts(&[prev, &self.prev_peaks, &[self.prev_h]]);
+        w.f64s_parts(&[prev, &self.prev_peaks, &[self.prev_h]]);
     }
 
     /// Restore a [`TrainSubsystem::write_state`] of a train initialised alike; vehicles
-    /// already holding their block's content (same stamp) are not touched.
+    /// already holding their block's content (same stamp) are not touched. Everything is
+    /// checked before anything changes.
     pub(super) fn read_state(&mut self, bytes: &[u8]) -> Result<()> {
         let mut r = StateReader::new(bytes, TAG, VERSION)?;
         let same_epoch = r.u64()? == epoch();
         let n_vehicles = r.u64()? as usize;
-        // Validate everything before changing anything: first the vehicle blocks' places.
         let mut blocks = std::mem::take(&mut self.restore_blocks);
         blocks.clear();
-        for _ in 0..n_vehicles.min(bytes.len() / 16) {
-            let stamp = r.u64()?;
-            let n = r.u64()? as usize;
-            let at = r.pos();
-            r.skip(n.checked_mul(8).ok_or_else(|| truncated(at))?)?;
-            blocks.push((stamp, at, n));
-        }
-        let result = self.read_tail(&mut r, bytes, &blocks, n_vehicles, same_epoch);
+        let mut places = || -> Result<Places> {
+            for _ in 0..n_vehicles.min(bytes.len() / 16) {
+                let stamp = r.u64()?;
+                let (at, n) = r.f64s_place()?;
+                blocks.push((stamp, at, n));
+            }
+            let scalars = [r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+            let h = r.f64()?;
+            let (built, eq) = (r.bool()?, r.bool()?);
+            let p = Places {
+                scalars,
+                h,
+                built,
+                eq,
+                phases: r.f64s_place()?,
+                rails: r.f64s_place()?,
+                loads: r.f64s_place()?,
+                prev: r.f64s_place()?,
+            };
+            r.finish()?;
+            Ok(p)
+        };
+        let result = places().and_then(|p| {
+            self.check_state(bytes, &p, &blocks, n_vehicles)?;
+            self.apply_state(bytes, &p, &blocks, same_epoch)
+        });
         self.restore_blocks = blocks;
         result
     }
 
-    fn read_tail(
-        &mut self,
-        r: &mut StateReader,
-        bytes: &[u8],
-        blocks: &[(u64, usize, usize)],
-        n_vehicles: usize,
-        same_epoch: bool,
-    ) -> Result<()> {
-        let (speed, start) = (r.f64()?, r.f64()?);
-        let (dyn_from, dyn_to) = (r.f64()?, r.f64()?);
-        let (t0, t, h) = (r.f64()?, r.f64()?, r.f64()?);
-        let (built, eq) = (r.bool()?, r.bool()?);
-        let phases = r.f64s()?;
-        let mut io = std::mem::take(&mut self.restore_io);
-        let read = r.f64s_into_vec(&mut io);
-        let prev = r.f64s();
-        let checked = read.and_then(|()| {
-            let prev = prev?;
-            r.finish()?;
-            self.check_state(built, speed, &io, &prev, &phases, blocks, n_vehicles)?;
-            Ok(prev)
-        });
-        let prev = match checked {
-            Ok(p) => p,
-            Err(e) => {
-                self.restore_io = io;
-                return Err(e);
-            }
-        };
-        if built && h != self.h {
-            self.build(h)?;
-        }
-        self.phase = phases
-            .iter()
-            .map(|&x| Phase::from_code(x).expect("checked"))
-            .collect();
-        self.dyn_from = dyn_from;
-        self.dyn_to = dyn_to;
-        self.start_s = start;
-        self.t0 = t0;
-        self.t = t;
-        self.equilibrated = eq;
-        let mut flat = std::mem::take(&mut self.restore_flat);
-        for ((v, stamp), &(held, at, n)) in
-            self.vehicles.iter_mut().zip(&mut self.stamps).zip(blocks)
-        {
-            if same_epoch && held == *stamp {
-                continue;
-            }
-            flat.clear();
-            flat.extend(
-                bytes[at..at + 8 * n]
-                    .chunks_exact(8)
-                    .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))),
-            );
-            v.state.unflatten(&flat);
-            *stamp = if same_epoch { held } else { fresh_stamp() };
-        }
-        self.restore_flat = flat;
-        for (k, (r, l)) in self.rails.iter_mut().zip(self.loads.iter_mut()).enumerate() {
-            let x = &io[13 * k..13 * k + 13];
-            *r = RailInput {
-                y: x[0],
-                z: x[1],
-                roll: x[2],
-                vy: x[3],
-                vz: x[4],
-                vroll: x[5],
-                curvature: x[6],
-                cant: x[7],
-            };
-            *l = WheelsetLoad {
-                fy: x[8],
-                fz: x[9],
-                mx: x[10],
-                q_over_p: x[11],
-                unloading: x[12],
-            };
-        }
-        self.restore_io = io;
-        for (p, x) in self.prev_loads.iter_mut().zip(prev.chunks_exact(3)) {
-            p.copy_from_slice(x);
-        }
-        let n = 3 * self.prev_loads.len();
-        self.prev_peaks.copy_from_slice(&prev[n..n + 5]);
-        self.prev_h = prev[n + 5];
-        // Vehicle-internal load caches follow from the state at the next step.
-        Ok(())
-    }
-
     /// Refuse a state of another consist, of other parameters or with bad phases.
-    #[allow(clippy::too_many_arguments)]
     fn check_state(
         &self,
-        built: bool,
-        speed: f64,
-        io: &[f64],
-        prev: &[f64],
-        phases: &[f64],
+        bytes: &[u8],
+        p: &Places,
         blocks: &[(u64, usize, usize)],
         n_vehicles: usize,
     ) -> Result<()> {
-        if io.len() != 13 * self.rails.len() || prev.len() != 3 * self.rails.len() + 6 {
+        let n = self.rails.len();
+        if p.rails.1 != 8 * n || p.loads.1 != 5 * n || p.prev.1 != 3 * n + 6 {
             return Err(SubsystemError::State("state is for another consist".into()));
         }
-        if built && (self.vehicles.is_empty() || speed != self.speed.kmh()) {
+        if p.built && (self.vehicles.is_empty() || p.scalars[0] != self.speed.kmh()) {
             return Err(SubsystemError::State(
                 "initialise with the same parameters before restoring".into(),
             ));
         }
-        if phases.iter().any(|&x| Phase::from_code(x).is_none()) {
+        let phases = &bytes[p.phases.0..p.phases.0 + 8 * p.phases.1];
+        if phases
+            .chunks_exact(8)
+            .any(|c| Phase::from_code(f64::from_le_bytes(c.try_into().expect("8 bytes"))).is_none())
+        {
             return Err(SubsystemError::State("bad vehicle phase".into()));
         }
-        if built
+        if p.built
             && (n_vehicles != self.vehicles.len()
                 || blocks.len() != n_vehicles
-                || phases.len() != n_vehicles)
+                || p.phases.1 != n_vehicles)
         {
             return Err(SubsystemError::State(format!(
                 "state holds {n_vehicles} vehicles, model has {}",
@@ -314,8 +236,72 @@ impl TrainSubsystem {
         }
         Ok(())
     }
+
+    /// Put a checked state in place.
+    fn apply_state(
+        &mut self,
+        bytes: &[u8],
+        p: &Places,
+        blocks: &[(u64, usize, usize)],
+        same_epoch: bool,
+    ) -> Result<()> {
+        if p.built && p.h != self.h {
+            self.build(p.h)?;
+        }
+        let f = |(at, _): (usize, usize), k: usize| {
+            f64::from_le_bytes(bytes[at + 8 * k..at + 8 * k + 8].try_into().expect("8"))
+        };
+        self.phase = (0..p.phases.1)
+            .map(|k| Phase::from_code(f(p.phases, k)).expect("checked"))
+            .collect();
+        let [_, start, dyn_from, dyn_to, t0, t] = p.scalars;
+        (self.start_s, self.dyn_from, self.dyn_to) = (start, dyn_from, dyn_to);
+        (self.t0, self.t, self.equilibrated) = (t0, t, p.eq);
+        let mut flat = std::mem::take(&mut self.restore_flat);
+        for ((v, stamp), &(held, at, n)) in
+            self.vehicles.iter_mut().zip(&mut self.stamps).zip(blocks)
+        {
+            if same_epoch && held == *stamp {
+                continue;
+            }
+            flat.resize(n, 0.0);
+            get_f64s(&bytes[at..at + 8 * n], &mut flat);
+            v.state.unflatten(&flat);
+            *stamp = if same_epoch { held } else { fresh_stamp() };
+        }
+        self.restore_flat = flat;
+        get_f64s(&bytes[p.rails.0..], self.rail_values_mut());
+        for (k, l) in self.loads.iter_mut().enumerate() {
+            let x = |c: usize| f(p.loads, 5 * k + c);
+            *l = WheelsetLoad {
+                fy: x(0),
+                fz: x(1),
+                mx: x(2),
+                q_over_p: x(3),
+                unloading: x(4),
+            };
+        }
+        let n = 3 * self.prev_loads.len();
+        get_f64s(
+            &bytes[p.prev.0..],
+            bytemuck::cast_slice_mut(&mut self.prev_loads),
+        );
+        get_f64s(&bytes[p.prev.0 + 8 * n..], &mut self.prev_peaks);
+        self.prev_h = f(p.prev, n + 5);
+        // Vehicle-internal load caches follow from the state at the next step.
+        Ok(())
+    }
 }
 
-fn truncated(at: usize) -> SubsystemError {
-    SubsystemError::State(format!("state truncated at byte {at}"))
+/// Where the parts of a state after the vehicle blocks are (`(offset, count)` of each
+/// f64 block) and its scalars: speed, start, window, t0, t; the step; built, equilibrated.
+struct Places {
+    scalars: [f64; 6],
+    h: f64,
+    built: bool,
+    eq: bool,
+    phases: (usize, usize),
+    rails: (usize, usize),
+    loads: (usize, usize),
+    prev: (usize, usize),
 }
