@@ -25,7 +25,7 @@ pub enum AlgorithmArg {
 #[command(after_help = "Examples:\n  \
     curvebridge cosim build/fmu/system.ssp --stop 2 --out results.csv\n  \
     curvebridge cosim system.ssp --algorithm iterative --tolerance 1e-8 --json\n  \
-    curvebridge cosim system.ssp --algorithm jacobi --extrapolation 2\n  \
+    curvebridge cosim system.ssp --algorithm jacobi --extrapolation 1\n  \
     curvebridge cosim sys/ --step 0.01 --stop 10 --output-interval 0.1 --outputs a.x,b.y\n  \
     curvebridge cosim system.ssp --set bridge.speed_kmh=60 --set train.speed_kmh=60\n\n\
     FMUs made with PythonFMU need libpython: it is found through `python3` (or env \
@@ -60,9 +60,10 @@ pub struct Args {
     /// Extrapolation order of the exchanged values (0 none, 1 linear, 2 quadratic): FMUs
     /// that interpolate their inputs (canInterpolateInputs) get their time derivatives,
     /// from the source FMU's output derivatives or backward differences (Jacobi,
-    /// Gauss–Seidel, and the predictor of the iterative algorithm's first pass).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(0..=2))]
-    pub extrapolation: u32,
+    /// Gauss–Seidel, and the predictor of the iterative algorithm's first pass)
+    /// [default: 2 for jacobi and gauss-seidel, 1 for iterative].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(0..=2))]
+    pub extrapolation: Option<u32>,
     /// Write the recorded variables to this CSV file [default: stdout, unless --json].
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -117,7 +118,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         stop_time: args.stop,
         algorithm,
         relaxation: args.relaxation,
-        extrapolation: args.extrapolation,
+        extrapolation: args
+            .extrapolation
+            .unwrap_or_else(|| curvebridge_master::default_extrapolation(&algorithm)),
         output_interval: args.output_interval,
         outputs: args.outputs.clone(),
         set: args.set.clone(),

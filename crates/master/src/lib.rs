@@ -28,4 +28,4 @@ pub use error::{Error, Result};
 pub use fmu::{FmuSubsystem, LoadOptions};
 pub use model_description::ModelDescription;
 pub use record::{Column, Extremes, Recording};
-pub use run::{CoSimulation, Settings, Summary};
+pub use run::{CoSimulation, Settings, Summary, default_extrapolation};

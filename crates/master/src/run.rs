@@ -32,7 +32,8 @@ pub struct Settings {
     /// Under-relaxation factor of the iterative algorithm, 0 < w ≤ 1 (1 = none).
     pub relaxation: f64,
     /// Extrapolation order of the exchanged values for FMUs that interpolate their
-    /// inputs (0 = none, 1 = linear, 2 = quadratic; `curvebridge_cosim::master`).
+    /// inputs (0 = none, 1 = linear, 2 = quadratic; `curvebridge_cosim::master`);
+    /// default [`default_extrapolation`] of the default algorithm.
     pub extrapolation: u32,
     /// Time between recorded rows (s), a multiple of `step`; `None` = every step.
     pub output_interval: Option<f64>,
@@ -44,6 +45,17 @@ pub struct Settings {
     pub load: LoadOptions,
 }
 
+/// The extrapolation order an algorithm is run with unless told otherwise: quadratic for
+/// the explicit ones (Jacobi, Gauss–Seidel: on our FMU pair it halves linear
+/// extrapolation's coupling error at the same cost, docs/cosim.md), linear for the
+/// iterative one (its first pass then predicts the loads as `simulate` does, 2Fₖ − Fₖ₋₁).
+pub fn default_extrapolation(algorithm: &Algorithm) -> u32 {
+    match algorithm {
+        Algorithm::Iterative { .. } => 1,
+        Algorithm::Jacobi | Algorithm::GaussSeidel => 2,
+    }
+}
+
 impl Default for Settings {
     fn default() -> Self {
         Settings {
@@ -52,7 +64,7 @@ impl Default for Settings {
             stop_time: None,
             algorithm: Algorithm::Jacobi,
             relaxation: 1.0,
-            extrapolation: 1,
+            extrapolation: default_extrapolation(&Algorithm::Jacobi),
             output_interval: None,
             outputs: Vec::new(),
             set: Vec::new(),

@@ -131,14 +131,15 @@ impl History {
         Ok(())
     }
 
-    /// Send `component` (the destination of the write batch `(vrs, slots, mask)`) the
+    /// Send `component` (the destination of the write batch `(vrs, slots, mask, run)`,
+    /// `run` its first slot when they are consecutive) the
     /// derivatives of the inputs with `mask[k]` (zero for the others), if it interpolates
     /// and an order is set; record in `used` the value each input takes at the end of the
     /// step of `h` (the plain value when not extrapolated). Whether derivatives were sent.
     pub fn send(
         &mut self,
         component: &mut dyn Subsystem,
-        (vrs, slots, mask): (&[u32], &[usize], &[bool]),
+        (vrs, slots, mask, run): (&[u32], &[usize], &[bool], Option<usize>),
         buf: &mut [f64],
         values: &[f64],
         used: &mut [f64],
@@ -156,6 +157,24 @@ impl History {
         {
             return Ok(false);
         }
+        // Every input extrapolated, from consecutive slots: the derivatives as they lie.
+        let whole = run.filter(|_| !mask.contains(&false));
+        let (w1, w2) = match self.order {
+            1 => (h, 0.0),
+            _ => (h, 0.5 * h * h),
+        };
+        if let Some(f) = whole {
+            let n = vrs.len();
+            let (d1, d2) = (&self.d1[f..f + n], &self.d2[f..f + n]);
+            component.set_real_input_derivatives(vrs, 1, d1)?;
+            if self.order >= 2 {
+                component.set_real_input_derivatives(vrs, 2, d2)?;
+            }
+            for ((u, a), b) in used[f..f + n].iter_mut().zip(d1).zip(d2) {
+                *u += w1 * a + w2 * b;
+            }
+            return Ok(true);
+        }
         for order in 1..=self.order {
             let d = if order == 1 { &self.d1 } else { &self.d2 };
             for ((o, &s), &m) in buf.iter_mut().zip(slots).zip(mask) {
@@ -165,12 +184,7 @@ impl History {
         }
         for (&s, &m) in slots.iter().zip(mask) {
             if m {
-                used[s] += h * self.d1[s]
-                    + if self.order >= 2 {
-                        0.5 * h * h * self.d2[s]
-                    } else {
-                        0.0
-                    };
+                used[s] += w1 * self.d1[s] + w2 * self.d2[s];
             }
         }
         Ok(true)

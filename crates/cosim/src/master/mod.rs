@@ -85,6 +85,9 @@ struct Batch {
     /// in component order: fed back); writes also hold all true.
     fed_back: Vec<bool>,
     all: Vec<bool>,
+    /// The first slot when the slots are consecutive (`slots[k] = first + k`): the batch
+    /// then reads and writes its part of `values` directly.
+    run: Option<usize>,
 }
 
 /// Connected components and the exchange plan.
@@ -183,6 +186,11 @@ impl System {
             (b.vrs, b.slots) = pairs.into_iter().unzip();
             b.buf = vec![0.0; b.vrs.len()];
             b.all = vec![true; b.vrs.len()];
+            b.run = b
+                .slots
+                .first()
+                .copied()
+                .filter(|&f| b.slots.iter().zip(f..).all(|(&s, k)| s == k));
         }
         for (i, b) in writes.iter_mut().enumerate() {
             b.fed_back = b
@@ -429,7 +437,12 @@ impl System {
         let sent = match derivatives {
             Some(all) => self.history.send(
                 self.components[i].as_mut(),
-                (&b.vrs, &b.slots, if all { &b.all } else { &b.fed_back }),
+                (
+                    &b.vrs,
+                    &b.slots,
+                    if all { &b.all } else { &b.fed_back },
+                    b.run,
+                ),
                 &mut b.buf,
                 &self.values,
                 &mut self.used,
@@ -461,9 +474,13 @@ impl System {
         if b.vrs.is_empty() {
             return Ok(());
         }
-        self.components[i].get_real(&b.vrs, &mut b.buf)?;
-        for (&slot, &v) in b.slots.iter().zip(b.buf.iter()) {
-            self.values[slot] = v;
+        if let Some(f) = b.run {
+            self.components[i].get_real(&b.vrs, &mut self.values[f..f + b.vrs.len()])?;
+        } else {
+            self.components[i].get_real(&b.vrs, &mut b.buf)?;
+            for (&slot, &v) in b.slots.iter().zip(b.buf.iter()) {
+                self.values[slot] = v;
+            }
         }
         for &d in &self.feeds[i] {
             self.fresh[d] = false;
@@ -485,10 +502,14 @@ impl System {
         if b.vrs.is_empty() || self.fresh[i] {
             return Ok(());
         }
-        for (&slot, v) in b.slots.iter().zip(b.buf.iter_mut()) {
-            *v = self.values[slot];
+        if let Some(f) = b.run {
+            self.components[i].set_real(&b.vrs, &self.values[f..f + b.vrs.len()])?;
+        } else {
+            for (&slot, v) in b.slots.iter().zip(b.buf.iter_mut()) {
+                *v = self.values[slot];
+            }
+            self.components[i].set_real(&b.vrs, &b.buf)?;
         }
-        self.components[i].set_real(&b.vrs, &b.buf)?;
         self.fresh[i] = true;
         Ok(())
     }
