@@ -61,7 +61,7 @@ fn run_system(
         if n == steps / 2 && STATE_COST.load(std::sync::atomic::Ordering::Relaxed) {
             // The measurement steps on with stale inputs: the run ends here.
             state_cost(&mut sys, n as f64 * DT);
-            break;
+            return Vec::new();
         }
         passes += sys.step(n as f64 * DT, DT, algorithm).unwrap().iterations;
         sys.components[1].get_real(&vrs, &mut y).unwrap();

@@ -394,3 +394,52 @@ fn iterative_predictor_converges_a_ramp_in_one_pass() {
         assert_eq!(r.iterations, 1, "step {k}: {r:?}");
     }
 }
+
+/// Gauss–Seidel and iterative steps keep only the fed-back values' derivative history
+/// (`History::accept`); a Jacobi step after them must not use a stale one. Reference: the
+/// ramp y = 2 + 3t into a follower stepped after its source (a forward connection in
+/// Gauss–Seidel): the first Jacobi steps hold the input (lag h·3 = 0.03, no stale
+/// derivative), then the ramp is followed exactly (1e-12) — from the second Jacobi step
+/// with the source's derivative, from the third with backward differences.
+#[test]
+fn jacobi_after_gauss_seidel_restarts_the_derivative_history() {
+    for (derivatives, exact_from) in [(true, 11), (false, 12)] {
+        let comps: Vec<Box<dyn Subsystem>> = vec![
+            Box::new(Poly::new([2.0, 3.0, 0.0], derivatives)),
+            Box::new(Follower {
+                u: 0.0,
+                d: [0.0; 2],
+                used: 0.0,
+                vars: vec![
+                    Variable::real("u", 0, Causality::Input),
+                    Variable::real("used", 1, Causality::Output),
+                ],
+            }),
+        ];
+        let conns = vec![Connection {
+            from: (0, 0),
+            to: (1, 0),
+        }];
+        let mut sys = System::new(comps, conns).unwrap();
+        sys.set_extrapolation(1).unwrap();
+        sys.initialize(0.0, None).unwrap();
+        let h = 0.01;
+        let mut out = [0.0];
+        for k in 0..20 {
+            let t = k as f64 * h;
+            let alg = if k < 10 {
+                Algorithm::GaussSeidel
+            } else {
+                Algorithm::Jacobi
+            };
+            sys.step(t, h, alg).unwrap();
+            sys.components[1].get_real(&[1], &mut out).unwrap();
+            let err = (out[0] - (2.0 + 3.0 * (t + h))).abs();
+            if k < 10 || k >= exact_from {
+                assert!(err < 1e-12, "step {k}: {err}");
+            } else {
+                assert!((err - 0.03).abs() < 1e-12, "step {k}: {err}");
+            }
+        }
+    }
+}
