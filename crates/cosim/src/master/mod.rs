@@ -81,10 +81,13 @@ struct Batch {
     vrs: Vec<u32>,
     slots: Vec<usize>,
     buf: Vec<f64>,
-    /// Writes only: per input, whether its source steps at or after this component (a
-    /// backward connection), and all true.
+    /// Per value, whether its connection is backward (source at or after its destination
+    /// in component order: fed back); writes also hold all true.
     fed_back: Vec<bool>,
     all: Vec<bool>,
+    /// The first slot when the slots are consecutive (`slots[k] = first + k`): the batch
+    /// then reads and writes its part of `values` directly.
+    run: Option<usize>,
 }
 
 /// Connected components and the exchange plan.
@@ -106,6 +109,13 @@ pub struct System {
     /// The backward connections (source at or after its destination in component order):
     /// those the iterative algorithm's convergence is measured on.
     backward: Vec<usize>,
+    /// Per component: whether its connected inputs hold the entries of `values` (set when
+    /// they are written, cleared when a source's outputs are read again, when the
+    /// component steps with input derivatives — it then moves its inputs along them — and
+    /// when its state is restored), so an exchange that would change nothing is skipped.
+    fresh: Vec<bool>,
+    /// Per component: the components its outputs feed.
+    feeds: Vec<Vec<usize>>,
 }
 
 impl System {
@@ -176,6 +186,11 @@ impl System {
             (b.vrs, b.slots) = pairs.into_iter().unzip();
             b.buf = vec![0.0; b.vrs.len()];
             b.all = vec![true; b.vrs.len()];
+            b.run = b
+                .slots
+                .first()
+                .copied()
+                .filter(|&f| b.slots.iter().zip(f..).all(|(&s, k)| s == k));
         }
         for (i, b) in writes.iter_mut().enumerate() {
             b.fed_back = b
@@ -184,11 +199,20 @@ impl System {
                 .map(|&s| connections[s].from.0 >= i)
                 .collect();
         }
+        for (i, b) in reads.iter_mut().enumerate() {
+            b.fed_back = b.slots.iter().map(|&s| connections[s].to.0 <= i).collect();
+        }
         let m = connections.len();
         let history = History::new(&components, &connections);
         let backward = (0..m)
             .filter(|&s| connections[s].from.0 >= connections[s].to.0)
             .collect();
+        let mut feeds = vec![Vec::new(); n];
+        for c in &connections {
+            if !feeds[c.from.0].contains(&c.to.0) {
+                feeds[c.from.0].push(c.to.0);
+            }
+        }
         Ok(System {
             components,
             connections,
@@ -202,6 +226,8 @@ impl System {
             states: vec![Vec::new(); n],
             history,
             backward,
+            fresh: vec![false; n],
+            feeds,
         })
     }
 
@@ -275,13 +301,14 @@ impl System {
         // step). The extrapolation history starts from the last pass's values.
         // The derivative history is taken after the last exchange: an FMU may answer
         // output derivatives only once it has left initialization mode.
+        self.fresh.fill(false);
         for _ in 0..self.components.len().max(1) {
             self.gather_all()?;
             self.scatter_all()?;
         }
         self.history.reset();
         self.history
-            .accept(&self.components, &self.reads, &self.values, None)
+            .accept(&self.components, &self.reads, &self.values, None, false)
     }
 
     /// The value currently carried by connection `i` (the source output at the last
@@ -300,8 +327,7 @@ impl System {
         match algorithm {
             Algorithm::Jacobi => {
                 for i in 0..self.components.len() {
-                    self.send_derivatives(i, h, true)?;
-                    self.components[i].do_step(t, h)?;
+                    self.step_one(i, t, h, Some(true))?;
                 }
                 self.gather_all()?;
             }
@@ -311,8 +337,7 @@ impl System {
                 // after it (each output read once and each input written once per step).
                 for i in 0..self.components.len() {
                     self.scatter_one(i)?;
-                    self.send_derivatives(i, h, false)?;
-                    self.components[i].do_step(t, h)?;
+                    self.step_one(i, t, h, Some(false))?;
                     self.gather_one(i)?;
                 }
             }
@@ -321,8 +346,14 @@ impl System {
                 max_iterations,
             } => return self.step_iterative(t, h, tolerance, max_iterations.max(1)),
         }
-        self.history
-            .accept(&self.components, &self.reads, &self.values, Some(h))?;
+        let backward_only = algorithm != Algorithm::Jacobi;
+        self.history.accept(
+            &self.components,
+            &self.reads,
+            &self.values,
+            Some(h),
+            backward_only,
+        )?;
         if algorithm == Algorithm::Jacobi {
             self.scatter_all()?;
         }
@@ -337,27 +368,25 @@ impl System {
         max_iterations: usize,
     ) -> Result<StepReport> {
         for (c, s) in self.components.iter().zip(self.states.iter_mut()) {
-            s.clear();
-            c.save_state(s)?;
+            c.update_state(s)?;
         }
+        // A restored state holds the inputs of the step's start.
+        let restore = |sys: &mut Self| -> Result<()> {
+            for (c, s) in sys.components.iter_mut().zip(sys.states.iter()) {
+                c.restore_state(s)?;
+            }
+            sys.fresh.fill(false);
+            Ok(())
+        };
         let mut report = StepReport::default();
         let n = self.components.len();
         for k in 1..=max_iterations {
             if k > 1 {
-                for (c, s) in self.components.iter_mut().zip(self.states.iter()) {
-                    c.restore_state(s)?;
-                }
+                restore(self)?;
             }
             for i in 0..n {
                 self.scatter_one(i)?;
-                if k == 1 {
-                    self.send_derivatives(i, h, false)?;
-                } else {
-                    for &s in &self.writes[i].slots {
-                        self.used[s] = self.values[s];
-                    }
-                }
-                self.components[i].do_step(t, h)?;
+                self.step_one(i, t, h, (k == 1).then_some(false))?;
                 self.gather_one(i)?;
             }
             let mut residual: f64 = 0.0;
@@ -388,30 +417,47 @@ impl System {
                 for &s in &self.backward {
                     self.values[s] = w * self.values[s] + (1.0 - w) * self.used[s];
                 }
+                self.fresh.fill(false);
             }
         }
         self.history
-            .accept(&self.components, &self.reads, &self.values, Some(h))?;
+            .accept(&self.components, &self.reads, &self.values, Some(h), true)?;
         // The last pass's outputs become the inputs of the next step.
         self.scatter_all()?;
         Ok(report)
     }
 
-    /// Send component `i` the extrapolation derivatives of its inputs (when it
-    /// interpolates and an order is set) and record the end-of-step values it will use:
-    /// of every input (`all`, Jacobi) or of the backward ones only (the others get zero
-    /// derivatives: their values are already the end-of-step ones).
-    fn send_derivatives(&mut self, i: usize, h: f64, all: bool) -> Result<()> {
+    /// Step component `i` from `t` by `h`. With `derivatives = Some(all)`, first send it
+    /// the extrapolation derivatives of its inputs (when it interpolates and an order is
+    /// set): of every input (`all`, Jacobi) or of the backward ones only (the others get
+    /// zero derivatives: their values are already the end-of-step ones); with `None`, the
+    /// plain values (a repeated pass). Records the end-of-step values it uses in `used`.
+    fn step_one(&mut self, i: usize, t: f64, h: f64, derivatives: Option<bool>) -> Result<()> {
         let b = &mut self.writes[i];
-        let mask = if all { &b.all } else { &b.fed_back };
-        self.history.send(
-            self.components[i].as_mut(),
-            (&b.vrs, &b.slots, mask),
-            &mut b.buf,
-            &self.values,
-            &mut self.used,
-            h,
-        )
+        let sent = match derivatives {
+            Some(all) => self.history.send(
+                self.components[i].as_mut(),
+                (
+                    &b.vrs,
+                    &b.slots,
+                    if all { &b.all } else { &b.fed_back },
+                    b.run,
+                ),
+                &mut b.buf,
+                &self.values,
+                &mut self.used,
+                h,
+            )?,
+            None => {
+                for &s in &b.slots {
+                    self.used[s] = self.values[s];
+                }
+                false
+            }
+        };
+        // An interpolating component moves its inputs along the derivatives.
+        self.fresh[i] &= !sent;
+        self.components[i].do_step(t, h)
     }
 
     /// Read every connected output into `values`.
@@ -428,9 +474,16 @@ impl System {
         if b.vrs.is_empty() {
             return Ok(());
         }
-        self.components[i].get_real(&b.vrs, &mut b.buf)?;
-        for (&slot, &v) in b.slots.iter().zip(b.buf.iter()) {
-            self.values[slot] = v;
+        if let Some(f) = b.run {
+            self.components[i].get_real(&b.vrs, &mut self.values[f..f + b.vrs.len()])?;
+        } else {
+            self.components[i].get_real(&b.vrs, &mut b.buf)?;
+            for (&slot, &v) in b.slots.iter().zip(b.buf.iter()) {
+                self.values[slot] = v;
+            }
+        }
+        for &d in &self.feeds[i] {
+            self.fresh[d] = false;
         }
         Ok(())
     }
@@ -443,15 +496,22 @@ impl System {
         Ok(())
     }
 
+    /// Write `values` into the connected inputs of component `i`, unless they hold them.
     fn scatter_one(&mut self, i: usize) -> Result<()> {
         let b = &mut self.writes[i];
-        if b.vrs.is_empty() {
+        if b.vrs.is_empty() || self.fresh[i] {
             return Ok(());
         }
-        for (&slot, v) in b.slots.iter().zip(b.buf.iter_mut()) {
-            *v = self.values[slot];
+        if let Some(f) = b.run {
+            self.components[i].set_real(&b.vrs, &self.values[f..f + b.vrs.len()])?;
+        } else {
+            for (&slot, v) in b.slots.iter().zip(b.buf.iter_mut()) {
+                *v = self.values[slot];
+            }
+            self.components[i].set_real(&b.vrs, &b.buf)?;
         }
-        self.components[i].set_real(&b.vrs, &b.buf)
+        self.fresh[i] = true;
+        Ok(())
     }
 }
 

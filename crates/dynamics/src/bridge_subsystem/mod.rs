@@ -161,6 +161,8 @@ pub struct BridgeSubsystem {
     /// Wheelsets whose rail outputs are computed (empty: every one; see
     /// [`BridgeSubsystem::set_rails_needed`]).
     rails_needed: Vec<bool>,
+    /// Scratch of `restore_state` (no allocation per restore).
+    restore_flat: Vec<f64>,
 }
 
 impl BridgeSubsystem {
@@ -258,6 +260,7 @@ impl BridgeSubsystem {
             shapes_at: Vec::new(),
             modal_force: Vec::new(),
             rails_needed: Vec::new(),
+            restore_flat: Vec::new(),
         }
     }
 

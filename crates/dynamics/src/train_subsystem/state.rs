@@ -1,16 +1,134 @@
-//! The FMU state of the train subsystem as plain bytes: parameters, times, the vehicle
-//! states and phases, the rail inputs and wheel loads, and the loads and peaks of the
-//! previous communication point (output derivatives).
+//! The FMU state of the train subsystem as plain bytes: the vehicle states, then
+//! parameters, times, phases, the rail inputs and wheel loads, and the loads and peaks of
+//! the previous communication point (output derivatives).
+//!
+//! Only the vehicles inside the dynamic window change in a step, so a state is written
+//! and read back by vehicle: every vehicle state carries a *stamp*, a number unique in the
+//! process to that content (a new one whenever the vehicle is equilibrated, stepped or
+//! rebuilt), and the state bytes hold each vehicle's stamp next to its block, with the
+//! process's epoch. [`TrainSubsystem::rewrite_state`] over an earlier state rewrites only
+//! the blocks whose stamp changed; [`TrainSubsystem::read_state`] skips a vehicle whose
+//! stamp equals the block's (it holds that content already). A state from another process
+//! (another epoch) is read whole. Either way the bytes are a complete state: serialised,
+//! restored anywhere, they give the same model as a fresh `save_state`.
+
+use std::cell::RefCell;
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::{Phase, TAG, TrainSubsystem, VERSION};
-use crate::vehicle::{RailInput, WheelsetLoad};
-use curvebridge_cosim::state::{StateReader, StateWriter};
+use crate::vehicle::{VehicleState, WheelsetLoad};
+use curvebridge_cosim::state::{StateReader, StateWriter, get_f64s, put_f64s};
 use curvebridge_cosim::{Result, SubsystemError};
+
+static NEXT_STAMP: AtomicU64 = AtomicU64::new(1);
+
+/// A stamp no vehicle state of this process had before.
+pub(super) fn fresh_stamp() -> u64 {
+    NEXT_STAMP.fetch_add(1, Ordering::Relaxed)
+}
+
+/// This process's epoch: stamps are compared only between states of the same epoch.
+fn epoch() -> u64 {
+    static EPOCH: OnceLock<u64> = OnceLock::new();
+    *EPOCH.get_or_init(|| {
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos() as u64);
+        // Never 0, and different for processes started in the same nanosecond.
+        (nanos ^ (u64::from(std::process::id()) << 40)).max(1)
+    })
+}
+
+/// Bytes before the first vehicle block: tag, version, epoch, vehicle count.
+const HEAD: usize = 8 + 8 + 8;
+
+/// `f` with a vehicle state flattened (a per-thread buffer: no allocation per save).
+fn with_flat<R>(v: &VehicleState, f: impl FnOnce(&[f64]) -> R) -> R {
+    thread_local! {
+        static FLAT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    }
+    FLAT.with_borrow_mut(|flat| {
+        flat.clear();
+        v.flatten(flat);
+        f(flat)
+    })
+}
+
+/// The loads of a wheelset as stored.
+fn load_values(l: &WheelsetLoad) -> [f64; 5] {
+    [l.fy, l.fz, l.mx, l.q_over_p, l.unloading]
+}
 
 impl TrainSubsystem {
     /// The whole state as bytes (`save_state`).
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
         let mut w = StateWriter::new(out, TAG, VERSION);
+        w.u64(epoch()).u64(self.vehicles.len() as u64);
+        for (v, &stamp) in self.vehicles.iter().zip(&self.stamps) {
+            with_flat(&v.state, |flat| {
+                w.u64(stamp).f64s(flat);
+            });
+        }
+        self.write_tail(out);
+    }
+
+    /// Make `out` the current state, rewriting only the vehicle blocks whose stamp
+    /// changed when `out` is a state of this process with the same vehicles (module doc).
+    pub(super) fn rewrite_state(&self, out: &mut Vec<u8>) {
+        if !self.same_layout(out) {
+            out.clear();
+            return self.write_state(out);
+        }
+        let mut at = HEAD;
+        for (v, &stamp) in self.vehicles.iter().zip(&self.stamps) {
+            let n = v.state.flat_len();
+            if out[at..at + 8] != stamp.to_le_bytes() {
+                out[at..at + 8].copy_from_slice(&stamp.to_le_bytes());
+                with_flat(&v.state, |flat| put_f64s(&mut out[at + 16..], flat));
+            }
+            at += 16 + 8 * n;
+        }
+        out.truncate(at);
+        self.write_tail(out);
+    }
+
+    /// Whether `bytes` is a state of this process (epoch) whose vehicle blocks have this
+    /// train's lengths.
+    fn same_layout(&self, bytes: &[u8]) -> bool {
+        let check = || -> Result<bool> {
+            let mut r = StateReader::new(bytes, TAG, VERSION)?;
+            if r.u64()? != epoch() || r.u64()? != self.vehicles.len() as u64 {
+                return Ok(false);
+            }
+            for v in &self.vehicles {
+                r.u64()?;
+                if r.f64s_place()?.1 != v.state.flat_len() {
+                    return Ok(false);
+                }
+            }
+            Ok(true)
+        };
+        check().unwrap_or(false)
+    }
+
+    /// `bytes`, a state of this train, with the epoch and the stamps zeroed: the physical
+    /// state, for comparing states of different runs bit by bit.
+    #[cfg(test)]
+    pub(super) fn without_stamps(&self, bytes: &[u8]) -> Vec<u8> {
+        let mut out = bytes.to_vec();
+        out[8..16].fill(0);
+        let mut at = HEAD;
+        for v in &self.vehicles {
+            out[at..at + 8].fill(0);
+            at += 16 + 8 * v.state.flat_len();
+        }
+        out
+    }
+
+    /// Everything after the vehicle blocks.
+    fn write_tail(&self, out: &mut Vec<u8>) {
+        let mut w = StateWriter::append(out);
         w.f64(self.speed.kmh())
             .f64(self.start_s)
             .f64(self.dyn_from)
@@ -19,118 +137,171 @@ impl TrainSubsystem {
             .f64(self.t)
             .f64(self.h);
         w.bool(!self.vehicles.is_empty()).bool(self.equilibrated);
-        let need: usize = self.vehicles.iter().map(|v| v.state.flat_len()).sum();
-        let mut flat = Vec::with_capacity(need);
-        for v in &self.vehicles {
-            v.state.flatten(&mut flat);
+        w.u64(self.phase.len() as u64);
+        for p in &self.phase {
+            w.f64(p.code());
         }
-        w.f64s(&flat);
-        let phases: Vec<f64> = self.phase.iter().map(|p| p.code()).collect();
-        w.f64s(&phases);
-        let mut io = Vec::with_capacity(13 * self.rails.len());
-        for (r, l) in self.rails.iter().zip(&self.loads) {
-            io.extend_from_slice(&[
-                r.y,
-                r.z,
-                r.roll,
-                r.vy,
-                r.vz,
-                r.vroll,
-                r.curvature,
-                r.cant,
-                l.fy,
-                l.fz,
-                l.mx,
-                l.q_over_p,
-                l.unloading,
-            ]);
+        w.f64s(self.rail_values());
+        w.u64(5 * self.loads.len() as u64);
+        for l in &self.loads {
+            w.raw_f64s(&load_values(l));
         }
-        w.f64s(&io);
-        let mut prev: Vec<f64> = self.prev_loads.iter().flatten().copied().collect();
-        prev.extend_from_slice(&self.prev_peaks);
-        prev.push(self.prev_h);
-        w.f64s(&prev);
+        let prev: &[f64] = bytemuck::cast_slice(&self.prev_loads);
+        w.f64s_parts(&[prev, &self.prev_peaks, &[self.prev_h]]);
     }
 
-    /// Restore a [`TrainSubsystem::write_state`] of a train initialised alike.
+    /// Restore a [`TrainSubsystem::write_state`] of a train initialised alike; vehicles
+    /// already holding their block's content (same stamp) are not touched. Everything is
+    /// checked before anything changes.
     pub(super) fn read_state(&mut self, bytes: &[u8]) -> Result<()> {
         let mut r = StateReader::new(bytes, TAG, VERSION)?;
-        let (speed, start) = (r.f64()?, r.f64()?);
-        let (dyn_from, dyn_to) = (r.f64()?, r.f64()?);
-        let (t0, t, h) = (r.f64()?, r.f64()?, r.f64()?);
-        let (built, eq) = (r.bool()?, r.bool()?);
-        let flat = r.f64s()?;
-        let phases = r.f64s()?;
-        let io = r.f64s()?;
-        let prev = r.f64s()?;
-        r.finish()?;
-        if io.len() != 13 * self.rails.len() || prev.len() != 3 * self.rails.len() + 6 {
+        let same_epoch = r.u64()? == epoch();
+        let n_vehicles = r.u64()? as usize;
+        let mut blocks = std::mem::take(&mut self.restore_blocks);
+        blocks.clear();
+        let mut places = || -> Result<Places> {
+            for _ in 0..n_vehicles.min(bytes.len() / 16) {
+                let stamp = r.u64()?;
+                let (at, n) = r.f64s_place()?;
+                blocks.push((stamp, at, n));
+            }
+            let scalars = [r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+            let h = r.f64()?;
+            let (built, eq) = (r.bool()?, r.bool()?);
+            let p = Places {
+                scalars,
+                h,
+                built,
+                eq,
+                phases: r.f64s_place()?,
+                rails: r.f64s_place()?,
+                loads: r.f64s_place()?,
+                prev: r.f64s_place()?,
+            };
+            r.finish()?;
+            Ok(p)
+        };
+        let result = places().and_then(|p| {
+            self.check_state(bytes, &p, &blocks, n_vehicles)?;
+            self.apply_state(bytes, &p, &blocks, same_epoch)
+        });
+        self.restore_blocks = blocks;
+        result
+    }
+
+    /// Refuse a state of another consist, of other parameters or with bad phases.
+    fn check_state(
+        &self,
+        bytes: &[u8],
+        p: &Places,
+        blocks: &[(u64, usize, usize)],
+        n_vehicles: usize,
+    ) -> Result<()> {
+        let n = self.rails.len();
+        if p.rails.1 != 8 * n || p.loads.1 != 5 * n || p.prev.1 != 3 * n + 6 {
             return Err(SubsystemError::State("state is for another consist".into()));
         }
-        if built && (self.vehicles.is_empty() || speed != self.speed.kmh()) {
+        if p.built && (self.vehicles.is_empty() || p.scalars[0] != self.speed.kmh()) {
             return Err(SubsystemError::State(
                 "initialise with the same parameters before restoring".into(),
             ));
         }
-        let need: usize = self.vehicles.iter().map(|v| v.state.flat_len()).sum();
-        if built && need != flat.len() {
-            return Err(SubsystemError::State(format!(
-                "state holds {} values, model has {need}",
-                flat.len()
-            )));
+        let phases = &bytes[p.phases.0..p.phases.0 + 8 * p.phases.1];
+        if phases
+            .chunks_exact(8)
+            .any(|c| Phase::from_code(f64::from_le_bytes(c.try_into().expect("8 bytes"))).is_none())
+        {
+            return Err(SubsystemError::State("bad vehicle phase".into()));
         }
-        let phase: Option<Vec<Phase>> = phases.iter().map(|&x| Phase::from_code(x)).collect();
-        let phase = phase.ok_or_else(|| SubsystemError::State("bad vehicle phase".into()))?;
-        if built && phase.len() != self.vehicles.len() {
+        if p.built
+            && (n_vehicles != self.vehicles.len()
+                || blocks.len() != n_vehicles
+                || p.phases.1 != n_vehicles)
+        {
             return Err(SubsystemError::State(format!(
-                "state holds {} vehicle phases, model has {} vehicles",
-                phase.len(),
+                "state holds {n_vehicles} vehicles, model has {}",
                 self.vehicles.len()
             )));
         }
-        if built && h != self.h {
-            self.build(h)?;
+        if let Some((v, &(_, _, n))) = self
+            .vehicles
+            .iter()
+            .zip(blocks)
+            .find(|(v, b)| v.state.flat_len() != b.2)
+        {
+            return Err(SubsystemError::State(format!(
+                "state holds {n} values of a vehicle, model has {}",
+                v.state.flat_len()
+            )));
         }
-        self.phase = phase;
-        self.dyn_from = dyn_from;
-        self.dyn_to = dyn_to;
-        self.start_s = start;
-        self.t0 = t0;
-        self.t = t;
-        self.equilibrated = eq;
-        let mut pos = 0;
-        for v in self.vehicles.iter_mut() {
-            let n = v.state.flat_len();
-            v.state.unflatten(&flat[pos..pos + n]);
-            pos += n;
+        Ok(())
+    }
+
+    /// Put a checked state in place.
+    fn apply_state(
+        &mut self,
+        bytes: &[u8],
+        p: &Places,
+        blocks: &[(u64, usize, usize)],
+        same_epoch: bool,
+    ) -> Result<()> {
+        if p.built && p.h != self.h {
+            self.build(p.h)?;
         }
-        for (k, (r, l)) in self.rails.iter_mut().zip(self.loads.iter_mut()).enumerate() {
-            let x = &io[13 * k..13 * k + 13];
-            *r = RailInput {
-                y: x[0],
-                z: x[1],
-                roll: x[2],
-                vy: x[3],
-                vz: x[4],
-                vroll: x[5],
-                curvature: x[6],
-                cant: x[7],
-            };
+        let f = |(at, _): (usize, usize), k: usize| {
+            f64::from_le_bytes(bytes[at + 8 * k..at + 8 * k + 8].try_into().expect("8"))
+        };
+        self.phase = (0..p.phases.1)
+            .map(|k| Phase::from_code(f(p.phases, k)).expect("checked"))
+            .collect();
+        let [_, start, dyn_from, dyn_to, t0, t] = p.scalars;
+        (self.start_s, self.dyn_from, self.dyn_to) = (start, dyn_from, dyn_to);
+        (self.t0, self.t, self.equilibrated) = (t0, t, p.eq);
+        let mut flat = std::mem::take(&mut self.restore_flat);
+        for ((v, stamp), &(held, at, n)) in
+            self.vehicles.iter_mut().zip(&mut self.stamps).zip(blocks)
+        {
+            if same_epoch && held == *stamp {
+                continue;
+            }
+            flat.resize(n, 0.0);
+            get_f64s(&bytes[at..at + 8 * n], &mut flat);
+            v.state.unflatten(&flat);
+            *stamp = if same_epoch { held } else { fresh_stamp() };
+        }
+        self.restore_flat = flat;
+        get_f64s(&bytes[p.rails.0..], self.rail_values_mut());
+        for (k, l) in self.loads.iter_mut().enumerate() {
+            let x = |c: usize| f(p.loads, 5 * k + c);
             *l = WheelsetLoad {
-                fy: x[8],
-                fz: x[9],
-                mx: x[10],
-                q_over_p: x[11],
-                unloading: x[12],
+                fy: x(0),
+                fz: x(1),
+                mx: x(2),
+                q_over_p: x(3),
+                unloading: x(4),
             };
-        }
-        for (p, x) in self.prev_loads.iter_mut().zip(prev.chunks_exact(3)) {
-            p.copy_from_slice(x);
         }
         let n = 3 * self.prev_loads.len();
-        self.prev_peaks.copy_from_slice(&prev[n..n + 5]);
-        self.prev_h = prev[n + 5];
+        get_f64s(
+            &bytes[p.prev.0..],
+            bytemuck::cast_slice_mut(&mut self.prev_loads),
+        );
+        get_f64s(&bytes[p.prev.0 + 8 * n..], &mut self.prev_peaks);
+        self.prev_h = f(p.prev, n + 5);
         // Vehicle-internal load caches follow from the state at the next step.
         Ok(())
     }
+}
+
+/// Where the parts of a state after the vehicle blocks are (`(offset, count)` of each
+/// f64 block) and its scalars: speed, start, window, t0, t; the step; built, equilibrated.
+struct Places {
+    scalars: [f64; 6],
+    h: f64,
+    built: bool,
+    eq: bool,
+    phases: (usize, usize),
+    rails: (usize, usize),
+    loads: (usize, usize),
+    prev: (usize, usize),
 }
