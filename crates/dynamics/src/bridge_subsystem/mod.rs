@@ -306,12 +306,12 @@ impl BridgeSubsystem {
         &self.inputs[4 * j..4 * j + 4]
     }
 
-    /// In-process use: compute the rail outputs only of the wheelsets marked in `needed`
-    /// (one flag per wheelset; empty: every wheelset, the default and what an FMU does).
-    /// The outputs of the others keep their last values until they are needed again.
-    pub fn set_rails_needed(&mut self, needed: &[bool]) {
-        self.rails_needed.clear();
-        self.rails_needed.extend_from_slice(needed);
+    /// In-process use: whether the rail outputs of `wheelsets` are computed (by default
+    /// every wheelset's are, which is what an FMU does). The outputs of the others keep
+    /// their last values until they are needed again.
+    pub fn set_rails_needed(&mut self, wheelsets: std::ops::Range<usize>, needed: bool) {
+        self.rails_needed.resize(self.n_ws, true);
+        self.rails_needed[wheelsets].fill(needed);
     }
 
     /// The 8 outputs of wheelset `j` (see [`WHEELSET_OUTPUTS`]).

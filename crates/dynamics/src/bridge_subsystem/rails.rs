@@ -131,9 +131,9 @@ fn smooth_ramp_slope(x: f64) -> f64 {
 }
 
 /// Whether the values cached at chainage `cached` (NaN: none) serve at `s`: equal up to
-/// round-off, 1e-12 of the chainage and at least 1e-12 m (a master hands the bridge an extrapolated chainage,
-/// s + h·v, in one pass and the train's own s(t + h) in the next; they differ in the last
-/// bits). Between steps a wheelset moves by v·h, many orders more, so a run that hands the
+/// round-off, 1e-12 of the chainage and at least 1e-12 m (a master hands the bridge an
+/// extrapolated chainage, s + h·v, in one pass and the train's own s(t + h) in the next;
+/// they differ in the last bits). Between steps a wheelset moves by v·h, many orders more, so a run that hands the
 /// same chainage to every pass (`simulate`) evaluates exactly as with an exact test.
 #[inline]
 pub(super) fn same_chainage(cached: f64, s: f64) -> bool {

@@ -33,11 +33,9 @@ pub(super) struct CoupledPair {
     last_loads: Vec<[f64; 3]>,
     /// Vehicles touching the bridge in this step.
     on_vehicle: Vec<bool>,
-    /// Wheelsets of the vehicles that read their rails in this step (the bridge computes
-    /// only their rail outputs).
-    pub(super) rails_needed: Vec<bool>,
-    /// Whether the bridge is told `rails_needed` (else it computes every wheelset's rails,
-    /// as for an FMU: the reference of the test that the mask moves no bit).
+    /// Whether the bridge computes rail outputs only under the vehicles that read them
+    /// (else under every wheelset, as for an FMU: the reference of the test that this
+    /// moves no bit).
     pub mask_rails: bool,
     pub stats: CouplingStats,
 }
@@ -64,7 +62,6 @@ impl CoupledPair {
         Ok(CoupledPair {
             axle: train.axle_loads(),
             on_vehicle: vec![false; train.n_vehicles()],
-            rails_needed: vec![true; n_ws],
             mask_rails: true,
             bridge,
             train,
@@ -143,11 +140,9 @@ impl CoupledPair {
         }
         for i in 0..self.train.n_vehicles() {
             let need = self.train.needs_rails(i, t1);
-            for j in self.train.vehicle_wheelsets(i) {
-                self.rails_needed[j] = need;
-            }
+            self.bridge
+                .set_rails_needed(self.train.vehicle_wheelsets(i), need);
         }
-        self.bridge.set_rails_needed(&self.rails_needed);
     }
 
     /// One coupling pass: the bridge with the current loads, then the whole train (first

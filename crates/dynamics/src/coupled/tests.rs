@@ -102,12 +102,15 @@ fn rail_outputs_only_for_vehicles_that_read_them_change_no_bit() {
     };
     let mut skipped = 0;
     for n in 0..steps {
+        let t1 = (n + 1) as f64 * masked.h;
+        skipped += (0..masked.train.n_vehicles())
+            .filter(|&i| !masked.train.needs_rails(i, t1))
+            .count();
         masked.step(n).unwrap();
         full.step(n).unwrap();
         assert_eq!(bits(&masked), bits(&full), "step {n}");
-        skipped += masked.rails_needed.iter().filter(|&&x| !x).count();
     }
-    assert!(skipped > 0, "the mask never skipped a wheelset");
+    assert!(skipped > 0, "the mask never skipped a vehicle");
 }
 
 #[test]

@@ -73,8 +73,8 @@ struct Block {
 
 /// What a vehicle's integration needs and never changes: its matrices, Newmark operators,
 /// contact constants and friction elements, for one speed and step. Vehicles of equal
-/// parameters share one (`Vehicle::clone`), so a train of many equal wagons keeps one
-/// copy of these in the cache.
+/// parameters share one (`Vehicle::fresh`, `Vehicle::clone`), so a train of many equal
+/// wagons keeps one copy of these in the cache.
 #[derive(Debug)]
 struct Model {
     nf: usize,
