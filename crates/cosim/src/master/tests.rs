@@ -204,6 +204,21 @@ struct Follower {
     vars: Vec<Variable>,
 }
 
+impl Follower {
+    /// At rest: input `u` (reference 0), output `used` (reference 1).
+    fn new() -> Follower {
+        Follower {
+            u: 0.0,
+            d: [0.0; 2],
+            used: 0.0,
+            vars: vec![
+                Variable::real("u", 0, Causality::Input),
+                Variable::real("used", 1, Causality::Output),
+            ],
+        }
+    }
+}
+
 impl Subsystem for Poly {
     fn model_name(&self) -> &str {
         "poly"
@@ -301,15 +316,7 @@ impl Subsystem for Follower {
 /// steps from `skip` on.
 fn follow(c: [f64; 3], derivatives: bool, order: u32, alg: Algorithm, skip: usize) -> f64 {
     let comps: Vec<Box<dyn Subsystem>> = vec![
-        Box::new(Follower {
-            u: 0.0,
-            d: [0.0; 2],
-            used: 0.0,
-            vars: vec![
-                Variable::real("u", 0, Causality::Input),
-                Variable::real("used", 1, Causality::Output),
-            ],
-        }),
+        Box::new(Follower::new()),
         Box::new(Poly::new(c, derivatives)),
     ];
     let conns = vec![Connection {
@@ -362,15 +369,7 @@ fn extrapolating_master_follows_a_ramp_exactly() {
 #[test]
 fn iterative_predictor_converges_a_ramp_in_one_pass() {
     let comps: Vec<Box<dyn Subsystem>> = vec![
-        Box::new(Follower {
-            u: 0.0,
-            d: [0.0; 2],
-            used: 0.0,
-            vars: vec![
-                Variable::real("u", 0, Causality::Input),
-                Variable::real("used", 1, Causality::Output),
-            ],
-        }),
+        Box::new(Follower::new()),
         Box::new(Poly::new([2.0, 3.0, 0.0], true)),
     ];
     let conns = vec![Connection {
@@ -406,15 +405,7 @@ fn jacobi_after_gauss_seidel_restarts_the_derivative_history() {
     for (derivatives, exact_from) in [(true, 11), (false, 12)] {
         let comps: Vec<Box<dyn Subsystem>> = vec![
             Box::new(Poly::new([2.0, 3.0, 0.0], derivatives)),
-            Box::new(Follower {
-                u: 0.0,
-                d: [0.0; 2],
-                used: 0.0,
-                vars: vec![
-                    Variable::real("u", 0, Causality::Input),
-                    Variable::real("used", 1, Causality::Output),
-                ],
-            }),
+            Box::new(Follower::new()),
         ];
         let conns = vec![Connection {
             from: (0, 0),
