@@ -237,24 +237,7 @@ fn main() {
             .collect();
         });
         // Loading (unzip, dlopen, instantiate) is part of the FMU figure.
-        let mut fmus = Vec::new();
-        let cost = matches!(algorithm, Algorithm::Iterative { .. });
-        let t_fmu = best_of_3(&mut || {
-            let load = curvebridge_master::LoadOptions::default();
-            fmus = run_system(
-                vec![
-                    Box::new(curvebridge_master::FmuSubsystem::load(&tf, "train", &load).unwrap())
-                        as Box<dyn Subsystem>,
-                    Box::new(curvebridge_master::FmuSubsystem::load(&bf, "bridge", &load).unwrap()),
-                ],
-                &plan,
-                algorithm,
-            );
-            // Once, after the timed runs: the state cost through the C ABI.
-            STATE_COST.store(false, std::sync::atomic::Ordering::Relaxed);
-        });
-        if cost {
-            STATE_COST.store(true, std::sync::atomic::Ordering::Relaxed);
+        let run_fmus = || {
             let load = curvebridge_master::LoadOptions::default();
             run_system(
                 vec![
@@ -264,7 +247,15 @@ fn main() {
                 ],
                 &plan,
                 algorithm,
-            );
+            )
+        };
+        let mut fmus = Vec::new();
+        STATE_COST.store(false, std::sync::atomic::Ordering::Relaxed);
+        let t_fmu = best_of_3(&mut || fmus = run_fmus());
+        // Once, after the timed runs: the state cost through the C ABI.
+        if matches!(algorithm, Algorithm::Iterative { .. }) {
+            STATE_COST.store(true, std::sync::atomic::Ordering::Relaxed);
+            run_fmus();
         }
         let (mut worst_sys, mut worst_sim) = (0.0f64, 0.0f64);
         for (n, b) in &fmus {
