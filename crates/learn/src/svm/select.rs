@@ -41,7 +41,7 @@ pub(super) fn first_index(yg: &[f64], up: &[u64]) -> Option<(usize, f64)> {
 /// The second index: among the positions t of I_low (`low`) with b_t = gmax + G_t > 0, the
 /// last maximiser of the objective decrease b_t²/q_t, q_t = K_ii + K_tt − 2K_it (K_ii =
 /// `kii`, K_tt = `diag`, K_it = `ki`; q ≤ 0 replaced by TAU); with M(α), the maximum of G
-/// over I_low (−∞ if empty).
+/// over I_low (−∞ if empty). `score_buf` is scratch space (its content is overwritten).
 pub(super) fn second_index(
     yg: &[f64],
     low: &[u64],
@@ -49,12 +49,14 @@ pub(super) fn second_index(
     ki: &[f64],
     kii: f64,
     gmax: f64,
+    score_buf: &mut Vec<f64>,
 ) -> (Option<usize>, f64) {
     #[cfg(target_arch = "x86_64")]
     if avx2() {
         // SAFETY: the CPU supports AVX2 (checked just above).
-        return unsafe { x86::second_index(yg, low, diag, ki, kii, gmax) };
+        return unsafe { x86::second_index(yg, low, diag, ki, kii, gmax, score_buf) };
     }
+    let _ = score_buf;
     second_index_portable(yg, low, diag, ki, kii, gmax)
 }
 
@@ -136,79 +138,15 @@ fn score(b: f64, kii: f64, ktt: f64, kit: f64) -> f64 {
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    //! Four lanes per 256-bit register. Each lane keeps its last maximiser (value, position
-    //! as f64, −1 = none); the arrays' last partial chunk is read again as the overlapping
-    //! chunk ending at the last element (a maximum over a set does not mind repeats), and
-    //! the lanes are reduced in registers: the larger value, ties to the larger position.
+    //! Four lanes per 256-bit register. A scan keeps only the running maximum per lane (the
+    //! arrays' last partial chunk is read again as the overlapping chunk ending at the last
+    //! element: a maximum over a set does not mind repeats); the position of the maximum is
+    //! then found by a second, backward scan for the last member equal to it, which stops
+    //! at the first hit. Tracking the position in every chunk of the forward scan costs more
+    //! than this short backward scan.
 
     use super::*;
     use std::arch::x86_64::*;
-
-    /// The arg-max state of four lanes.
-    #[derive(Clone, Copy)]
-    struct Lanes {
-        val: __m256d,
-        idx: __m256d,
-    }
-
-    impl Lanes {
-        #[inline(always)]
-        fn new() -> Lanes {
-            // SAFETY: AVX2 is enabled in every caller.
-            unsafe {
-                Lanes {
-                    val: _mm256_set1_pd(f64::NEG_INFINITY),
-                    idx: _mm256_set1_pd(-1.0),
-                }
-            }
-        }
-
-        /// Take (v, idx) in the lanes of `take` where v ≥ the kept value.
-        #[inline(always)]
-        fn offer(&mut self, v: __m256d, idx: __m256d, member: __m256d) {
-            // SAFETY: AVX2 is enabled in every caller.
-            unsafe {
-                let take = _mm256_and_pd(member, _mm256_cmp_pd::<_CMP_GE_OQ>(v, self.val));
-                self.val = _mm256_blendv_pd(self.val, v, take);
-                self.idx = _mm256_blendv_pd(self.idx, idx, take);
-            }
-        }
-
-        /// The maximum over the lanes (ties: the larger position); `None` if no lane holds
-        /// a position.
-        #[inline(always)]
-        fn reduce(self) -> Option<(usize, f64)> {
-            // SAFETY: AVX2 is enabled in every caller.
-            let (v, i) = unsafe {
-                let (mut v, mut i) = (self.val, self.idx);
-                let better = |v: __m256d, i: __m256d, w: __m256d, j: __m256d| {
-                    _mm256_or_pd(
-                        _mm256_cmp_pd::<_CMP_GT_OQ>(w, v),
-                        _mm256_and_pd(
-                            _mm256_cmp_pd::<_CMP_EQ_OQ>(w, v),
-                            _mm256_cmp_pd::<_CMP_GT_OQ>(j, i),
-                        ),
-                    )
-                };
-                let (w, j) = (
-                    _mm256_permute2f128_pd::<1>(v, v),
-                    _mm256_permute2f128_pd::<1>(i, i),
-                );
-                let t = better(v, i, w, j);
-                v = _mm256_blendv_pd(v, w, t);
-                i = _mm256_blendv_pd(i, j, t);
-                let (w, j) = (
-                    _mm256_permute_pd::<0b0101>(v),
-                    _mm256_permute_pd::<0b0101>(i),
-                );
-                let t = better(v, i, w, j);
-                v = _mm256_blendv_pd(v, w, t);
-                i = _mm256_blendv_pd(i, j, t);
-                (_mm256_cvtsd_f64(v), _mm256_cvtsd_f64(i))
-            };
-            (i >= 0.0).then_some((i as usize, v))
-        }
-    }
 
     /// Offsets of the chunks covering 0..a (a ≥ 4): every multiple of 4 below a − 3, then
     /// a − 4 if a is not a multiple of 4.
@@ -220,11 +158,14 @@ mod x86 {
             .chain((4 * full < a).then_some(a - 4))
     }
 
+    /// Offsets of the chunks covering 0..a backwards (a ≥ 4): a − 4, a − 8, … while ≥ 0,
+    /// then 0 if a is not a multiple of 4.
     #[inline(always)]
-    fn positions(o: usize) -> __m256d {
-        let o = o as f64;
-        // SAFETY: AVX2 is enabled in every caller.
-        unsafe { _mm256_setr_pd(o, o + 1.0, o + 2.0, o + 3.0) }
+    fn chunk_offsets_rev(a: usize) -> impl Iterator<Item = usize> {
+        let full = a / 4;
+        (1..=full)
+            .map(move |c| a - 4 * c)
+            .chain((4 * full < a).then_some(0))
     }
 
     #[inline(always)]
@@ -233,14 +174,55 @@ mod x86 {
         unsafe { _mm256_castsi256_pd(_mm256_loadu_si256(m.as_ptr().add(o) as *const __m256i)) }
     }
 
-    /// −G over I_up into `lanes`, the chunk at o.
+    /// The maximum of the four lanes.
     #[inline(always)]
-    unsafe fn first_chunk(lanes: &mut Lanes, yg: &[f64], up: &[u64], o: usize) {
+    unsafe fn hmax(v: __m256d) -> f64 {
+        // SAFETY: AVX2 is enabled in every caller.
+        unsafe {
+            let w = _mm256_max_pd(v, _mm256_permute2f128_pd::<1>(v, v));
+            let w = _mm256_max_pd(w, _mm256_permute_pd::<0b0101>(w));
+            _mm256_cvtsd_f64(w)
+        }
+    }
+
+    /// −G on I_up, −∞ elsewhere, the chunk at o.
+    #[inline(always)]
+    unsafe fn neg_up(yg: &[f64], up: &[u64], o: usize) -> __m256d {
         // SAFETY: the caller guarantees o + 4 ≤ the slices' lengths.
         unsafe {
             let v = _mm256_xor_pd(_mm256_loadu_pd(yg.as_ptr().add(o)), _mm256_set1_pd(-0.0));
-            lanes.offer(v, positions(o), load_mask(up, o));
+            _mm256_blendv_pd(_mm256_set1_pd(f64::NEG_INFINITY), v, load_mask(up, o))
         }
+    }
+
+    /// The last position p with `hit(p's chunk)` set for lane p (a ≥ 4), scanning backwards.
+    #[inline(always)]
+    unsafe fn last_hit(a: usize, hit: impl Fn(usize) -> i32) -> Option<usize> {
+        for o in chunk_offsets_rev(a) {
+            let m = hit(o);
+            if m != 0 {
+                return Some(o + 31 - (m as u32).leading_zeros() as usize);
+            }
+        }
+        None
+    }
+
+    /// The last member of I_up maximising −G, with that maximum (a ≥ 4), given the maximum.
+    #[inline(always)]
+    unsafe fn first_from_max(yg: &[f64], up: &[u64], best: f64) -> Option<(usize, f64)> {
+        if best == f64::NEG_INFINITY {
+            // No member (a member's −G is finite).
+            return None;
+        }
+        // SAFETY: every load reads 4 elements at o, o + 4 ≤ a ≤ the slices' lengths.
+        unsafe {
+            let bv = _mm256_set1_pd(best);
+            last_hit(yg.len(), |o| {
+                let eq = _mm256_cmp_pd::<_CMP_EQ_OQ>(neg_up(yg, up, o), bv);
+                _mm256_movemask_pd(eq)
+            })
+        }
+        .map(|p| (p, -yg[p]))
     }
 
     #[target_feature(enable = "avx2")]
@@ -250,12 +232,14 @@ mod x86 {
             return first_index_portable(yg, up);
         }
         assert!(up.len() >= a);
-        let mut lanes = Lanes::new();
-        for o in chunk_offsets(a) {
-            // SAFETY: o + 4 ≤ a ≤ the slices' lengths.
-            unsafe { first_chunk(&mut lanes, yg, up, o) };
+        // SAFETY: every load reads 4 elements at o, o + 4 ≤ a ≤ the slices' lengths.
+        unsafe {
+            let mut m = _mm256_set1_pd(f64::NEG_INFINITY);
+            for o in chunk_offsets(a) {
+                m = _mm256_max_pd(m, neg_up(yg, up, o));
+            }
+            first_from_max(yg, up, hmax(m))
         }
-        lanes.reduce()
     }
 
     #[target_feature(enable = "avx2")]
@@ -266,15 +250,18 @@ mod x86 {
         ki: &[f64],
         kii: f64,
         gmax: f64,
+        score_buf: &mut Vec<f64>,
     ) -> (Option<usize>, f64) {
         let a = yg.len();
         if a < 4 {
             return second_index_portable(yg, low, diag, ki, kii, gmax);
         }
         assert!(low.len() >= a && diag.len() >= a && ki.len() >= a);
-        let mut lanes = Lanes::new();
-        // SAFETY: every load reads 4 elements at o, o + 4 ≤ a ≤ the slices' lengths.
-        let gmax2 = unsafe {
+        score_buf.resize(a, 0.0);
+        let sc = score_buf.as_mut_ptr();
+        // SAFETY: every load and store touches 4 elements at o, o + 4 ≤ a ≤ the slices'
+        // lengths (score_buf has a elements).
+        unsafe {
             let neg_inf = _mm256_set1_pd(f64::NEG_INFINITY);
             let zero = _mm256_setzero_pd();
             let two = _mm256_set1_pd(2.0);
@@ -282,6 +269,7 @@ mod x86 {
             let kiiv = _mm256_set1_pd(kii);
             let gmaxv = _mm256_set1_pd(gmax);
             let mut gmax2 = neg_inf;
+            let mut best = neg_inf;
             for o in chunk_offsets(a) {
                 let v = _mm256_loadu_pd(yg.as_ptr().add(o));
                 let m = load_mask(low, o);
@@ -293,13 +281,24 @@ mod x86 {
                 let q = _mm256_sub_pd(_mm256_add_pd(kiiv, ktt), _mm256_mul_pd(two, kit));
                 let q = _mm256_blendv_pd(q, tau, _mm256_cmp_pd::<_CMP_LE_OQ>(q, zero));
                 let s = _mm256_div_pd(_mm256_mul_pd(b, b), q);
-                lanes.offer(s, positions(o), valid);
+                // A candidate's score is ≥ 0, so −∞ marks a non-candidate.
+                let s = _mm256_blendv_pd(neg_inf, s, valid);
+                _mm256_storeu_pd(sc.add(o), s);
+                best = _mm256_max_pd(best, s);
             }
+            let best = hmax(best);
+            let j = if best == f64::NEG_INFINITY {
+                None
+            } else {
+                let bv = _mm256_set1_pd(best);
+                last_hit(a, |o| {
+                    _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_loadu_pd(sc.add(o)), bv))
+                })
+            };
             let mut g2 = [0.0; 4];
             _mm256_storeu_pd(g2.as_mut_ptr(), gmax2);
-            g2.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v))
-        };
-        (lanes.reduce().map(|(p, _)| p), gmax2)
+            (j, g2.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v)))
+        }
     }
 
     #[target_feature(enable = "avx2")]
@@ -318,26 +317,28 @@ mod x86 {
         }
         assert!(up.len() >= a && ki.len() >= a && kj.len() >= a);
         let full = 4 * (a / 4);
-        let mut lanes = Lanes::new();
         // SAFETY: every load and store touches 4 elements at o, o + 4 ≤ a ≤ the slices'
         // lengths.
         unsafe {
             let (div, djv) = (_mm256_set1_pd(di), _mm256_set1_pd(dj));
             let sign = _mm256_set1_pd(-0.0);
+            let neg_inf = _mm256_set1_pd(f64::NEG_INFINITY);
+            let mut m = neg_inf;
             for o in (0..full).step_by(4) {
                 let x = _mm256_loadu_pd(ki.as_ptr().add(o));
                 let z = _mm256_loadu_pd(kj.as_ptr().add(o));
                 let step = _mm256_add_pd(_mm256_mul_pd(x, div), _mm256_mul_pd(z, djv));
                 let g = _mm256_add_pd(_mm256_loadu_pd(yg.as_ptr().add(o)), step);
                 _mm256_storeu_pd(yg.as_mut_ptr().add(o), g);
-                lanes.offer(_mm256_xor_pd(g, sign), positions(o), load_mask(up, o));
+                let v = _mm256_blendv_pd(neg_inf, _mm256_xor_pd(g, sign), load_mask(up, o));
+                m = _mm256_max_pd(m, v);
             }
             if full < a {
                 update_gradient_portable(&mut yg[full..], &ki[full..], &kj[full..], di, dj);
-                first_chunk(&mut lanes, yg, up, a - 4);
+                m = _mm256_max_pd(m, neg_up(yg, up, a - 4));
             }
+            first_from_max(yg, up, hmax(m))
         }
-        lanes.reduce()
     }
 }
 
@@ -395,7 +396,7 @@ mod tests {
             let a = yg.len();
             let kii = 1.0;
             for gmax in [-0.5, 0.0, 0.5, 1.0] {
-                let fast = second_index(&yg, &low, &diag, &ki, kii, gmax);
+                let fast = second_index(&yg, &low, &diag, &ki, kii, gmax, &mut Vec::new());
                 let plain = second_index_portable(&yg, &low, &diag, &ki, kii, gmax);
                 assert_eq!(fast.0, plain.0, "a={a} gmax={gmax}");
                 assert_eq!(fast.1.to_bits(), plain.1.to_bits());

@@ -133,6 +133,8 @@ struct Solver<'a> {
     w_low: Vec<u64>,
     /// Kernel block of the active set (empty when every variable is active: `k` serves).
     w_k: Vec<f64>,
+    /// Scratch of the second-index scan.
+    w_score: Vec<f64>,
     /// The next first index (position, m(α)) found by the last step's fused scan; `None`
     /// when the working set changed since.
     next_first: Option<Option<(usize, f64)>>,
@@ -181,15 +183,27 @@ impl<'a> Solver<'a> {
             w_up: Vec::with_capacity(n),
             w_low: Vec::with_capacity(n),
             w_k: Vec::new(),
+            w_score: Vec::with_capacity(n),
             next_first: None,
         };
         s.pack();
         s
     }
 
-    /// Copy the active variables into the working set (and their kernel block).
+    /// Copy the active variables into the working set, their kernel block gathered from
+    /// the full matrix.
     #[inline(always)]
     fn pack(&mut self) {
+        self.pack_vars();
+        self.w_k.clear();
+        if self.active.len() < self.n {
+            self.gather_k();
+        }
+    }
+
+    /// Copy the active variables' α, G, y, K_tt and set memberships into the working set.
+    #[inline(always)]
+    fn pack_vars(&mut self) {
         let (n, c) = (self.n, self.c);
         self.w_yg.clear();
         self.w_alpha.clear();
@@ -208,13 +222,38 @@ impl<'a> Solver<'a> {
             self.w_low.push(select::mask(l));
         }
         self.next_first = None;
-        self.w_k.clear();
-        if self.active.len() < n {
-            for &s in &self.active {
-                let row = &self.k[s * n..(s + 1) * n];
-                self.w_k.extend(self.active.iter().map(|&t| row[t]));
+    }
+
+    /// The kernel block of the active set, gathered from the full matrix into `w_k`.
+    #[inline(always)]
+    fn gather_k(&mut self) {
+        let n = self.n;
+        for &s in &self.active {
+            let row = &self.k[s * n..(s + 1) * n];
+            self.w_k.extend(self.active.iter().map(|&t| row[t]));
+        }
+    }
+
+    /// The kernel block after the working set of `before` positions kept those in `kept`
+    /// (ascending): gathered from the full matrix if the set was full, else the old block
+    /// compacted in place (the same values, read from the smaller, cache-resident block;
+    /// every element moves to an index no larger than its own, in increasing order).
+    #[inline(always)]
+    fn shrink_k(&mut self, kept: &[usize], before: usize) {
+        if before == self.n {
+            self.w_k.clear();
+            self.gather_k();
+            return;
+        }
+        let a = kept.len();
+        let w = &mut self.w_k[..before * before];
+        for (r, &pr) in kept.iter().enumerate() {
+            let (src, dst) = (pr * before, r * a);
+            for (c, &pc) in kept.iter().enumerate() {
+                w[dst + c] = w[src + pc];
             }
         }
+        self.w_k.truncate(a * a);
     }
 
     /// Write the working set's α and G back to the full arrays.
@@ -309,12 +348,10 @@ impl<'a> Solver<'a> {
             return;
         }
         self.sync();
-        let mut p = 0;
-        self.active.retain(|_| {
-            p += 1;
-            keep[p - 1]
-        });
-        self.pack();
+        let kept: Vec<usize> = (0..before).filter(|&p| keep[p]).collect();
+        self.active = kept.iter().map(|&p| self.active[p]).collect();
+        self.pack_vars();
+        self.shrink_k(&kept, before);
     }
 
     /// Working-set selection (Fan et al. 2005, WSS 2) on the working set: positions (i, j),
@@ -326,9 +363,21 @@ impl<'a> Solver<'a> {
             None => select::first_index(&self.w_yg, &self.w_up),
         };
         let (i, gmax) = first?;
-        let ki = self.w_row(i);
-        let (j, gmax2) =
-            select::second_index(&self.w_yg, &self.w_low, &self.w_diag, ki, ki[i], gmax);
+        let a = self.active.len();
+        let ki = if a == self.n {
+            &self.k[i * a..(i + 1) * a]
+        } else {
+            &self.w_k[i * a..(i + 1) * a]
+        };
+        let (j, gmax2) = select::second_index(
+            &self.w_yg,
+            &self.w_low,
+            &self.w_diag,
+            ki,
+            ki[i],
+            gmax,
+            &mut self.w_score,
+        );
         if gmax + gmax2 < tol {
             return None;
         }
