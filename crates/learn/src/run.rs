@@ -95,18 +95,15 @@ pub fn learn_dataset_with(
     let task_list = tasks::seed_tasks(ds, &cfg.speed_feature, cfg.test_fraction, cfg.split_seed)?;
     let steps = task_list.len() * ds.feature_names.len() + 1;
     let on_step = |done: usize, _: usize| progress(done, steps);
-    let results = tasks::run_tasks(ds, &task_list, &cfg.cv, cfg.threads, &on_step)?;
-    let k = results
-        .last()
-        .map(|r| r.best().k)
-        .unwrap_or(ds.feature_names.len());
     let fisher_all = fisher::fisher_scores(ds.x.view(), &ds.levels);
     let ranking = fisher::ranking(&fisher_all);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(cfg.threads)
-        .build()
-        .map_err(|e| LearnError::Config(format!("thread pool: {e}")))?;
-    let model = pool.install(|| train_final(ds, &ranking[..k], &cfg.cv))?;
+    let d = ds.feature_names.len();
+    // The final model needs only the last task (its best k): it trains while the other
+    // tasks finish.
+    let (results, model) =
+        tasks::run_tasks_then(ds, &task_list, &cfg.cv, cfg.threads, &on_step, |last| {
+            train_final(ds, &ranking[..last.map_or(d, |r| r.best().k)], &cfg.cv)
+        })?;
     progress(steps, steps);
     Ok(Learned {
         tasks: results,

@@ -216,10 +216,6 @@ fn final_k(
 
 /// Run every task for k = 1…d on a local pool of `threads` threads (0: one per core);
 /// `progress(done, total)` is called after each (task, k) of the cross-validation.
-///
-/// Two parallel phases: the cross-validation counts of every task, k and grid cell
-/// ([`cv::cv_counts`]: tasks in parallel, and within a task the binary problems of each k),
-/// then the final fit and test per (task, k) with the chosen C, γ.
 pub fn run_tasks(
     ds: &Dataset,
     tasks: &[Task],
@@ -227,6 +223,24 @@ pub fn run_tasks(
     threads: usize,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<TaskResult>> {
+    run_tasks_then(ds, tasks, cfg, threads, progress, |_| Ok(())).map(|(r, ())| r)
+}
+
+/// As [`run_tasks`], and `after_last` on the last task's result (`None` without tasks) as
+/// soon as that task is done, on the same pool, while the other tasks go on.
+///
+/// Per task: the cross-validation counts of every k and grid cell ([`cv::cv_counts`]: within
+/// a task the binary problems of each k run in parallel), then the final fit and test per k
+/// with the chosen C, γ (in parallel over k). The tasks run in parallel, so no phase waits
+/// for the slowest task.
+pub fn run_tasks_then<R: Send>(
+    ds: &Dataset,
+    tasks: &[Task],
+    cfg: &CvConfig,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    after_last: impl FnOnce(Option<&TaskResult>) -> Result<R> + Send,
+) -> Result<(Vec<TaskResult>, R)> {
     cfg.validate()?;
     let d = ds.feature_names.len();
     let ks: Vec<usize> = (1..=d).collect();
@@ -241,47 +255,44 @@ pub fn run_tasks(
     let done = AtomicUsize::new(0);
     let total = tasks.len() * d;
     let on_k = || progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
-    let choices: Vec<Vec<CvChoice>> = pool.install(|| {
-        prepared
+    let run_one = |ti: usize| {
+        let (t, p) = (&tasks[ti], &prepared[ti]);
+        let counts = cv::cv_counts(
+            p.z_train.view(),
+            &p.y_train,
+            &p.classes,
+            &p.fold,
+            &ks,
+            cfg,
+            &on_k,
+        );
+        let per_k: Vec<KResult> = counts
             .par_iter()
-            .zip(tasks)
-            .map(|(p, t)| {
-                let counts = cv::cv_counts(
-                    p.z_train.view(),
-                    &p.y_train,
-                    &p.classes,
-                    &p.fold,
-                    &ks,
-                    cfg,
-                    &on_k,
-                );
-                counts
-                    .iter()
-                    .map(|c| cv::choose(c, cfg, t.train.len()))
-                    .collect()
-            })
-            .collect()
-    });
-    let k_jobs: Vec<(usize, usize)> = (0..tasks.len())
-        .flat_map(|t| (1..=d).map(move |k| (t, k)))
-        .collect();
-    let results: Vec<KResult> = pool.install(|| {
-        k_jobs
-            .par_iter()
-            .map(|&(t, k)| final_k(ds, &tasks[t], &prepared[t], k, choices[t][k - 1], cfg))
-            .collect()
-    });
-    let mut it = results.into_iter();
-    Ok(tasks
-        .iter()
-        .zip(prepared)
-        .map(|(t, p)| TaskResult {
+            .zip(&ks)
+            .map(|(c, &k)| final_k(ds, t, p, k, cv::choose(c, cfg, t.train.len()), cfg))
+            .collect();
+        TaskResult {
             task: t.clone(),
-            fisher: p.fisher,
-            ranking: p.ranking,
-            per_k: it.by_ref().take(d).collect(),
-        })
-        .collect())
+            fisher: p.fisher.clone(),
+            ranking: p.ranking.clone(),
+            per_k,
+        }
+    };
+    pool.install(|| {
+        let Some(last) = tasks.len().checked_sub(1) else {
+            return Ok((Vec::new(), after_last(None)?));
+        };
+        let (mut results, (tail, extra)) = rayon::join(
+            || (0..last).into_par_iter().map(run_one).collect::<Vec<_>>(),
+            || {
+                let r = run_one(last);
+                let extra = after_last(Some(&r));
+                (r, extra)
+            },
+        );
+        results.push(tail);
+        Ok((results, extra?))
+    })
 }
 
 /// Confusion matrix `m[true][predicted]` over `classes` (labels outside are ignored).
