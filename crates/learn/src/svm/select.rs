@@ -22,17 +22,28 @@ pub(super) fn mask(member: bool) -> u64 {
     if member { IN } else { 0 }
 }
 
-#[cfg(target_arch = "x86_64")]
-fn avx2() -> bool {
-    std::arch::is_x86_feature_detected!("avx2")
+/// Whether the four-lane forms can run on this CPU.
+pub(super) fn avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return std::arch::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    false
 }
+
+// The scans take `AVX` as a constant: `true` selects the four-lane form, which the solver
+// compiled for AVX2 inlines (no call and no feature check per iteration); `false` the
+// portable one. They are `unsafe` for that reason alone.
 
 /// The first index of the working pair: the last position p of I_up (`up`) maximising
 /// −G_p, with that maximum m(α); `None` if I_up is empty.
-pub(super) fn first_index(yg: &[f64], up: &[u64]) -> Option<(usize, f64)> {
+///
+/// # Safety
+/// `AVX` only where [`avx2`] holds.
+#[inline(always)]
+pub(super) unsafe fn first_index<const AVX: bool>(yg: &[f64], up: &[u64]) -> Option<(usize, f64)> {
     #[cfg(target_arch = "x86_64")]
-    if avx2() {
-        // SAFETY: the CPU supports AVX2 (checked just above).
+    if AVX {
+        // SAFETY: the CPU supports AVX2 (the caller's contract).
         return unsafe { x86::first_index(yg, up) };
     }
     first_index_portable(yg, up)
@@ -42,7 +53,11 @@ pub(super) fn first_index(yg: &[f64], up: &[u64]) -> Option<(usize, f64)> {
 /// last maximiser of the objective decrease b_t²/q_t, q_t = K_ii + K_tt − 2K_it (K_ii =
 /// `kii`, K_tt = `diag`, K_it = `ki`; q ≤ 0 replaced by TAU); with M(α), the maximum of G
 /// over I_low (−∞ if empty). `score_buf` is scratch space (its content is overwritten).
-pub(super) fn second_index(
+///
+/// # Safety
+/// `AVX` only where [`avx2`] holds.
+#[inline(always)]
+pub(super) unsafe fn second_index<const AVX: bool>(
     yg: &[f64],
     low: &[u64],
     diag: &[f64],
@@ -52,8 +67,8 @@ pub(super) fn second_index(
     score_buf: &mut Vec<f64>,
 ) -> (Option<usize>, f64) {
     #[cfg(target_arch = "x86_64")]
-    if avx2() {
-        // SAFETY: the CPU supports AVX2 (checked just above).
+    if AVX {
+        // SAFETY: the CPU supports AVX2 (the caller's contract).
         return unsafe { x86::second_index(yg, low, diag, ki, kii, gmax, score_buf) };
     }
     let _ = score_buf;
@@ -61,7 +76,11 @@ pub(super) fn second_index(
 }
 
 /// G_t += K_it·di + K_jt·dj for every t, then [`first_index`] on the new G (one pass).
-pub(super) fn update_then_first_index(
+///
+/// # Safety
+/// `AVX` only where [`avx2`] holds.
+#[inline(always)]
+pub(super) unsafe fn update_then_first_index<const AVX: bool>(
     yg: &mut [f64],
     up: &[u64],
     ki: &[f64],
@@ -70,8 +89,8 @@ pub(super) fn update_then_first_index(
     dj: f64,
 ) -> Option<(usize, f64)> {
     #[cfg(target_arch = "x86_64")]
-    if avx2() {
-        // SAFETY: the CPU supports AVX2 (checked just above).
+    if AVX {
+        // SAFETY: the CPU supports AVX2 (the caller's contract).
         return unsafe { x86::update_then_first_index(yg, up, ki, kj, di, dj) };
     }
     update_gradient_portable(yg, ki, kj, di, dj);
@@ -226,6 +245,7 @@ mod x86 {
     }
 
     #[target_feature(enable = "avx2")]
+    #[inline]
     pub(super) unsafe fn first_index(yg: &[f64], up: &[u64]) -> Option<(usize, f64)> {
         let a = yg.len();
         if a < 4 {
@@ -243,6 +263,7 @@ mod x86 {
     }
 
     #[target_feature(enable = "avx2")]
+    #[inline]
     pub(super) unsafe fn second_index(
         yg: &[f64],
         low: &[u64],
@@ -302,6 +323,7 @@ mod x86 {
     }
 
     #[target_feature(enable = "avx2")]
+    #[inline]
     pub(super) unsafe fn update_then_first_index(
         yg: &mut [f64],
         up: &[u64],
@@ -392,11 +414,27 @@ mod tests {
             ki,
         } in cases()
         {
-            assert_eq!(first_index(&yg, &up), first_index_portable(&yg, &up));
+            // SAFETY: the four-lane forms only where the CPU has AVX2.
+            let fast_first = unsafe {
+                if avx2() {
+                    first_index::<true>(&yg, &up)
+                } else {
+                    first_index::<false>(&yg, &up)
+                }
+            };
+            assert_eq!(fast_first, first_index_portable(&yg, &up));
             let a = yg.len();
             let kii = 1.0;
             for gmax in [-0.5, 0.0, 0.5, 1.0] {
-                let fast = second_index(&yg, &low, &diag, &ki, kii, gmax, &mut Vec::new());
+                let mut buf = Vec::new();
+                // SAFETY: the four-lane form only where the CPU has AVX2.
+                let fast = unsafe {
+                    if avx2() {
+                        second_index::<true>(&yg, &low, &diag, &ki, kii, gmax, &mut buf)
+                    } else {
+                        second_index::<false>(&yg, &low, &diag, &ki, kii, gmax, &mut buf)
+                    }
+                };
                 let plain = second_index_portable(&yg, &low, &diag, &ki, kii, gmax);
                 assert_eq!(fast.0, plain.0, "a={a} gmax={gmax}");
                 assert_eq!(fast.1.to_bits(), plain.1.to_bits());
@@ -412,7 +450,14 @@ mod tests {
             let kj: Vec<f64> = ki.iter().rev().map(|k| k * 0.7).collect();
             let (di, dj) = (rng.random::<f64>() - 0.5, rng.random::<f64>() - 0.5);
             let (mut fast, mut plain) = (yg.clone(), yg);
-            let f = update_then_first_index(&mut fast, &up, &ki, &kj, di, dj);
+            // SAFETY: the four-lane form only where the CPU has AVX2.
+            let f = unsafe {
+                if avx2() {
+                    update_then_first_index::<true>(&mut fast, &up, &ki, &kj, di, dj)
+                } else {
+                    update_then_first_index::<false>(&mut fast, &up, &ki, &kj, di, dj)
+                }
+            };
             update_gradient_portable(&mut plain, &ki, &kj, di, dj);
             assert!(
                 fast.iter()

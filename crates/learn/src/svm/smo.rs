@@ -110,8 +110,9 @@ fn up_low(a: f64, y: f64, c: f64) -> (bool, bool) {
     )
 }
 
-/// The state of one solve: full-index arrays and the packed working set.
-struct Solver<'a> {
+/// The state of one solve: full-index arrays and the packed working set. `AVX`: the scans'
+/// four-lane forms (only built by [`solve_avx2`], after the CPU check).
+struct Solver<'a, const AVX: bool> {
     k: &'a [f64],
     n: usize,
     c: f64,
@@ -140,9 +141,9 @@ struct Solver<'a> {
     next_first: Option<Option<(usize, f64)>>,
 }
 
-impl<'a> Solver<'a> {
+impl<'a, const AVX: bool> Solver<'a, AVX> {
     #[inline(always)]
-    fn new(k: &'a [f64], y: &[bool], c: f64, start: Option<&[f64]>) -> Solver<'a> {
+    fn new(k: &'a [f64], y: &[bool], c: f64, start: Option<&[f64]>) -> Solver<'a, AVX> {
         let n = y.len();
         let ys = signs(y);
         let alpha = start_alpha(start, &ys, c);
@@ -360,7 +361,8 @@ impl<'a> Solver<'a> {
     fn select_pair(&mut self, tol: f64) -> Option<(usize, usize)> {
         let first = match self.next_first.take() {
             Some(f) => f,
-            None => select::first_index(&self.w_yg, &self.w_up),
+            // SAFETY: AVX only after the CPU check (see the struct).
+            None => unsafe { select::first_index::<AVX>(&self.w_yg, &self.w_up) },
         };
         let (i, gmax) = first?;
         let a = self.active.len();
@@ -369,15 +371,18 @@ impl<'a> Solver<'a> {
         } else {
             &self.w_k[i * a..(i + 1) * a]
         };
-        let (j, gmax2) = select::second_index(
-            &self.w_yg,
-            &self.w_low,
-            &self.w_diag,
-            ki,
-            ki[i],
-            gmax,
-            &mut self.w_score,
-        );
+        // SAFETY: AVX only after the CPU check (see the struct).
+        let (j, gmax2) = unsafe {
+            select::second_index::<AVX>(
+                &self.w_yg,
+                &self.w_low,
+                &self.w_diag,
+                ki,
+                ki[i],
+                gmax,
+                &mut self.w_score,
+            )
+        };
         if gmax + gmax2 < tol {
             return None;
         }
@@ -420,14 +425,10 @@ impl<'a> Solver<'a> {
             } else {
                 (&self.w_k[i * a..(i + 1) * a], &self.w_k[j * a..(j + 1) * a])
             };
-            self.next_first = Some(select::update_then_first_index(
-                &mut self.w_yg,
-                &self.w_up,
-                ki,
-                kj,
-                di,
-                dj,
-            ));
+            // SAFETY: AVX only after the CPU check (see the struct).
+            self.next_first = Some(unsafe {
+                select::update_then_first_index::<AVX>(&mut self.w_yg, &self.w_up, ki, kj, di, dj)
+            });
         }
         // Ḡ follows the changes of upper-bound membership (full rows).
         for (p, old, new) in [(i, ai_old, ai), (j, aj_old, aj)] {
@@ -456,15 +457,16 @@ pub fn solve_from(
     start: Option<&[f64]>,
 ) -> BinarySolution {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
+    if select::avx2() {
         // SAFETY: the CPU supports AVX2 (checked just above).
         return unsafe { solve_avx2(k, y, c, tol, start) };
     }
-    solve_impl(k, y, c, tol, start)
+    solve_impl::<false>(k, y, c, tol, start)
 }
 
-/// [`solve_impl`] compiled for AVX2: the loops run four lanes wide, with the same plain
-/// adds and multiplies (no fused multiply-add), so the same bits.
+/// [`solve_impl`] compiled for AVX2, with the scans' four-lane forms inlined: the loops run
+/// four lanes wide, with the same plain adds and multiplies (no fused multiply-add), so the
+/// same bits.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn solve_avx2(
@@ -474,14 +476,21 @@ unsafe fn solve_avx2(
     tol: f64,
     start: Option<&[f64]>,
 ) -> BinarySolution {
-    solve_impl(k, y, c, tol, start)
+    solve_impl::<true>(k, y, c, tol, start)
 }
 
+/// The solve; `AVX` only where the CPU has AVX2.
 #[inline(always)]
-fn solve_impl(k: &[f64], y: &[bool], c: f64, tol: f64, start: Option<&[f64]>) -> BinarySolution {
+fn solve_impl<const AVX: bool>(
+    k: &[f64],
+    y: &[bool],
+    c: f64,
+    tol: f64,
+    start: Option<&[f64]>,
+) -> BinarySolution {
     let n = y.len();
     assert_eq!(k.len(), n * n, "kernel matrix is n×n");
-    let mut s = Solver::new(k, y, c, start);
+    let mut s = Solver::<AVX>::new(k, y, c, start);
     let max_iter = (100 * n).max(10_000_000);
     let mut iterations = 0;
     let mut unshrunk = false;
