@@ -189,7 +189,7 @@ pub fn cv_counts(
         let kmats: Vec<Vec<f64>> = cfg
             .gamma_grid
             .par_iter()
-            .map(|&g| kernel::rbf(&d, g))
+            .map(|&g| kernel::rbf_symmetric(&d, n, g))
             .collect();
         // counts[γ index * folds + fold][C index]
         let cell_counts: Vec<Vec<usize>> = state

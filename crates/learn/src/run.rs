@@ -120,7 +120,7 @@ pub fn train_final(ds: &Dataset, features: &[usize], cv_cfg: &CvConfig) -> Resul
     let what = format!("{} (all samples)", ds.source.display());
     let choice = cv::grid_search(z.view(), &ds.levels, cv_cfg, &what)?;
     let classes = cv::classes_of(&ds.levels, &what)?;
-    let kmat = kernel::rbf(&kernel::sq_dists(z.view()), choice.gamma);
+    let kmat = kernel::rbf_symmetric(&kernel::sq_dists(z.view()), z.nrows(), choice.gamma);
     let fit = ovr::fit_on_kernel(&kmat, &ds.levels, &classes, choice.c, cv_cfg.tol);
     Ok(ModelFile {
         schema: MODEL_SCHEMA.into(),

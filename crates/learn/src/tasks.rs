@@ -193,7 +193,7 @@ fn final_k(
 ) -> KResult {
     let ztr = p.z_train.slice(ndarray::s![.., ..k]);
     let zte = p.z_test.slice(ndarray::s![.., ..k]);
-    let kmat = kernel::rbf(&kernel::sq_dists(ztr), choice.gamma);
+    let kmat = kernel::rbf_symmetric(&kernel::sq_dists(ztr), ztr.nrows(), choice.gamma);
     let fit = ovr::fit_on_kernel(&kmat, &p.y_train, &p.classes, choice.c, cfg.tol);
     let kx = kernel::rbf(&kernel::cross_sq_dists(zte, ztr), choice.gamma);
     let ntr = t.train.len();

@@ -38,6 +38,22 @@ pub fn rbf(sq: &[f64], gamma: f64) -> Vec<f64> {
     sq.iter().map(|d| (-gamma * d).exp()).collect()
 }
 
+/// exp(−γ d) element-wise for a symmetric n×n matrix `sq` (as [`sq_dists`] gives): one
+/// exponential per pair i ≤ j, mirrored, so the same values as [`rbf`] at half the cost.
+pub fn rbf_symmetric(sq: &[f64], n: usize, gamma: f64) -> Vec<f64> {
+    assert_eq!(sq.len(), n * n, "n×n matrix");
+    let mut k = vec![0.0; n * n];
+    for i in 0..n {
+        for j in i..n {
+            k[i * n + j] = (-gamma * sq[i * n + j]).exp();
+        }
+        for j in 0..i {
+            k[i * n + j] = k[j * n + i];
+        }
+    }
+    k
+}
+
 /// The sub-matrix of the row-major n×n matrix `k` on rows and columns `idx`.
 pub fn sub_matrix(k: &[f64], n: usize, idx: &[usize]) -> Vec<f64> {
     let mut s = Vec::with_capacity(idx.len() * idx.len());
@@ -46,4 +62,21 @@ pub fn sub_matrix(k: &[f64], n: usize, idx: &[usize]) -> Vec<f64> {
         s.extend(idx.iter().map(|&j| row[j]));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The symmetric form equals the element-wise one bit for bit on a distance matrix
+    /// (exactly symmetric, as (a − b)² = (b − a)²).
+    #[test]
+    fn symmetric_rbf_equals_elementwise() {
+        let ds = crate::synthetic::dataset(37, 4, 3, 5);
+        let d = sq_dists(ds.x.view());
+        for gamma in [0.001, 0.3, 10.0] {
+            let (a, b) = (rbf(&d, gamma), rbf_symmetric(&d, 37, gamma));
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
+        }
+    }
 }
