@@ -12,12 +12,11 @@
 //! (another epoch) is read whole. Either way the bytes are a complete state: serialised,
 //! restored anywhere, they give the same model as a fresh `save_state`.
 
-use std::cell::RefCell;
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::{Phase, TAG, TrainSubsystem, VERSION};
-use crate::vehicle::{VehicleState, WheelsetLoad};
+use crate::vehicle::VehicleState;
 use curvebridge_cosim::state::{StateReader, StateWriter, get_f64s, put_f64s};
 use curvebridge_cosim::{Result, SubsystemError};
 
@@ -43,21 +42,27 @@ fn epoch() -> u64 {
 /// Bytes before the first vehicle block: tag, version, epoch, vehicle count.
 const HEAD: usize = 8 + 8 + 8;
 
-/// `f` with a vehicle state flattened (a per-thread buffer: no allocation per save).
-fn with_flat<R>(v: &VehicleState, f: impl FnOnce(&[f64]) -> R) -> R {
-    thread_local! {
-        static FLAT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+/// Write a vehicle state's values at the start of `out` (its block's values, after the
+/// length prefix), part by part: no flattened copy first.
+fn put_vehicle(out: &mut [u8], v: &VehicleState) {
+    let mut at = 0;
+    for part in v.parts() {
+        put_f64s(&mut out[at..], part);
+        at += 8 * part.len();
     }
-    FLAT.with_borrow_mut(|flat| {
-        flat.clear();
-        v.flatten(flat);
-        f(flat)
-    })
+    put_f64s(&mut out[at..], &v.peak_values());
 }
 
-/// The loads of a wheelset as stored.
-fn load_values(l: &WheelsetLoad) -> [f64; 5] {
-    [l.fy, l.fz, l.mx, l.q_over_p, l.unloading]
+/// Read a vehicle state from its block's values (what [`put_vehicle`] wrote).
+fn get_vehicle(bytes: &[u8], v: &mut VehicleState) {
+    let mut at = 0;
+    for part in v.parts_mut() {
+        get_f64s(&bytes[at..], part);
+        at += 8 * part.len();
+    }
+    let mut peaks = [0.0; 6];
+    get_f64s(&bytes[at..], &mut peaks);
+    v.set_peak_values(&peaks);
 }
 
 impl TrainSubsystem {
@@ -65,10 +70,11 @@ impl TrainSubsystem {
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
         let mut w = StateWriter::new(out, TAG, VERSION);
         w.u64(epoch()).u64(self.vehicles.len() as u64);
-        for (v, &stamp) in self.vehicles.iter().zip(&self.stamps) {
-            with_flat(&v.state, |flat| {
-                w.u64(stamp).f64s(flat);
-            });
+        for (i, &stamp) in self.stamps.iter().enumerate() {
+            let v = self.state_of(i);
+            let [a, b, c, d, e, f, g, h, k, l] = v.parts();
+            w.u64(stamp)
+                .f64s_parts(&[a, b, c, d, e, f, g, h, k, l, &v.peak_values()]);
         }
         self.write_tail(out);
     }
@@ -81,11 +87,12 @@ impl TrainSubsystem {
             return self.write_state(out);
         }
         let mut at = HEAD;
-        for (v, &stamp) in self.vehicles.iter().zip(&self.stamps) {
-            let n = v.state.flat_len();
+        for (i, &stamp) in self.stamps.iter().enumerate() {
+            let v = self.state_of(i);
+            let n = v.flat_len();
             if out[at..at + 8] != stamp.to_le_bytes() {
                 out[at..at + 8].copy_from_slice(&stamp.to_le_bytes());
-                with_flat(&v.state, |flat| put_f64s(&mut out[at + 16..], flat));
+                put_vehicle(&mut out[at + 16..], v);
             }
             at += 16 + 8 * n;
         }
@@ -142,10 +149,7 @@ impl TrainSubsystem {
             w.f64(p.code());
         }
         w.f64s(self.rail_values());
-        w.u64(5 * self.loads.len() as u64);
-        for l in &self.loads {
-            w.raw_f64s(&load_values(l));
-        }
+        w.f64s(bytemuck::cast_slice(&self.loads));
         let prev: &[f64] = bytemuck::cast_slice(&self.prev_loads);
         w.f64s_parts(&[prev, &self.prev_peaks, &[self.prev_h]]);
     }
@@ -257,30 +261,23 @@ impl TrainSubsystem {
         let [_, start, dyn_from, dyn_to, t0, t] = p.scalars;
         (self.start_s, self.dyn_from, self.dyn_to) = (start, dyn_from, dyn_to);
         (self.t0, self.t, self.equilibrated) = (t0, t, p.eq);
-        let mut flat = std::mem::take(&mut self.restore_flat);
-        for ((v, stamp), &(held, at, n)) in
-            self.vehicles.iter_mut().zip(&mut self.stamps).zip(blocks)
-        {
-            if same_epoch && held == *stamp {
+        self.lazy.resize(self.vehicles.len(), false);
+        for (i, &(held, at, n)) in blocks.iter().enumerate() {
+            if same_epoch && held == self.stamps[i] {
                 continue;
             }
-            flat.resize(n, 0.0);
-            get_f64s(&bytes[at..at + 8 * n], &mut flat);
-            v.state.unflatten(&flat);
-            *stamp = if same_epoch { held } else { fresh_stamp() };
+            if same_epoch && self.defer_restore(i, held) {
+                continue;
+            }
+            self.lazy[i] = false;
+            get_vehicle(&bytes[at..at + 8 * n], &mut self.vehicles[i].state);
+            self.stamps[i] = if same_epoch { held } else { fresh_stamp() };
         }
-        self.restore_flat = flat;
         get_f64s(&bytes[p.rails.0..], self.rail_values_mut());
-        for (k, l) in self.loads.iter_mut().enumerate() {
-            let x = |c: usize| f(p.loads, 5 * k + c);
-            *l = WheelsetLoad {
-                fy: x(0),
-                fz: x(1),
-                mx: x(2),
-                q_over_p: x(3),
-                unloading: x(4),
-            };
-        }
+        get_f64s(
+            &bytes[p.loads.0..],
+            bytemuck::cast_slice_mut(&mut self.loads),
+        );
         let n = 3 * self.prev_loads.len();
         get_f64s(
             &bytes[p.prev.0..],

@@ -9,6 +9,14 @@
 //! rigid track — takes that result instead of integrating again (what `simulate`'s
 //! partial re-step does). "The same state" is the same state stamp (`state` module doc):
 //! every change of a vehicle's state gives it a new stamp, and a restore the saved one.
+//!
+//! The memo keeps the step's start state, not its end state: the vehicle itself holds
+//! the end state. Restoring a vehicle to its memo's start state is therefore deferred
+//! (`lazy`): its stamp becomes the start state's and its values stay those of the end
+//! state. If it then makes the memo's step, nothing is copied at all; anything else first
+//! copies the start state back (`materialize`), and readers of the state between see the
+//! start state (`state_of`). An off-bridge vehicle in a repeated pass so costs no copy,
+//! where a restore from bytes and a copy of the end state would cost two.
 
 use super::state::fresh_stamp;
 use super::{MAX_CONTACT_LOSSES, Memo, Phase, TrainSubsystem};
@@ -17,6 +25,9 @@ use curvebridge_cosim::{Result, SubsystemError};
 
 impl TrainSubsystem {
     pub(super) fn build(&mut self, h: f64) -> Result<()> {
+        for i in 0..self.vehicles.len() {
+            self.materialize(i);
+        }
         let v = self.speed.m_s();
         let mut vehicles: Vec<Vehicle> = Vec::with_capacity(self.consist.vehicles.len());
         for (i, p) in self.consist.vehicles.iter().enumerate() {
@@ -39,12 +50,14 @@ impl TrainSubsystem {
             self.phase = vec![Phase::Waiting; vehicles.len()];
         }
         self.checkpoint_phase = self.phase.clone();
+        self.lazy = vec![false; vehicles.len()];
         self.vehicles = vehicles;
         self.h = h;
         Ok(())
     }
 
     pub(super) fn equilibrate(&mut self) -> Result<()> {
+        self.lazy.fill(false);
         for (i, veh) in self.vehicles.iter_mut().enumerate() {
             let f = self.first_ws[i];
             let rails = &self.rails[f..f + veh.n_wheelsets()];
@@ -62,6 +75,21 @@ impl TrainSubsystem {
         let f = self.first_ws[i];
         let n = self.vehicles[i].n_wheelsets();
         let t1 = self.t_end;
+        if self.lazy[i]
+            && self.phase[i] == Phase::Dynamic
+            && let Some(m) = &self.memo[i]
+            && m.t_end == t1
+            && m.before == self.stamps[i]
+            && same_rails(&m.rails, &self.rails[f..f + n])
+        {
+            // The memo's step from its start state on the same rails: the vehicle holds
+            // its end state already.
+            self.lazy[i] = false;
+            self.stamps[i] = m.after_stamp;
+            self.loads[f..f + n].copy_from_slice(&m.loads);
+            return Ok(());
+        }
+        self.materialize(i);
         let (lead, trail) = (self.chainage(f, t1), self.chainage(f + n - 1, t1));
         let rails = &self.rails[f..f + n];
         let veh = &mut self.vehicles[i];
@@ -79,33 +107,23 @@ impl TrainSubsystem {
                 self.phase[i] = Phase::Done;
             }
             Phase::Dynamic if self.memo_on => {
-                let memo = &mut self.memo[i];
-                if let Some(m) = memo.as_ref()
-                    && m.t_end == t1
-                    && same_rails(&m.rails, rails)
-                    && m.before == self.stamps[i]
-                {
-                    // The same step from the same state with the same rails: its result.
-                    veh.state.clone_from(&m.after);
-                    self.stamps[i] = m.after_stamp;
-                    self.loads[f..f + n].copy_from_slice(&m.loads);
-                    return Ok(());
-                }
                 let before = self.stamps[i];
-                veh.step(rails);
-                self.stamps[i] = fresh_stamp();
-                let m = memo.get_or_insert_with(|| Memo {
-                    t_end: t1,
+                let m = self.memo[i].get_or_insert_with(|| Memo {
+                    t_end: f64::NAN,
                     rails: rails.to_vec(),
-                    before,
-                    after: veh.state.clone(),
-                    after_stamp: self.stamps[i],
+                    before: 0,
+                    before_state: veh.state.clone(),
+                    after_stamp: 0,
                     loads: veh.loads().to_vec(),
                 });
+                if m.before != before {
+                    m.before_state.clone_from(&veh.state);
+                    m.before = before;
+                }
+                veh.step(rails);
+                self.stamps[i] = fresh_stamp();
                 m.t_end = t1;
                 m.rails.copy_from_slice(rails);
-                m.before = before;
-                m.after.clone_from(&veh.state);
                 m.after_stamp = self.stamps[i];
                 m.loads.copy_from_slice(veh.loads());
                 self.record_contact_losses(i);
@@ -119,6 +137,41 @@ impl TrainSubsystem {
         }
         self.loads[f..f + n].copy_from_slice(self.vehicles[i].loads());
         Ok(())
+    }
+
+    /// Restoring vehicle `i` to the state of stamp `held`: defer it when that is its
+    /// memo's start state and the vehicle holds the memo's end state (module doc). Whether
+    /// it was deferred.
+    pub(super) fn defer_restore(&mut self, i: usize, held: u64) -> bool {
+        let Some(Some(m)) = self.memo.get(i) else {
+            return false;
+        };
+        let holds_end = self.lazy[i] || self.stamps[i] == m.after_stamp;
+        if m.before != held || !holds_end {
+            return false;
+        }
+        self.lazy[i] = true;
+        self.stamps[i] = held;
+        true
+    }
+
+    /// Carry out a deferred restore of vehicle `i` (module doc).
+    fn materialize(&mut self, i: usize) {
+        if self.lazy[i] {
+            self.lazy[i] = false;
+            let m = self.memo[i]
+                .as_ref()
+                .expect("a deferred restore has a memo");
+            self.vehicles[i].state.clone_from(&m.before_state);
+        }
+    }
+
+    /// Vehicle `i`'s state, a deferred restore included (module doc).
+    pub(super) fn state_of(&self, i: usize) -> &crate::vehicle::VehicleState {
+        match &self.memo.get(i) {
+            Some(Some(m)) if self.lazy[i] => &m.before_state,
+            _ => &self.vehicles[i].state,
+        }
     }
 
     /// Whether vehicle `i` reads its rails in the step ending at `t1`: integrated, or

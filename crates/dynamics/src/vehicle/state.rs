@@ -1,8 +1,10 @@
 //! The state of one vehicle (what `save_state` holds, as plain `f64`s), its running
 //! safety maxima and the per-wheelset loads on the rails.
 
-/// Loads of one wheelset on the rails (moving track frame), and its safety indices.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+/// Loads of one wheelset on the rails (moving track frame), and its safety indices, in
+/// this order (`repr(C)`: the train subsystem saves them as one flat array).
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+#[repr(C)]
 pub struct WheelsetLoad {
     /// Force on the rails: vertical (N, up positive, ≈ −axle load), lateral (N).
     pub fy: f64,
@@ -133,9 +135,10 @@ impl Clone for VehicleState {
 }
 
 impl VehicleState {
-    /// All values as one flat list (for saving).
-    pub fn flatten(&self, out: &mut Vec<f64>) {
-        for s in [
+    /// The coordinate, rate and contact arrays in their saved order (the safety peaks
+    /// follow them as [`VehicleState::peak_values`]).
+    pub fn parts(&self) -> [&[f64]; 10] {
+        [
             &self.u,
             &self.v,
             &self.a,
@@ -146,27 +149,11 @@ impl VehicleState {
             &self.fz,
             &self.my,
             &self.ap,
-        ] {
-            out.extend_from_slice(s);
-        }
-        let p = &self.peaks;
-        out.extend_from_slice(&[
-            p.derailment_coefficient,
-            p.wheel_unloading,
-            p.wheelset_lateral_force_n,
-            p.carbody_lateral_acc,
-            p.carbody_vertical_acc,
-            p.contact_loss_steps,
-        ]);
+        ]
     }
-    /// Number of values [`VehicleState::flatten`] writes.
-    pub fn flat_len(&self) -> usize {
-        3 * self.u.len() + 3 * self.up.len() + 4 * self.fz.len() + 6
-    }
-    /// Read back what [`VehicleState::flatten`] wrote.
-    pub fn unflatten(&mut self, src: &[f64]) {
-        let mut pos = 0;
-        for s in [
+    /// [`VehicleState::parts`], writable.
+    pub fn parts_mut(&mut self) -> [&mut [f64]; 10] {
+        [
             &mut self.u,
             &mut self.v,
             &mut self.a,
@@ -177,12 +164,22 @@ impl VehicleState {
             &mut self.fz,
             &mut self.my,
             &mut self.ap,
-        ] {
-            let n = s.len();
-            s.copy_from_slice(&src[pos..pos + n]);
-            pos += n;
-        }
-        let p = &src[pos..pos + 6];
+        ]
+    }
+    /// The safety peaks as saved, after the parts.
+    pub fn peak_values(&self) -> [f64; 6] {
+        let p = &self.peaks;
+        [
+            p.derailment_coefficient,
+            p.wheel_unloading,
+            p.wheelset_lateral_force_n,
+            p.carbody_lateral_acc,
+            p.carbody_vertical_acc,
+            p.contact_loss_steps,
+        ]
+    }
+    /// Set the safety peaks from [`VehicleState::peak_values`].
+    pub fn set_peak_values(&mut self, p: &[f64]) {
         self.peaks = SafetyPeaks {
             derailment_coefficient: p[0],
             wheel_unloading: p[1],
@@ -191,5 +188,9 @@ impl VehicleState {
             carbody_vertical_acc: p[4],
             contact_loss_steps: p[5],
         };
+    }
+    /// Number of values of the state as saved: the parts, then the six peaks.
+    pub fn flat_len(&self) -> usize {
+        3 * self.u.len() + 3 * self.up.len() + 4 * self.fz.len() + 6
     }
 }
