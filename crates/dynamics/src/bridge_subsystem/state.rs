@@ -1,24 +1,13 @@
 //! The state of the track–bridge subsystem: the modal state an in-process coupling
-//! iteration rolls back (time, modal coordinates, monitors and their filters), the whole
-//! dynamic state as numbers, and the FMU state bytes (`save_state` / `restore_state`).
+//! iteration rolls back (time, modal coordinates, monitors and their filters), and the
+//! FMU state bytes (`save_state` / `restore_state`): that modal state, then the inputs
+//! and outputs, the outputs and monitors of the previous point and the step since.
 
 use super::{BridgeSubsystem, TAG, VERSION};
-use curvebridge_cosim::state::{StateReader, StateWriter};
+use curvebridge_cosim::state::{StateReader, StateWriter, get_f64s};
 use curvebridge_cosim::{Result, SubsystemError};
 
 impl BridgeSubsystem {
-    /// The whole dynamic state as numbers: the modal state of
-    /// [`BridgeSubsystem::save_modal_state`], then the inputs and outputs, the outputs and
-    /// monitors of the previous point and the step since (what `save_state` stores).
-    pub fn snapshot(&self, into: &mut Vec<f64>) {
-        self.save_modal_state(into);
-        into.extend_from_slice(&self.inputs);
-        into.extend_from_slice(&self.outputs);
-        into.extend_from_slice(&self.prev_outputs);
-        into.extend_from_slice(&self.prev_mon);
-        into.push(self.prev_h);
-    }
-
     /// Copy of the modal state alone (time, modal coordinates, monitors and their filters;
     /// not the inputs and outputs): what an in-process coupling iteration rolls back
     /// before it repeats a step with new inputs, `do_step` recomputing every output.
@@ -55,7 +44,7 @@ impl BridgeSubsystem {
         pos
     }
 
-    /// Number of values [`BridgeSubsystem::snapshot`] writes.
+    /// Number of values of the dynamic state as saved (`write_state`).
     fn snapshot_len(&self) -> usize {
         1 + self.q.len()
             + self.qd.len()
@@ -70,20 +59,27 @@ impl BridgeSubsystem {
             + 1
     }
 
-    /// Restore a [`BridgeSubsystem::snapshot`].
-    pub fn restore_snapshot(&mut self, from: &[f64]) {
-        let mut pos = self.restore_modal_state(from);
+    /// Restore the dynamic state from its saved values (`write_state`'s block, its
+    /// length checked), part by part straight from the bytes.
+    fn restore_values(&mut self, bytes: &[u8]) {
+        self.t = f64::from_le_bytes(bytes[..8].try_into().expect("8 bytes"));
+        let mut at = 8;
         for v in [
+            &mut self.q[..],
+            &mut self.qd,
+            &mut self.qdd,
+            &mut self.mon,
+            &mut self.mon_peak,
+            bytemuck::cast_slice_mut(&mut self.mon_filter),
             &mut self.inputs,
             &mut self.outputs,
             &mut self.prev_outputs,
             &mut self.prev_mon,
         ] {
-            let n = v.len();
-            v.copy_from_slice(&from[pos..pos + n]);
-            pos += n;
+            get_f64s(&bytes[at..], v);
+            at += 8 * v.len();
         }
-        self.prev_h = from[pos];
+        self.prev_h = f64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"));
     }
 
     /// The whole state as bytes (`save_state`): the snapshot, then the parameters.
@@ -121,15 +117,15 @@ impl BridgeSubsystem {
     pub(super) fn read_state(&mut self, bytes: &[u8]) -> Result<()> {
         let mut r = StateReader::new(bytes, TAG, VERSION)?;
         let built = r.bool()?;
-        let mut flat = std::mem::take(&mut self.restore_flat);
-        let read = r.f64s_into_vec(&mut flat);
-        let result = read.and_then(|()| self.read_rest(&mut r, built, &flat));
-        self.restore_flat = flat;
-        result
+        let (at, n) = r.f64s_place()?;
+        self.read_rest(&mut r, built, n)?;
+        self.restore_values(&bytes[at..at + 8 * n]);
+        Ok(())
     }
 
-    /// The rest of [`BridgeSubsystem::read_state`] once the snapshot `flat` is read.
-    fn read_rest(&mut self, r: &mut StateReader, built: bool, flat: &[f64]) -> Result<()> {
+    /// Check the rest of [`BridgeSubsystem::read_state`] once the place of the `n` saved
+    /// values is known.
+    fn read_rest(&mut self, r: &mut StateReader, built: bool, n: usize) -> Result<()> {
         let params = (r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?);
         let ints = (r.i32()?, r.i32()?, r.i32()?);
         let id = r.string()?;
@@ -157,14 +153,12 @@ impl BridgeSubsystem {
                 "state was saved with other parameters".into(),
             ));
         }
-        if self.snapshot_len() != flat.len() {
+        if self.snapshot_len() != n {
             return Err(SubsystemError::State(format!(
-                "state holds {} values, model has {}",
-                flat.len(),
+                "state holds {n} values, model has {}",
                 self.snapshot_len()
             )));
         }
-        self.restore_snapshot(flat);
         Ok(())
     }
 }
