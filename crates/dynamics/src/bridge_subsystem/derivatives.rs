@@ -92,21 +92,21 @@ impl BridgeSubsystem {
         order: u32,
         values: &[f64],
     ) -> Result<()> {
+        // Set first: even a refused call may have stored some (`clear_input_derivatives`).
+        self.has_input_derivatives = true;
         store_input_derivatives(
             &mut self.input_d1,
             &mut self.input_d2,
             &self.input_block,
             &self.table,
             |role| match role {
-                RealRole::Input(j, k) => Some(4 * j + k),
+                RealRole::Input(j, k) => Some(super::N_IN * j + k),
                 _ => None,
             },
             vr,
             order,
             values,
-        )?;
-        self.has_input_derivatives = true;
-        Ok(())
+        )
     }
 
     /// Before a step of `h`: extrapolate the inputs with their derivatives, and keep the
@@ -123,11 +123,15 @@ impl BridgeSubsystem {
         self.prev_h = h;
     }
 
-    /// Forget input derivatives (a restored state has none).
+    /// Forget input derivatives (a restored state has none). Without derivatives set
+    /// since the last step they are zero already (`extrapolate` clears them as it uses
+    /// them).
     pub(super) fn clear_input_derivatives(&mut self) {
-        self.input_d1.fill(0.0);
-        self.input_d2.fill(0.0);
-        self.has_input_derivatives = false;
+        if self.has_input_derivatives {
+            self.input_d1.fill(0.0);
+            self.input_d2.fill(0.0);
+            self.has_input_derivatives = false;
+        }
     }
 
     /// `get_real_output_derivatives` of order 1.

@@ -47,9 +47,14 @@ pub const RAIL_SEMI_SPACING_M: f64 = 0.75;
 /// Wavelength band of generated irregularity (m): 1–50 m (docs/references.md §2.3).
 pub const IRREGULARITY_BAND_M: (f64, f64) = (1.0, 50.0);
 const TAG: [u8; 4] = *b"CBBR";
-const VERSION: u32 = 3;
-/// Names of the per-wheelset inputs and outputs.
-pub const WHEELSET_INPUTS: [&str; 4] = ["s", "Fy", "Fz", "Mx"];
+const VERSION: u32 = 4;
+/// Names of the per-wheelset inputs and outputs. `reads_rails` (the train's output of
+/// the same name): 1 when the train reads the wheelset's rail outputs in the coming step,
+/// 0 when it does not (its vehicle waits before the dynamic window or is done with it),
+/// and the bridge then need not compute them (they keep their last values).
+pub const WHEELSET_INPUTS: [&str; 5] = ["s", "Fy", "Fz", "Mx", "reads_rails"];
+/// Inputs per wheelset: the stride of the input array.
+pub(crate) const N_IN: usize = WHEELSET_INPUTS.len();
 pub const WHEELSET_OUTPUTS: [&str; 8] = [
     "rail_y",
     "rail_z",
@@ -61,7 +66,7 @@ pub const WHEELSET_OUTPUTS: [&str; 8] = [
     "cant",
 ];
 pub(crate) const OUTPUT_UNITS: [&str; 8] = ["m", "m", "rad", "m/s", "m/s", "rad/s", "1/m", "rad"];
-pub(crate) const INPUT_UNITS: [&str; 4] = ["m", "N", "N", "N.m"];
+pub(crate) const INPUT_UNITS: [&str; 5] = ["m", "N", "N", "N.m", "1"];
 pub(crate) const SPAN_OUT: [(&str, &str); 4] = [
     ("midspan_lateral_disp", "m"),
     ("midspan_lateral_acc", "m/s2"),
@@ -161,8 +166,6 @@ pub struct BridgeSubsystem {
     /// Wheelsets whose rail outputs are computed (empty: every one; see
     /// [`BridgeSubsystem::set_rails_needed`]).
     rails_needed: Vec<bool>,
-    /// Scratch of `restore_state` (no allocation per restore).
-    restore_flat: Vec<f64>,
 }
 
 impl BridgeSubsystem {
@@ -242,7 +245,7 @@ impl BridgeSubsystem {
             qd: Vec::new(),
             qdd: Vec::new(),
             inputs: (0..n_ws)
-                .flat_map(|_| [variables::OFF_TRACK_S, 0.0, 0.0, 0.0])
+                .flat_map(|_| [variables::OFF_TRACK_S, 0.0, 0.0, 0.0, 1.0])
                 .collect(),
             outputs: vec![0.0; WHEELSET_OUTPUTS.len() * n_ws],
             input_d1: vec![0.0; WHEELSET_INPUTS.len() * n_ws],
@@ -260,7 +263,6 @@ impl BridgeSubsystem {
             shapes_at: Vec::new(),
             modal_force: Vec::new(),
             rails_needed: Vec::new(),
-            restore_flat: Vec::new(),
         }
     }
 
@@ -297,13 +299,13 @@ impl BridgeSubsystem {
     /// Set the inputs of wheelset `j`: chainage (m) and loads on the rails (N, N, N·m).
     #[inline]
     pub fn set_wheelset(&mut self, j: usize, s: f64, fy: f64, fz: f64, mx: f64) {
-        self.inputs[4 * j..4 * j + 4].copy_from_slice(&[s, fy, fz, mx]);
+        self.inputs[N_IN * j..N_IN * j + 4].copy_from_slice(&[s, fy, fz, mx]);
     }
 
     /// The 4 inputs of wheelset `j` (see [`WHEELSET_INPUTS`]).
     #[inline]
     pub fn wheelset_inputs(&self, j: usize) -> &[f64] {
-        &self.inputs[4 * j..4 * j + 4]
+        &self.inputs[N_IN * j..N_IN * j + 4]
     }
 
     /// In-process use: whether the rail outputs of `wheelsets` are computed (by default

@@ -108,7 +108,7 @@ impl BridgeSubsystem {
     fn covered_range(&self, stop_time: Option<f64>) -> (f64, f64) {
         let speed = self.speed.m_s();
         let s_in: Vec<f64> = (0..self.n_ws)
-            .map(|j| self.inputs[4 * j])
+            .map(|j| self.inputs[super::N_IN * j])
             .filter(|s| *s > 0.1 * super::variables::OFF_TRACK_S)
             .collect();
         match (&self.geometry, stop_time) {
@@ -219,14 +219,14 @@ impl BridgeSubsystem {
         }
         self.modal_force.fill(0.0);
         for j in 0..self.n_ws {
-            let s = self.inputs[4 * j];
+            let s = self.inputs[super::N_IN * j];
             if !(s > b.range.0 && s < b.range.1) {
                 continue;
             }
             let f = [
-                self.inputs[4 * j + 1],
-                self.inputs[4 * j + 2],
-                self.inputs[4 * j + 3],
+                self.inputs[super::N_IN * j + 1],
+                self.inputs[super::N_IN * j + 2],
+                self.inputs[super::N_IN * j + 3],
             ];
             let row = &mut self.shapes[n * j..n * (j + 1)];
             let drow = &mut self.slopes[n * j..n * (j + 1)];

@@ -4,7 +4,7 @@
 //! (∂/∂t + v ∂/∂s), and the track curvature and cant from a sampled table. Off the bridge
 //! the rails are rigid (irregularity only).
 
-use super::{BridgeSubsystem, RAIL_SEMI_SPACING_M};
+use super::{BridgeSubsystem, N_IN, RAIL_SEMI_SPACING_M};
 
 /// Uniformly sampled table with linear interpolation (clamped).
 #[derive(Debug, Clone, Default)]
@@ -44,10 +44,10 @@ impl BridgeSubsystem {
             .iter_mut()
             .for_each(|c| c.0 = if b.h == 0.0 { f64::NAN } else { c.0 });
         for j in 0..self.n_ws {
-            if self.rails_needed.get(j) == Some(&false) {
+            if self.rails_needed.get(j) == Some(&false) || self.inputs[N_IN * j + 4] < 0.5 {
                 continue;
             }
-            let s = self.inputs[4 * j];
+            let s = self.inputs[N_IN * j];
             let out = &mut self.outputs[8 * j..8 * j + 8];
             let cache = &mut self.track_cache[j];
             if !same_chainage(cache.0, s) {

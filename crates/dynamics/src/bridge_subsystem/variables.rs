@@ -4,7 +4,7 @@
 //! `curvebridge_cosim::Subsystem` interface.
 
 use super::{
-    BridgeSubsystem, INPUT_UNITS, OUTPUT_UNITS, PIER_OUT, SPAN_OUT, WHEELSET_INPUTS,
+    BridgeSubsystem, INPUT_UNITS, N_IN, OUTPUT_UNITS, PIER_OUT, SPAN_OUT, WHEELSET_INPUTS,
     WHEELSET_OUTPUTS, fields,
 };
 use crate::settings::Speed;
@@ -107,17 +107,16 @@ pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<
         n_ws,
         &fields(&WHEELSET_INPUTS, &INPUT_UNITS),
         Causality::Input,
-        |k| {
-            if k == 0 {
-                "chainage of the wheelset"
-            } else {
-                "force/moment of the wheelset on the rails, moving track frame"
-            }
+        |k| match k {
+            0 => "chainage of the wheelset",
+            4 => "1: the train reads this wheelset's rail outputs in the coming step; 0: it does not, and they are not computed (they keep their last values)",
+            _ => "force/moment of the wheelset on the rails, moving track frame",
         },
         RealRole::Input,
     );
-    for v in inputs.iter_mut().step_by(WHEELSET_INPUTS.len()) {
-        v.start = Some(Start::Real(OFF_TRACK_S));
+    for w in inputs.chunks_exact_mut(WHEELSET_INPUTS.len()) {
+        w[0].start = Some(Start::Real(OFF_TRACK_S));
+        w[4].start = Some(Start::Real(1.0));
     }
     t.indexed(
         "wheelset",
@@ -231,7 +230,7 @@ impl Subsystem for BridgeSubsystem {
                     param(self)?;
                     self.fade_m = x.max(0.0)
                 }
-                RealRole::Input(j, k) => self.inputs[4 * j + k] = x,
+                RealRole::Input(j, k) => self.inputs[N_IN * j + k] = x,
                 _ => return Err(self.table.not_settable(r, "(it is an output)")),
             }
         }
@@ -256,7 +255,7 @@ impl Subsystem for BridgeSubsystem {
                 RealRole::Cutoff => self.modal.cutoff_hz,
                 RealRole::FadeStart => self.fade_start_m,
                 RealRole::FadeLen => self.fade_m,
-                RealRole::Input(j, k) => self.inputs[4 * j + k],
+                RealRole::Input(j, k) => self.inputs[N_IN * j + k],
                 RealRole::Output(j, k) => self.outputs[8 * j + k],
                 RealRole::Monitor(s, false) => self.mon[s],
                 RealRole::Monitor(s, true) => self.mon_peak[s],

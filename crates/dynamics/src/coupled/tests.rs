@@ -147,7 +147,7 @@ fn generic_iterative_master_matches_in_process_loop_1pct() {
     setp(&mut bridge, "irregularity_fade_start_m", s0);
     let comps: Vec<Box<dyn Subsystem>> = vec![Box::new(train), Box::new(bridge)];
     let conns = coupling_connections(&comps);
-    assert_eq!(conns.len(), 12 * n);
+    assert_eq!(conns.len(), 13 * n);
     let mut sys = System::new(comps, conns).unwrap();
     let h = 1e-3;
     sys.initialize(0.0, Some(inproc.result.steps as f64 * h))

@@ -76,6 +76,10 @@ impl TrainSubsystem {
         if k == 0 {
             return self.speed.m_s();
         }
+        if k == 4 {
+            // `reads_rails`: a flag, not extrapolated.
+            return 0.0;
+        }
         if self.prev_h > 0.0 {
             (self.output(j, k) - self.prev_loads[j][k - 1]) / self.prev_h
         } else {
@@ -88,8 +92,22 @@ impl TrainSubsystem {
         check_len("get_real_output_derivatives", vr.len(), out.len())?;
         check_output_order(order)?;
         if let Some(o) = self.output_block.offset(vr) {
+            const N: usize = crate::bridge_subsystem::WHEELSET_INPUTS.len();
+            if o.is_multiple_of(N) && out.len().is_multiple_of(N) && self.prev_h > 0.0 {
+                // Whole wheelsets: the speed, the loads' backward differences, 0.
+                let (v, h) = (self.speed.m_s(), self.prev_h);
+                for ((d, l), p) in out
+                    .chunks_exact_mut(N)
+                    .zip(&self.loads[o / N..])
+                    .zip(&self.prev_loads[o / N..])
+                {
+                    let dl = [(l.fy - p[0]) / h, (l.fz - p[1]) / h, (l.mx - p[2]) / h];
+                    d.copy_from_slice(&[v, dl[0], dl[1], dl[2], 0.0]);
+                }
+                return Ok(());
+            }
             for (i, d) in (o..).zip(out.iter_mut()) {
-                *d = self.output_rate(i / 4, i % 4);
+                *d = self.output_rate(i / N, i % N);
             }
             return Ok(());
         }

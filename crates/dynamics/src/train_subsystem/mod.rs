@@ -47,6 +47,8 @@ use curvebridge_cosim::{VarTable, VrBlock};
 use variables::Role;
 
 const TAG: [u8; 4] = *b"CBTR";
+/// Outputs per wheelset (the bridge's inputs).
+const N_OUT: usize = WHEELSET_INPUTS.len();
 const VERSION: u32 = 4;
 
 /// Where a vehicle is relative to the dynamic window (module doc).
@@ -85,14 +87,14 @@ fn axle_loads_of(consist: &Consist) -> Vec<f64> {
     out
 }
 
-/// A vehicle's last step (window module doc): its end time, rails, the stamp of its start
-/// state (`state`), its end state with its stamp, and loads.
+/// A vehicle's last step (window module doc): its end time, rails, its start state with
+/// its stamp (`state`), the stamp of its end state, and loads.
 #[derive(Debug, Clone)]
 struct Memo {
     t_end: f64,
     rails: Vec<RailInput>,
     before: u64,
-    after: VehicleState,
+    before_state: VehicleState,
     after_stamp: u64,
     loads: Vec<WheelsetLoad>,
 }
@@ -143,6 +145,10 @@ pub struct TrainSubsystem {
     /// Per vehicle, its last step once a state has been restored (`memo_on`).
     memo: Vec<Option<Memo>>,
     memo_on: bool,
+    /// Per vehicle, a deferred restore (window module doc): its state is its memo's start
+    /// state (stamp `stamps[i]`), while `vehicles[i].state` still holds the memo's end
+    /// state. Read the state through [`TrainSubsystem::state_of`].
+    lazy: Vec<bool>,
     /// Value references of `rails` (as flat `f64`s) and of the wheelset outputs (s, Fy,
     /// Fz, Mx per wheelset).
     input_block: VrBlock,
@@ -150,7 +156,6 @@ pub struct TrainSubsystem {
     h: f64,
     /// Scratch of `restore_state` (no allocation per restore).
     restore_blocks: Vec<(u64, usize, usize)>,
-    restore_flat: Vec<f64>,
 }
 
 /// How many first losses of contact a run keeps (the count covers all).
@@ -203,11 +208,11 @@ impl TrainSubsystem {
             prev_h: 0.0,
             memo: Vec::new(),
             memo_on: false,
+            lazy: Vec::new(),
             input_block,
             output_block,
             h: 1e-3,
             restore_blocks: Vec::new(),
-            restore_flat: Vec::new(),
         }
     }
 
@@ -263,14 +268,14 @@ impl TrainSubsystem {
 
     /// Running safety peaks of each vehicle, front first.
     pub fn vehicle_safety_peaks(&self) -> Vec<SafetyPeaks> {
-        self.vehicles.iter().map(|v| v.state.peaks).collect()
+        (0..self.vehicles.len())
+            .map(|i| self.state_of(i).peaks)
+            .collect()
     }
 
     /// Running safety peaks over the train.
     pub fn safety_peaks(&self) -> SafetyPeaks {
-        self.vehicles
-            .iter()
-            .fold(SafetyPeaks::default(), |a, v| a.max(v.state.peaks))
+        (0..self.vehicles.len()).fold(SafetyPeaks::default(), |a, i| a.max(self.state_of(i).peaks))
     }
 
     /// The running peaks as the `train.*_peak` outputs, in their order.
@@ -295,14 +300,66 @@ impl TrainSubsystem {
         bytemuck::cast_slice_mut(&mut self.rails)
     }
 
-    /// Output k of wheelset j: chainage, then the loads Fy, Fz, Mx.
+    /// Output k of wheelset j: chainage, the loads Fy, Fz, Mx, and whether the train
+    /// reads its rails in the coming step (`reads_rails`).
     pub(super) fn output(&self, j: usize, k: usize) -> f64 {
         let l = &self.loads[j];
         match k {
             0 => self.chainage(j, self.t),
             1 => l.fy,
             2 => l.fz,
-            _ => l.mx,
+            3 => l.mx,
+            _ => f64::from(u8::from(self.reads_rails(self.vehicle_of(j)))),
+        }
+    }
+
+    /// Whether vehicle `i` may read its rails in the step after the current time, of any
+    /// length up to twice the last one or 5 m of travel: integrated now, or waiting that
+    /// close to the dynamic window, or before the train's first equilibrium. A superset
+    /// of [`TrainSubsystem::needs_rails`] for that step, also after the step's phase
+    /// changes (what a bridge sees of the train's outputs at the end of a step).
+    pub(super) fn reads_rails(&self, i: usize) -> bool {
+        let ahead = 5.0 + 2.0 * self.speed.m_s() * self.h;
+        !self.equilibrated
+            || match self.phase.get(i) {
+                Some(Phase::Dynamic) | None => true,
+                Some(Phase::Waiting) => {
+                    self.chainage(self.first_ws[i], self.t) + ahead >= self.dyn_from
+                }
+                Some(Phase::Done) => false,
+            }
+    }
+
+    /// Outputs `o, o + 1, …` of the wheelset output block (`N_OUT` per wheelset, in
+    /// [`TrainSubsystem::output`]'s order) into `values`: whole wheelsets at a time.
+    pub(super) fn outputs_from(&self, o: usize, values: &mut [f64]) {
+        let head = ((N_OUT - o % N_OUT) % N_OUT).min(values.len());
+        let (first, rest) = values.split_at_mut(head);
+        for (i, out) in (o..).zip(first.iter_mut()) {
+            *out = self.output(i / N_OUT, i % N_OUT);
+        }
+        let j0 = (o + head) / N_OUT;
+        let o_tail = N_OUT * (j0 + rest.len() / N_OUT);
+        let mut whole = rest.chunks_exact_mut(N_OUT);
+        // The flag per vehicle, found once: the vehicle of the next wheelset and the first
+        // wheelset of the one after it.
+        let (mut next_first, mut reads) = (0, 0.0);
+        for (j, out) in (j0..).zip(whole.by_ref()) {
+            if j >= next_first {
+                let vehicle = self.vehicle_of(j);
+                next_first = self
+                    .first_ws
+                    .get(vehicle + 1)
+                    .copied()
+                    .unwrap_or(usize::MAX);
+                reads = f64::from(u8::from(self.reads_rails(vehicle)));
+            }
+            let l = &self.loads[j];
+            out.copy_from_slice(&[self.chainage(j, self.t), l.fy, l.fz, l.mx, reads]);
+        }
+        let tail = whole.into_remainder();
+        for (i, out) in (o_tail..).zip(tail.iter_mut()) {
+            *out = self.output(i / N_OUT, i % N_OUT);
         }
     }
 

@@ -159,6 +159,98 @@ fn updated_state_equals_a_fresh_save_and_restores_bit_identically() {
     assert_eq!(junk, saved);
 }
 
+/// The iterative master's pattern (window module doc): save, step, restore, step again.
+/// A restore deferred to the memo (nothing copied) must be indistinguishable from a full
+/// restore from the bytes: the state read back equals the saved one byte for byte, and
+/// stepping on the same or on other rails gives bit-identical states.
+#[test]
+fn deferred_restore_reads_and_steps_as_a_full_restore() {
+    let (mut t, mut b) = pair();
+    let (saved, _) = advance_and_save(&mut t, &mut b, 0..1500);
+    let (h, t_k) = (1e-3, 1.5);
+    let r1 = t.rails.clone();
+    let mut r2 = r1.clone();
+    for r in &mut r2 {
+        r.y += 1e-4;
+    }
+    let step_on = |t: &mut TrainSubsystem, rails: &[RailInput]| {
+        for (j, &r) in rails.iter().enumerate() {
+            t.set_rail(j, r);
+        }
+        t.do_step(t_k, h).unwrap();
+        let mut out = Vec::new();
+        t.save_state(&mut out).unwrap();
+        t.without_stamps(&out)
+    };
+    // Reference: a fresh train restored from the bytes (a full restore) for each step.
+    let reference = |rails: &[RailInput]| {
+        let (mut fresh, _) = pair();
+        fresh.restore_state(&saved).unwrap();
+        step_on(&mut fresh, rails)
+    };
+    let (want1, want2) = (reference(&r1), reference(&r2));
+    t.restore_state(&saved).unwrap();
+    assert_eq!(step_on(&mut t, &r1), want1);
+    // Deferred: every vehicle holds the memo's end state.
+    t.restore_state(&saved).unwrap();
+    assert!(t.lazy.iter().all(|&l| l));
+    let mut again = Vec::new();
+    t.save_state(&mut again).unwrap();
+    assert_eq!(again, saved);
+    let (mut full, _) = pair();
+    full.restore_state(&saved).unwrap();
+    assert_eq!(t.vehicle_safety_peaks(), full.vehicle_safety_peaks());
+    assert_eq!(step_on(&mut t, &r1), want1);
+    t.restore_state(&saved).unwrap();
+    assert_eq!(step_on(&mut t, &r2), want2);
+}
+
+/// `reads_rails` (train output → bridge input of the same name): the train reports 0
+/// only for vehicles that will not read their rails in the coming step, and a bridge told
+/// so skips those wheelsets (their outputs hold): the train's loads stay bit-identical to
+/// a run in which the bridge computes every wheelset.
+#[test]
+fn reads_rails_flags_skip_only_rails_nobody_reads() {
+    let window = (26.0, 30.0);
+    let (mut t, mut b) = pair_with_window(window);
+    let (mut t_all, mut b_all) = pair_with_window(window);
+    let vrs = |s: &dyn Subsystem| -> Vec<u32> {
+        (0..t.n_wheelsets())
+            .map(|j| {
+                let name = format!("wheelset[{j}].reads_rails");
+                s.variables()
+                    .iter()
+                    .find(|v| v.name == name)
+                    .unwrap()
+                    .value_reference
+            })
+            .collect()
+    };
+    let (out_vrs, in_vrs) = (vrs(&t), vrs(&b));
+    let mut flags = vec![0.0; out_vrs.len()];
+    let (mut skipped, mut held) = (0, true);
+    let ws1 = t.vehicle_wheelsets(1).start;
+    for k in 0..1800 {
+        t.get_real(&out_vrs, &mut flags).unwrap();
+        b.set_real(&in_vrs, &flags).unwrap();
+        let before = b.wheelset_outputs(ws1).to_vec();
+        exchange(&mut t, &mut b, 1e-3, k);
+        exchange(&mut t_all, &mut b_all, 1e-3, k);
+        if flags[ws1] == 0.0 {
+            skipped += 1;
+            held &= b.wheelset_outputs(ws1) == &before[..];
+        }
+        for j in 0..t.n_wheelsets() {
+            assert_eq!(t.load(j), t_all.load(j), "step {k}, wheelset {j}");
+        }
+    }
+    // Vehicle 1 waits before the window for most of the run, vehicle 0 leaves it.
+    assert!(skipped > 500 && held, "{skipped} steps skipped");
+    t.get_real(&out_vrs, &mut flags).unwrap();
+    assert!(!t.is_dynamic(0) && flags[0] == 0.0);
+    assert!(t.is_dynamic(1) && flags[ws1] == 1.0);
+}
+
 #[test]
 fn variables_are_consistent_and_bad_inputs_rejected() {
     let (mut t, mut b) = pair();
@@ -195,7 +287,7 @@ fn variables_are_consistent_and_bad_inputs_rejected() {
             .iter()
             .filter(|v| v.causality == Causality::Output)
             .count(),
-        4 * n + 5
+        5 * n + 5
     );
     let fy = t
         .variables()
@@ -227,7 +319,7 @@ fn variables_are_consistent_and_bad_inputs_rejected() {
 /// Reference: FMI 2.0.5 §4.2.1 — input derivatives extrapolate the inputs over the step.
 /// A bridge given the wheelset inputs u with derivatives u′ steps exactly (bit-identical
 /// outputs) as one given u + h·u′; the train's chainage derivative is its speed, its load
-/// derivatives the backward differences over the last step.
+/// derivatives the backward differences over the last step (and a flag's zero).
 #[test]
 fn input_derivatives_extrapolate_and_output_derivatives_are_rates() {
     let (mut t, b0) = pair();
@@ -244,7 +336,7 @@ fn input_derivatives_extrapolate_and_output_derivatives_are_rates() {
     t.get_real(&real(&t, Causality::Output)[..inputs.len()], &mut u)
         .unwrap();
     let d: Vec<f64> = (0..u.len())
-        .map(|i| [16.7, 120.0, -3.0e3, 40.0][i % 4])
+        .map(|i| [16.7, 120.0, -3.0e3, 40.0, 0.0][i % 5])
         .collect();
     let (mut b1, mut b2) = (b0.clone(), b0.clone());
     b1.set_real(&inputs, &u).unwrap();
@@ -261,7 +353,7 @@ fn input_derivatives_extrapolate_and_output_derivatives_are_rates() {
     assert!(b1.set_real_input_derivatives(&inputs, 3, &d).is_err());
     // Train: s′ = v exactly, F′ = (Fₖ − Fₖ₋₁)/h.
     let outs = real(&t, Causality::Output);
-    let ws = &outs[..4 * t.n_wheelsets()];
+    let ws = &outs[..5 * t.n_wheelsets()];
     t.do_step(0.0, h).unwrap();
     let mut before = vec![0.0; ws.len()];
     t.get_real(ws, &mut before).unwrap();
@@ -270,10 +362,10 @@ fn input_derivatives_extrapolate_and_output_derivatives_are_rates() {
     t.get_real(ws, &mut now).unwrap();
     t.get_real_output_derivatives(ws, 1, &mut rate).unwrap();
     for i in 0..ws.len() {
-        let want = if i % 4 == 0 {
-            60.0 / 3.6
-        } else {
-            (now[i] - before[i]) / h
+        let want = match i % 5 {
+            0 => 60.0 / 3.6,
+            4 => 0.0,
+            _ => (now[i] - before[i]) / h,
         };
         assert_eq!(rate[i], want, "output {i}");
     }

@@ -97,19 +97,17 @@ pub(super) fn table(axle: &[f64]) -> VarTable<Role> {
         n,
         &fields(&WHEELSET_INPUTS, &INPUT_UNITS),
         Causality::Output,
-        |k| {
-            if k == 0 {
-                "chainage of the wheelset"
-            } else {
-                "load of the wheelset on the rails, moving track frame"
-            }
+        |k| match k {
+            0 => "chainage of the wheelset",
+            4 => "1 when the train reads this wheelset's rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)",
+            _ => "load of the wheelset on the rails, moving track frame",
         },
         Role::Output,
     );
     for (i, v) in outputs.iter_mut().enumerate() {
         let (j, k) = (i / WHEELSET_INPUTS.len(), i % WHEELSET_INPUTS.len());
         v.nominal = match k {
-            0 => None,
+            0 | 4 => None,
             3 => Some(axle[j] * crate::bridge_subsystem::RAIL_SEMI_SPACING_M),
             _ => Some(axle[j]),
         };
@@ -166,9 +164,7 @@ impl Subsystem for TrainSubsystem {
     fn get_real(&self, vr: &[u32], values: &mut [f64]) -> Result<()> {
         check_len("get_real", vr.len(), values.len())?;
         if let Some(o) = self.output_block.offset(vr) {
-            for (i, out) in (o..).zip(values.iter_mut()) {
-                *out = self.output(i / 4, i % 4);
-            }
+            self.outputs_from(o, values);
             return Ok(());
         }
         if let Some(o) = self.input_block.offset(vr) {
