@@ -24,9 +24,12 @@ unsafe fn refs<'a>(
     vr: *const fmi2ValueReference,
     n: usize,
     values_null: bool,
-) -> Result<&'a [u32], fmi2Status> {
+) -> Result<Refs<'a>, fmi2Status> {
     if n == 0 {
-        return Ok(&[]);
+        return Ok(Refs {
+            vrs: &[],
+            block: None,
+        });
     }
     if vr.is_null() || values_null {
         return Err(inst.error(f, &format!("vr or value is NULL with nvr = {n}")));
@@ -35,29 +38,42 @@ unsafe fn refs<'a>(
     let vrs = unsafe { std::slice::from_raw_parts(vr, n) };
     if t == VarType::Real
         && let Some(first) = curvebridge_cosim::consecutive_run(vrs)
-        && inst.real_runs.block(first, n).is_some()
+        && let Some(mask) = inst.real_runs.block(first, n)
     {
-        return Ok(vrs);
+        return Ok(Refs {
+            vrs,
+            block: Some(mask),
+        });
     }
     if let Some(&bad) = vrs.iter().find(|&&r| inst.variable(t, r).is_none()) {
         let msg = format!("unknown {} value reference {bad}", type_name(t));
         return Err(inst.error(f, &msg));
     }
-    Ok(vrs)
+    Ok(Refs { vrs, block: None })
 }
 
-/// Whether `vrs` is the block of coupling inputs and may be set in the current state (the
-/// per-step path: one check for the whole block).
-fn settable_block(inst: &Instance, t: VarType, vrs: &[u32]) -> bool {
-    t == VarType::Real
-        && curvebridge_cosim::consecutive_run(vrs)
-            .and_then(|first| inst.real_runs.block(first, vrs.len()))
-            .is_some_and(|m| m & inst.state as u8 != 0)
+/// Checked value references, and when they are one consecutive run inside a block of
+/// equally settable Real variables, that block's mask of the states it may be set in
+/// (found once per call: the per-step path checks the whole block at once).
+struct Refs<'a> {
+    vrs: &'a [u32],
+    block: Option<u8>,
+}
+
+/// Whether the references lie in one block that may be set in the current state.
+fn settable_block(inst: &Instance, block: Option<u8>) -> bool {
+    block.is_some_and(|m| m & inst.state as u8 != 0)
 }
 
 /// Check that every referenced variable may be set in the current state.
-fn settable(inst: &mut Instance, f: &str, t: VarType, vrs: &[u32]) -> Result<(), fmi2Status> {
-    if settable_block(inst, t, vrs) {
+fn settable(
+    inst: &mut Instance,
+    f: &str,
+    t: VarType,
+    vrs: &[u32],
+    block: Option<u8>,
+) -> Result<(), fmi2Status> {
+    if settable_block(inst, block) {
         return Ok(());
     }
     let state = inst.state as u8;
@@ -84,11 +100,11 @@ fn settable(inst: &mut Instance, f: &str, t: VarType, vrs: &[u32]) -> Result<(),
 fn unchanged_parameters<T>(
     inst: &Instance,
     t: VarType,
-    vrs: &[u32],
+    (vrs, block): (&[u32], Option<u8>),
     vals: &[T],
     holds: &impl Fn(&Instance, u32, &T) -> bool,
 ) -> Vec<usize> {
-    if settable_block(inst, t, vrs) {
+    if settable_block(inst, block) {
         return Vec::new();
     }
     let vars = inst.model.variables();
@@ -119,7 +135,7 @@ unsafe fn get<T>(
                 return s;
             }
             let vrs = match refs(inst, f, t, vr, n, value.is_null()) {
-                Ok(v) => v,
+                Ok(v) => v.vrs,
                 Err(s) => return s,
             };
             if n == 0 {
@@ -151,7 +167,7 @@ unsafe fn set<T: Copy>(
     // SAFETY: per the callers' contracts.
     unsafe {
         guarded(c, f, mask::SET, |inst| {
-            let vrs = match refs(inst, f, t, vr, n, value.is_null()) {
+            let Refs { vrs, block } = match refs(inst, f, t, vr, n, value.is_null()) {
                 Ok(v) => v,
                 Err(s) => return s,
             };
@@ -159,7 +175,7 @@ unsafe fn set<T: Copy>(
                 return fmi2Status::fmi2OK;
             }
             let vals = std::slice::from_raw_parts(value, n);
-            let unchanged = unchanged_parameters(inst, t, vrs, vals, &holds);
+            let unchanged = unchanged_parameters(inst, t, (vrs, block), vals, &holds);
             let (kept_vrs, kept_vals): (Vec<u32>, Vec<T>);
             let (vrs, vals) = if unchanged.is_empty() {
                 (vrs, vals)
@@ -183,7 +199,9 @@ unsafe fn set<T: Copy>(
                 }
                 (&kept_vrs[..], &kept_vals[..])
             };
-            if let Err(s) = settable(inst, f, t, vrs) {
+            // (A subset left after dropping unchanged parameters is checked value by value.)
+            let block = block.filter(|_| unchanged.is_empty());
+            if let Err(s) = settable(inst, f, t, vrs, block) {
                 return s;
             }
             match write(inst, vrs, vals) {
