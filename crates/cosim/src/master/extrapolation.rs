@@ -12,6 +12,18 @@
 use super::{Batch, Connection};
 use crate::{Result, Subsystem};
 
+/// The inputs of one component that [`History::send`] extrapolates: value references,
+/// connection slots, which of them (`mask`; whether `any` or `every` one is), and the first
+/// slot when the slots are consecutive (`run`).
+pub(super) struct Targets<'a> {
+    pub vrs: &'a [u32],
+    pub slots: &'a [usize],
+    pub mask: &'a [bool],
+    pub any: bool,
+    pub every: bool,
+    pub run: Option<usize>,
+}
+
 /// Highest extrapolation order.
 pub const MAX_ORDER: u32 = 2;
 
@@ -21,8 +33,8 @@ pub(super) struct History {
     pub order: u32,
     /// Per component: the highest output-derivative order it provides.
     provides: Vec<u32>,
-    /// Per connection: value at the last point, first and second derivative there, and
-    /// the last backward difference.
+    /// Per connection: value at the last point (kept only for sources without output
+    /// derivatives), first and second derivative there, and the last backward difference.
     last: Vec<f64>,
     back: Vec<f64>,
     d1: Vec<f64>,
@@ -126,39 +138,51 @@ impl History {
                 }
             }
             self.buf = buf;
+            // The values of this point, for the next backward difference (not needed
+            // where the source gives the first derivative).
+            if !source_d1 {
+                for &s in &b.slots {
+                    self.last[s] = values[s];
+                }
+            }
         }
-        self.last.copy_from_slice(values);
         Ok(())
     }
 
-    /// Send `component` (the destination of the write batch `(vrs, slots, mask, run)`,
-    /// `run` its first slot when they are consecutive) the
+    /// Send `component` (the destination of the write batch `to`) the
     /// derivatives of the inputs with `mask[k]` (zero for the others), if it interpolates
-    /// and an order is set; record in `used` the value each input takes at the end of the
-    /// step of `h` (the plain value when not extrapolated). Whether derivatives were sent.
+    /// and an order is set; record in `used` the value each masked input takes at the end
+    /// of the step of `h` (the plain value when not extrapolated; the others are not
+    /// recorded: only fed-back values are compared). Whether derivatives were sent.
     pub fn send(
         &mut self,
         component: &mut dyn Subsystem,
-        (vrs, slots, mask, run): (&[u32], &[usize], &[bool], Option<usize>),
+        to: Targets,
         buf: &mut [f64],
         values: &[f64],
         used: &mut [f64],
         h: f64,
     ) -> Result<bool> {
-        for &s in slots {
-            used[s] = values[s];
+        let Targets {
+            vrs,
+            slots,
+            mask,
+            any,
+            every,
+            run,
+        } = to;
+        for (&s, &m) in slots.iter().zip(mask) {
+            if m {
+                used[s] = values[s];
+            }
         }
         // No derivative to send (a component all of whose inputs come from components
         // stepped before it, in Gauss–Seidel): not set means zero (FMI 2.0.5 §4.2.1).
-        if self.order == 0
-            || vrs.is_empty()
-            || !mask.contains(&true)
-            || !component.can_interpolate_inputs()
-        {
+        if self.order == 0 || vrs.is_empty() || !any || !component.can_interpolate_inputs() {
             return Ok(false);
         }
         // Every input extrapolated, from consecutive slots: the derivatives as they lie.
-        let whole = run.filter(|_| !mask.contains(&false));
+        let whole = run.filter(|_| every);
         let (w1, w2) = match self.order {
             1 => (h, 0.0),
             _ => (h, 0.5 * h * h),

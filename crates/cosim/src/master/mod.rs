@@ -85,6 +85,9 @@ struct Batch {
     /// in component order: fed back); writes also hold all true.
     fed_back: Vec<bool>,
     all: Vec<bool>,
+    /// Whether any / every value of `fed_back` is true (no scan per step).
+    fed_back_any: bool,
+    fed_back_all: bool,
     /// The first slot when the slots are consecutive (`slots[k] = first + k`): the batch
     /// then reads and writes its part of `values` directly.
     run: Option<usize>,
@@ -99,7 +102,8 @@ pub struct System {
     reads: Vec<Batch>,
     writes: Vec<Batch>,
     values: Vec<f64>,
-    /// The value each destination used in the current pass (at the end of the step).
+    /// The value each destination used in the current pass (at the end of the step), of
+    /// the connections fed back (the only ones compared; Jacobi records every one).
     used: Vec<f64>,
     scale: Vec<f64>,
     /// The source variable's nominal value per connection (0: none declared).
@@ -109,6 +113,8 @@ pub struct System {
     /// The backward connections (source at or after its destination in component order):
     /// those the iterative algorithm's convergence is measured on.
     backward: Vec<usize>,
+    /// `backward` as runs of consecutive connections.
+    backward_runs: Vec<std::ops::Range<usize>>,
     /// Per component: whether its connected inputs hold the entries of `values` (set when
     /// they are written, cleared when a source's outputs are read again, when the
     /// component steps with input derivatives — it then moves its inputs along them — and
@@ -198,15 +204,18 @@ impl System {
                 .iter()
                 .map(|&s| connections[s].from.0 >= i)
                 .collect();
+            b.fed_back_any = b.fed_back.contains(&true);
+            b.fed_back_all = !b.fed_back.contains(&false);
         }
         for (i, b) in reads.iter_mut().enumerate() {
             b.fed_back = b.slots.iter().map(|&s| connections[s].to.0 <= i).collect();
         }
         let m = connections.len();
         let history = History::new(&components, &connections);
-        let backward = (0..m)
+        let backward: Vec<usize> = (0..m)
             .filter(|&s| connections[s].from.0 >= connections[s].to.0)
             .collect();
+        let backward_runs = runs_of(&backward);
         let mut feeds = vec![Vec::new(); n];
         for c in &connections {
             if !feeds[c.from.0].contains(&c.to.0) {
@@ -226,6 +235,7 @@ impl System {
             states: vec![Vec::new(); n],
             history,
             backward,
+            backward_runs,
             fresh: vec![false; n],
             feeds,
         })
@@ -389,21 +399,11 @@ impl System {
                 self.step_one(i, t, h, (k == 1).then_some(false))?;
                 self.gather_one(i)?;
             }
-            let mut residual: f64 = 0.0;
-            for &s in &self.backward {
-                let (v, u) = (self.values[s], self.used[s]);
-                let scale = if self.nominal[s] > 0.0 {
-                    self.nominal[s]
-                } else {
-                    self.scale[s] = self.scale[s].max(v.abs());
-                    self.scale[s].max(1e-30)
-                };
-                // (The source's own value goes on, even when it equals the used one to
-                // round-off: handing the used bits back instead — an extrapolated
-                // chainage for the train's own — moved our deck accelerations 0.32 %
-                // off `simulate` at the fixed point, displacements not.)
-                residual = residual.max((v - u).abs() / scale);
-            }
+            // (The source's own value goes on, even when it equals the used one to
+            // round-off: handing the used bits back instead — an extrapolated chainage for
+            // the train's own — moved our deck accelerations 0.32 % off `simulate` at the
+            // fixed point, displacements not.)
+            let residual = self.residual();
             report = StepReport {
                 iterations: k,
                 residual,
@@ -427,6 +427,34 @@ impl System {
         Ok(report)
     }
 
+    /// Largest scaled change of a fed-back value in the pass just made (module doc),
+    /// updating the running scales. Over runs of consecutive connections, as plain slices
+    /// (this runs once per pass over every fed-back value); a NaN change is passed over as
+    /// `f64::max` would.
+    fn residual(&mut self) -> f64 {
+        let mut residual: f64 = 0.0;
+        for r in &self.backward_runs {
+            let r = r.clone();
+            let (values, used) = (&self.values[r.clone()], &self.used[r.clone()]);
+            let (nominal, scale) = (&self.nominal[r.clone()], &mut self.scale[r]);
+            for (((&v, &u), &n), sc) in values.iter().zip(used).zip(nominal).zip(scale) {
+                let scale = if n > 0.0 {
+                    n
+                } else {
+                    if v.abs() > *sc {
+                        *sc = v.abs();
+                    }
+                    if *sc > 1e-30 { *sc } else { 1e-30 }
+                };
+                let change = (v - u).abs() / scale;
+                if change > residual {
+                    residual = change;
+                }
+            }
+        }
+        residual
+    }
+
     /// Step component `i` from `t` by `h`. With `derivatives = Some(all)`, first send it
     /// the extrapolation derivatives of its inputs (when it interpolates and an order is
     /// set): of every input (`all`, Jacobi) or of the backward ones only (the others get
@@ -437,20 +465,24 @@ impl System {
         let sent = match derivatives {
             Some(all) => self.history.send(
                 self.components[i].as_mut(),
-                (
-                    &b.vrs,
-                    &b.slots,
-                    if all { &b.all } else { &b.fed_back },
-                    b.run,
-                ),
+                extrapolation::Targets {
+                    vrs: &b.vrs,
+                    slots: &b.slots,
+                    mask: if all { &b.all } else { &b.fed_back },
+                    any: all || b.fed_back_any,
+                    every: all || b.fed_back_all,
+                    run: b.run,
+                },
                 &mut b.buf,
                 &self.values,
                 &mut self.used,
                 h,
             )?,
             None => {
-                for &s in &b.slots {
-                    self.used[s] = self.values[s];
+                for (&s, &back) in b.slots.iter().zip(&b.fed_back) {
+                    if back {
+                        self.used[s] = self.values[s];
+                    }
                 }
                 false
             }
@@ -513,6 +545,18 @@ impl System {
         self.fresh[i] = true;
         Ok(())
     }
+}
+
+/// Ascending indices as runs of consecutive ones.
+fn runs_of(indices: &[usize]) -> Vec<std::ops::Range<usize>> {
+    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    for &i in indices {
+        match runs.last_mut() {
+            Some(r) if r.end == i => r.end += 1,
+            _ => runs.push(i..i + 1),
+        }
+    }
+    runs
 }
 
 #[cfg(test)]

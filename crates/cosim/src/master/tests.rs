@@ -434,3 +434,12 @@ fn jacobi_after_gauss_seidel_restarts_the_derivative_history() {
         }
     }
 }
+
+/// The fed-back connections are walked as runs of consecutive indices: every index once,
+/// in order.
+#[test]
+fn runs_of_consecutive_indices_cover_each_once() {
+    assert_eq!(super::runs_of(&[]), Vec::<std::ops::Range<usize>>::new());
+    assert_eq!(super::runs_of(&[3]), vec![3..4]);
+    assert_eq!(super::runs_of(&[0, 1, 2, 5, 6, 9]), vec![0..3, 5..7, 9..10]);
+}
