@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_train" guid="{e6e99cdf-b12e-39ac-1af7-8791a511496b}" description="curvebridge train subsystem: multibody vehicles of a consist with wheel–rail contact on curves, driven by the rail motion, curvature and cant under each wheelset" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_train" guid="{eb55497a-96fc-84d9-253d-2257645a1dca}" description="curvebridge train subsystem: multibody vehicles of a consist with wheel–rail contact on curves, driven by the rail motion, curvature and cant under each wheelset" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="train" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -2130,1039 +2130,1297 @@
     <ScalarVariable name="wheelset[0].Mx" valueReference="695" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" nominal="169222.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[1].s" valueReference="696" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[1].Fy" valueReference="697" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[1].Fz" valueReference="698" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[1].Mx" valueReference="699" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="169222.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].s" valueReference="700" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].Fy" valueReference="701" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].Fz" valueReference="702" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].Mx" valueReference="703" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="169222.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].s" valueReference="704" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].Fy" valueReference="705" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].Fz" valueReference="706" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].Mx" valueReference="707" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="169222.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].s" valueReference="708" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].Fy" valueReference="709" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].Fz" valueReference="710" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].Mx" valueReference="711" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="169222.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[5].s" valueReference="712" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[5].Fy" valueReference="713" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[5].Fz" valueReference="714" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="225630.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[5].Mx" valueReference="715" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="169222.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[6].s" valueReference="716" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[6].Fy" valueReference="717" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[6].Fz" valueReference="718" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[6].Mx" valueReference="719" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[7].s" valueReference="720" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[7].Fy" valueReference="721" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[7].Fz" valueReference="722" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[7].Mx" valueReference="723" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[8].s" valueReference="724" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[8].Fy" valueReference="725" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[8].Fz" valueReference="726" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[8].Mx" valueReference="727" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[9].s" valueReference="728" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[9].Fy" valueReference="729" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[9].Fz" valueReference="730" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[9].Mx" valueReference="731" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[10].s" valueReference="732" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[10].Fy" valueReference="733" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[10].Fz" valueReference="734" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[10].Mx" valueReference="735" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[11].s" valueReference="736" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[11].Fy" valueReference="737" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[11].Fz" valueReference="738" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[11].Mx" valueReference="739" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[12].s" valueReference="740" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[12].Fy" valueReference="741" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[12].Fz" valueReference="742" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[12].Mx" valueReference="743" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[13].s" valueReference="744" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[13].Fy" valueReference="745" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[13].Fz" valueReference="746" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[13].Mx" valueReference="747" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[14].s" valueReference="748" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[14].Fy" valueReference="749" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[14].Fz" valueReference="750" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[14].Mx" valueReference="751" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[15].s" valueReference="752" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[15].Fy" valueReference="753" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[15].Fz" valueReference="754" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[15].Mx" valueReference="755" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[16].s" valueReference="756" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[16].Fy" valueReference="757" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[16].Fz" valueReference="758" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[16].Mx" valueReference="759" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[17].s" valueReference="760" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[17].Fy" valueReference="761" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[17].Fz" valueReference="762" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[17].Mx" valueReference="763" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[18].s" valueReference="764" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[18].Fy" valueReference="765" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[18].Fz" valueReference="766" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[18].Mx" valueReference="767" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[19].s" valueReference="768" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[19].Fy" valueReference="769" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[19].Fz" valueReference="770" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[19].Mx" valueReference="771" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[20].s" valueReference="772" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[20].Fy" valueReference="773" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[20].Fz" valueReference="774" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[20].Mx" valueReference="775" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[21].s" valueReference="776" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[21].Fy" valueReference="777" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[21].Fz" valueReference="778" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[21].Mx" valueReference="779" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[22].s" valueReference="780" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[22].Fy" valueReference="781" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[22].Fz" valueReference="782" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[22].Mx" valueReference="783" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[23].s" valueReference="784" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[23].Fy" valueReference="785" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[23].Fz" valueReference="786" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[23].Mx" valueReference="787" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[24].s" valueReference="788" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[24].Fy" valueReference="789" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[24].Fz" valueReference="790" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[24].Mx" valueReference="791" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[25].s" valueReference="792" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[25].Fy" valueReference="793" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[25].Fz" valueReference="794" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[25].Mx" valueReference="795" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[26].s" valueReference="796" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[26].Fy" valueReference="797" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[26].Fz" valueReference="798" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[26].Mx" valueReference="799" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[27].s" valueReference="800" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[27].Fy" valueReference="801" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[27].Fz" valueReference="802" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[27].Mx" valueReference="803" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[28].s" valueReference="804" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[28].Fy" valueReference="805" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[28].Fz" valueReference="806" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[28].Mx" valueReference="807" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[29].s" valueReference="808" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[29].Fy" valueReference="809" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[29].Fz" valueReference="810" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[29].Mx" valueReference="811" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[30].s" valueReference="812" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[30].Fy" valueReference="813" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[30].Fz" valueReference="814" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[30].Mx" valueReference="815" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[31].s" valueReference="816" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[31].Fy" valueReference="817" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[31].Fz" valueReference="818" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[31].Mx" valueReference="819" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[32].s" valueReference="820" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[32].Fy" valueReference="821" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[32].Fz" valueReference="822" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[32].Mx" valueReference="823" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[33].s" valueReference="824" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[33].Fy" valueReference="825" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[33].Fz" valueReference="826" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[33].Mx" valueReference="827" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[34].s" valueReference="828" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[34].Fy" valueReference="829" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[34].Fz" valueReference="830" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[34].Mx" valueReference="831" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[35].s" valueReference="832" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[35].Fy" valueReference="833" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[35].Fz" valueReference="834" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[35].Mx" valueReference="835" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[36].s" valueReference="836" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[36].Fy" valueReference="837" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[36].Fz" valueReference="838" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[36].Mx" valueReference="839" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[37].s" valueReference="840" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[37].Fy" valueReference="841" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[37].Fz" valueReference="842" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[37].Mx" valueReference="843" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[38].s" valueReference="844" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[38].Fy" valueReference="845" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[38].Fz" valueReference="846" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[38].Mx" valueReference="847" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[39].s" valueReference="848" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[39].Fy" valueReference="849" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[39].Fz" valueReference="850" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[39].Mx" valueReference="851" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[40].s" valueReference="852" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[40].Fy" valueReference="853" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[40].Fz" valueReference="854" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[40].Mx" valueReference="855" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[41].s" valueReference="856" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[41].Fy" valueReference="857" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[41].Fz" valueReference="858" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[41].Mx" valueReference="859" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[42].s" valueReference="860" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[42].Fy" valueReference="861" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[42].Fz" valueReference="862" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[42].Mx" valueReference="863" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[43].s" valueReference="864" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[43].Fy" valueReference="865" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[43].Fz" valueReference="866" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[43].Mx" valueReference="867" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[44].s" valueReference="868" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[44].Fy" valueReference="869" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[44].Fz" valueReference="870" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[44].Mx" valueReference="871" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[45].s" valueReference="872" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[45].Fy" valueReference="873" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[45].Fz" valueReference="874" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="201840.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[45].Mx" valueReference="875" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="151380.5625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[46].s" valueReference="876" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[46].Fy" valueReference="877" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[46].Fz" valueReference="878" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[46].Mx" valueReference="879" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[47].s" valueReference="880" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[47].Fy" valueReference="881" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[47].Fz" valueReference="882" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[47].Mx" valueReference="883" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[48].s" valueReference="884" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[48].Fy" valueReference="885" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[48].Fz" valueReference="886" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[48].Mx" valueReference="887" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[49].s" valueReference="888" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[49].Fy" valueReference="889" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[49].Fz" valueReference="890" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[49].Mx" valueReference="891" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[50].s" valueReference="892" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[50].Fy" valueReference="893" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[50].Fz" valueReference="894" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[50].Mx" valueReference="895" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[51].s" valueReference="896" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[51].Fy" valueReference="897" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[51].Fz" valueReference="898" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[51].Mx" valueReference="899" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[52].s" valueReference="900" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[52].Fy" valueReference="901" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[52].Fz" valueReference="902" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[52].Mx" valueReference="903" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[53].s" valueReference="904" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[53].Fy" valueReference="905" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[53].Fz" valueReference="906" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[53].Mx" valueReference="907" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[54].s" valueReference="908" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[54].Fy" valueReference="909" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[54].Fz" valueReference="910" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[54].Mx" valueReference="911" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[55].s" valueReference="912" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[55].Fy" valueReference="913" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[55].Fz" valueReference="914" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[55].Mx" valueReference="915" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[56].s" valueReference="916" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[56].Fy" valueReference="917" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[56].Fz" valueReference="918" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[56].Mx" valueReference="919" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[57].s" valueReference="920" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[57].Fy" valueReference="921" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[57].Fz" valueReference="922" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[57].Mx" valueReference="923" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[58].s" valueReference="924" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[58].Fy" valueReference="925" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[58].Fz" valueReference="926" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[58].Mx" valueReference="927" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[59].s" valueReference="928" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[59].Fy" valueReference="929" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[59].Fz" valueReference="930" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[59].Mx" valueReference="931" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[60].s" valueReference="932" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[60].Fy" valueReference="933" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[60].Fz" valueReference="934" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[60].Mx" valueReference="935" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[61].s" valueReference="936" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[61].Fy" valueReference="937" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[61].Fz" valueReference="938" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[61].Mx" valueReference="939" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[62].s" valueReference="940" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[62].Fy" valueReference="941" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[62].Fz" valueReference="942" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[62].Mx" valueReference="943" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[63].s" valueReference="944" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[63].Fy" valueReference="945" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[63].Fz" valueReference="946" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[63].Mx" valueReference="947" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[64].s" valueReference="948" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[64].Fy" valueReference="949" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[64].Fz" valueReference="950" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[64].Mx" valueReference="951" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[65].s" valueReference="952" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[65].Fy" valueReference="953" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[65].Fz" valueReference="954" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[65].Mx" valueReference="955" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[66].s" valueReference="956" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[66].Fy" valueReference="957" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[66].Fz" valueReference="958" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[66].Mx" valueReference="959" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[67].s" valueReference="960" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[67].Fy" valueReference="961" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[67].Fz" valueReference="962" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[67].Mx" valueReference="963" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[68].s" valueReference="964" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[68].Fy" valueReference="965" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[68].Fz" valueReference="966" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[68].Mx" valueReference="967" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[69].s" valueReference="968" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[69].Fy" valueReference="969" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[69].Fz" valueReference="970" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[69].Mx" valueReference="971" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[70].s" valueReference="972" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[70].Fy" valueReference="973" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[70].Fz" valueReference="974" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[70].Mx" valueReference="975" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[71].s" valueReference="976" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[71].Fy" valueReference="977" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[71].Fz" valueReference="978" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[71].Mx" valueReference="979" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[72].s" valueReference="980" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[72].Fy" valueReference="981" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[72].Fz" valueReference="982" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[72].Mx" valueReference="983" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[73].s" valueReference="984" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[73].Fy" valueReference="985" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[73].Fz" valueReference="986" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[73].Mx" valueReference="987" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[74].s" valueReference="988" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[74].Fy" valueReference="989" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[74].Fz" valueReference="990" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[74].Mx" valueReference="991" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[75].s" valueReference="992" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[75].Fy" valueReference="993" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[75].Fz" valueReference="994" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[75].Mx" valueReference="995" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[76].s" valueReference="996" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[76].Fy" valueReference="997" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[76].Fz" valueReference="998" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[76].Mx" valueReference="999" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[77].s" valueReference="1000" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[77].Fy" valueReference="1001" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[77].Fz" valueReference="1002" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[77].Mx" valueReference="1003" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[78].s" valueReference="1004" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[78].Fy" valueReference="1005" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[78].Fz" valueReference="1006" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[78].Mx" valueReference="1007" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[79].s" valueReference="1008" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[79].Fy" valueReference="1009" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[79].Fz" valueReference="1010" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[79].Mx" valueReference="1011" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[80].s" valueReference="1012" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[80].Fy" valueReference="1013" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[80].Fz" valueReference="1014" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[80].Mx" valueReference="1015" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[81].s" valueReference="1016" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[81].Fy" valueReference="1017" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[81].Fz" valueReference="1018" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[81].Mx" valueReference="1019" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[82].s" valueReference="1020" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[82].Fy" valueReference="1021" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[82].Fz" valueReference="1022" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[82].Mx" valueReference="1023" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[83].s" valueReference="1024" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[83].Fy" valueReference="1025" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[83].Fz" valueReference="1026" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[83].Mx" valueReference="1027" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[84].s" valueReference="1028" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[84].Fy" valueReference="1029" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[84].Fz" valueReference="1030" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[84].Mx" valueReference="1031" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[85].s" valueReference="1032" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[85].Fy" valueReference="1033" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[85].Fz" valueReference="1034" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" nominal="54690.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[85].Mx" valueReference="1035" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="41018.0625"/>
-    </ScalarVariable>
-    <ScalarVariable name="train.derailment_coefficient_peak" valueReference="1036" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[0].reads_rails" valueReference="696" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="train.wheel_unloading_peak" valueReference="1037" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].s" valueReference="697" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[1].Fy" valueReference="698" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[1].Fz" valueReference="699" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[1].Mx" valueReference="700" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="169222.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[1].reads_rails" valueReference="701" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="train.wheelset_lateral_force_peak" valueReference="1038" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].s" valueReference="702" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[2].Fy" valueReference="703" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[2].Fz" valueReference="704" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[2].Mx" valueReference="705" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="169222.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[2].reads_rails" valueReference="706" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].s" valueReference="707" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].Fy" valueReference="708" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].Fz" valueReference="709" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].Mx" valueReference="710" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="169222.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].reads_rails" valueReference="711" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].s" valueReference="712" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].Fy" valueReference="713" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].Fz" valueReference="714" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].Mx" valueReference="715" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="169222.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].reads_rails" valueReference="716" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[5].s" valueReference="717" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[5].Fy" valueReference="718" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[5].Fz" valueReference="719" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="225630.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[5].Mx" valueReference="720" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="169222.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[5].reads_rails" valueReference="721" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[6].s" valueReference="722" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[6].Fy" valueReference="723" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[6].Fz" valueReference="724" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[6].Mx" valueReference="725" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[6].reads_rails" valueReference="726" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[7].s" valueReference="727" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[7].Fy" valueReference="728" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[7].Fz" valueReference="729" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[7].Mx" valueReference="730" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[7].reads_rails" valueReference="731" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[8].s" valueReference="732" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[8].Fy" valueReference="733" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[8].Fz" valueReference="734" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[8].Mx" valueReference="735" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[8].reads_rails" valueReference="736" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[9].s" valueReference="737" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[9].Fy" valueReference="738" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[9].Fz" valueReference="739" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[9].Mx" valueReference="740" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[9].reads_rails" valueReference="741" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[10].s" valueReference="742" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[10].Fy" valueReference="743" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[10].Fz" valueReference="744" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[10].Mx" valueReference="745" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[10].reads_rails" valueReference="746" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[11].s" valueReference="747" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[11].Fy" valueReference="748" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[11].Fz" valueReference="749" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[11].Mx" valueReference="750" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[11].reads_rails" valueReference="751" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[12].s" valueReference="752" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[12].Fy" valueReference="753" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[12].Fz" valueReference="754" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[12].Mx" valueReference="755" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[12].reads_rails" valueReference="756" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[13].s" valueReference="757" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[13].Fy" valueReference="758" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[13].Fz" valueReference="759" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[13].Mx" valueReference="760" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[13].reads_rails" valueReference="761" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[14].s" valueReference="762" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[14].Fy" valueReference="763" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[14].Fz" valueReference="764" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[14].Mx" valueReference="765" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[14].reads_rails" valueReference="766" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[15].s" valueReference="767" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[15].Fy" valueReference="768" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[15].Fz" valueReference="769" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[15].Mx" valueReference="770" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[15].reads_rails" valueReference="771" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[16].s" valueReference="772" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[16].Fy" valueReference="773" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[16].Fz" valueReference="774" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[16].Mx" valueReference="775" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[16].reads_rails" valueReference="776" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[17].s" valueReference="777" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[17].Fy" valueReference="778" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[17].Fz" valueReference="779" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[17].Mx" valueReference="780" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[17].reads_rails" valueReference="781" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[18].s" valueReference="782" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[18].Fy" valueReference="783" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[18].Fz" valueReference="784" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[18].Mx" valueReference="785" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[18].reads_rails" valueReference="786" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[19].s" valueReference="787" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[19].Fy" valueReference="788" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[19].Fz" valueReference="789" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[19].Mx" valueReference="790" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[19].reads_rails" valueReference="791" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[20].s" valueReference="792" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[20].Fy" valueReference="793" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[20].Fz" valueReference="794" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[20].Mx" valueReference="795" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[20].reads_rails" valueReference="796" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[21].s" valueReference="797" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[21].Fy" valueReference="798" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[21].Fz" valueReference="799" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[21].Mx" valueReference="800" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[21].reads_rails" valueReference="801" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[22].s" valueReference="802" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[22].Fy" valueReference="803" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[22].Fz" valueReference="804" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[22].Mx" valueReference="805" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[22].reads_rails" valueReference="806" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[23].s" valueReference="807" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[23].Fy" valueReference="808" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[23].Fz" valueReference="809" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[23].Mx" valueReference="810" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[23].reads_rails" valueReference="811" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[24].s" valueReference="812" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[24].Fy" valueReference="813" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[24].Fz" valueReference="814" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[24].Mx" valueReference="815" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[24].reads_rails" valueReference="816" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[25].s" valueReference="817" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[25].Fy" valueReference="818" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[25].Fz" valueReference="819" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[25].Mx" valueReference="820" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[25].reads_rails" valueReference="821" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[26].s" valueReference="822" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[26].Fy" valueReference="823" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[26].Fz" valueReference="824" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[26].Mx" valueReference="825" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[26].reads_rails" valueReference="826" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[27].s" valueReference="827" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[27].Fy" valueReference="828" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[27].Fz" valueReference="829" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[27].Mx" valueReference="830" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[27].reads_rails" valueReference="831" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[28].s" valueReference="832" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[28].Fy" valueReference="833" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[28].Fz" valueReference="834" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[28].Mx" valueReference="835" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[28].reads_rails" valueReference="836" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[29].s" valueReference="837" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[29].Fy" valueReference="838" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[29].Fz" valueReference="839" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[29].Mx" valueReference="840" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[29].reads_rails" valueReference="841" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[30].s" valueReference="842" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[30].Fy" valueReference="843" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[30].Fz" valueReference="844" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[30].Mx" valueReference="845" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[30].reads_rails" valueReference="846" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[31].s" valueReference="847" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[31].Fy" valueReference="848" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[31].Fz" valueReference="849" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[31].Mx" valueReference="850" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[31].reads_rails" valueReference="851" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[32].s" valueReference="852" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[32].Fy" valueReference="853" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[32].Fz" valueReference="854" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[32].Mx" valueReference="855" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[32].reads_rails" valueReference="856" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[33].s" valueReference="857" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[33].Fy" valueReference="858" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[33].Fz" valueReference="859" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[33].Mx" valueReference="860" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[33].reads_rails" valueReference="861" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[34].s" valueReference="862" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[34].Fy" valueReference="863" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[34].Fz" valueReference="864" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[34].Mx" valueReference="865" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[34].reads_rails" valueReference="866" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[35].s" valueReference="867" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[35].Fy" valueReference="868" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[35].Fz" valueReference="869" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[35].Mx" valueReference="870" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[35].reads_rails" valueReference="871" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[36].s" valueReference="872" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[36].Fy" valueReference="873" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[36].Fz" valueReference="874" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[36].Mx" valueReference="875" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[36].reads_rails" valueReference="876" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[37].s" valueReference="877" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[37].Fy" valueReference="878" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[37].Fz" valueReference="879" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[37].Mx" valueReference="880" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[37].reads_rails" valueReference="881" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[38].s" valueReference="882" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[38].Fy" valueReference="883" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[38].Fz" valueReference="884" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[38].Mx" valueReference="885" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[38].reads_rails" valueReference="886" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[39].s" valueReference="887" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[39].Fy" valueReference="888" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[39].Fz" valueReference="889" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[39].Mx" valueReference="890" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[39].reads_rails" valueReference="891" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[40].s" valueReference="892" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[40].Fy" valueReference="893" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[40].Fz" valueReference="894" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[40].Mx" valueReference="895" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[40].reads_rails" valueReference="896" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[41].s" valueReference="897" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[41].Fy" valueReference="898" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[41].Fz" valueReference="899" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[41].Mx" valueReference="900" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[41].reads_rails" valueReference="901" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[42].s" valueReference="902" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[42].Fy" valueReference="903" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[42].Fz" valueReference="904" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[42].Mx" valueReference="905" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[42].reads_rails" valueReference="906" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[43].s" valueReference="907" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[43].Fy" valueReference="908" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[43].Fz" valueReference="909" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[43].Mx" valueReference="910" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[43].reads_rails" valueReference="911" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[44].s" valueReference="912" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[44].Fy" valueReference="913" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[44].Fz" valueReference="914" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[44].Mx" valueReference="915" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[44].reads_rails" valueReference="916" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[45].s" valueReference="917" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[45].Fy" valueReference="918" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[45].Fz" valueReference="919" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="201840.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[45].Mx" valueReference="920" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="151380.5625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[45].reads_rails" valueReference="921" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[46].s" valueReference="922" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[46].Fy" valueReference="923" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[46].Fz" valueReference="924" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[46].Mx" valueReference="925" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[46].reads_rails" valueReference="926" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[47].s" valueReference="927" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[47].Fy" valueReference="928" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[47].Fz" valueReference="929" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[47].Mx" valueReference="930" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[47].reads_rails" valueReference="931" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[48].s" valueReference="932" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[48].Fy" valueReference="933" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[48].Fz" valueReference="934" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[48].Mx" valueReference="935" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[48].reads_rails" valueReference="936" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[49].s" valueReference="937" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[49].Fy" valueReference="938" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[49].Fz" valueReference="939" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[49].Mx" valueReference="940" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[49].reads_rails" valueReference="941" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[50].s" valueReference="942" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[50].Fy" valueReference="943" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[50].Fz" valueReference="944" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[50].Mx" valueReference="945" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[50].reads_rails" valueReference="946" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[51].s" valueReference="947" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[51].Fy" valueReference="948" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[51].Fz" valueReference="949" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[51].Mx" valueReference="950" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[51].reads_rails" valueReference="951" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[52].s" valueReference="952" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[52].Fy" valueReference="953" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[52].Fz" valueReference="954" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[52].Mx" valueReference="955" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[52].reads_rails" valueReference="956" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[53].s" valueReference="957" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[53].Fy" valueReference="958" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[53].Fz" valueReference="959" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[53].Mx" valueReference="960" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[53].reads_rails" valueReference="961" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[54].s" valueReference="962" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[54].Fy" valueReference="963" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[54].Fz" valueReference="964" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[54].Mx" valueReference="965" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[54].reads_rails" valueReference="966" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[55].s" valueReference="967" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[55].Fy" valueReference="968" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[55].Fz" valueReference="969" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[55].Mx" valueReference="970" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[55].reads_rails" valueReference="971" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[56].s" valueReference="972" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[56].Fy" valueReference="973" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[56].Fz" valueReference="974" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[56].Mx" valueReference="975" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[56].reads_rails" valueReference="976" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[57].s" valueReference="977" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[57].Fy" valueReference="978" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[57].Fz" valueReference="979" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[57].Mx" valueReference="980" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[57].reads_rails" valueReference="981" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[58].s" valueReference="982" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[58].Fy" valueReference="983" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[58].Fz" valueReference="984" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[58].Mx" valueReference="985" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[58].reads_rails" valueReference="986" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[59].s" valueReference="987" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[59].Fy" valueReference="988" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[59].Fz" valueReference="989" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[59].Mx" valueReference="990" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[59].reads_rails" valueReference="991" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[60].s" valueReference="992" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[60].Fy" valueReference="993" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[60].Fz" valueReference="994" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[60].Mx" valueReference="995" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[60].reads_rails" valueReference="996" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[61].s" valueReference="997" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[61].Fy" valueReference="998" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[61].Fz" valueReference="999" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[61].Mx" valueReference="1000" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[61].reads_rails" valueReference="1001" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[62].s" valueReference="1002" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[62].Fy" valueReference="1003" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[62].Fz" valueReference="1004" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[62].Mx" valueReference="1005" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[62].reads_rails" valueReference="1006" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[63].s" valueReference="1007" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[63].Fy" valueReference="1008" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[63].Fz" valueReference="1009" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[63].Mx" valueReference="1010" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[63].reads_rails" valueReference="1011" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[64].s" valueReference="1012" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[64].Fy" valueReference="1013" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[64].Fz" valueReference="1014" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[64].Mx" valueReference="1015" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[64].reads_rails" valueReference="1016" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[65].s" valueReference="1017" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[65].Fy" valueReference="1018" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[65].Fz" valueReference="1019" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[65].Mx" valueReference="1020" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[65].reads_rails" valueReference="1021" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[66].s" valueReference="1022" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[66].Fy" valueReference="1023" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[66].Fz" valueReference="1024" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[66].Mx" valueReference="1025" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[66].reads_rails" valueReference="1026" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[67].s" valueReference="1027" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[67].Fy" valueReference="1028" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[67].Fz" valueReference="1029" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[67].Mx" valueReference="1030" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[67].reads_rails" valueReference="1031" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[68].s" valueReference="1032" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[68].Fy" valueReference="1033" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[68].Fz" valueReference="1034" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[68].Mx" valueReference="1035" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[68].reads_rails" valueReference="1036" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[69].s" valueReference="1037" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[69].Fy" valueReference="1038" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[69].Fz" valueReference="1039" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[69].Mx" valueReference="1040" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[69].reads_rails" valueReference="1041" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[70].s" valueReference="1042" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[70].Fy" valueReference="1043" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[70].Fz" valueReference="1044" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[70].Mx" valueReference="1045" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[70].reads_rails" valueReference="1046" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[71].s" valueReference="1047" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[71].Fy" valueReference="1048" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[71].Fz" valueReference="1049" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[71].Mx" valueReference="1050" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[71].reads_rails" valueReference="1051" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[72].s" valueReference="1052" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[72].Fy" valueReference="1053" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[72].Fz" valueReference="1054" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[72].Mx" valueReference="1055" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[72].reads_rails" valueReference="1056" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[73].s" valueReference="1057" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[73].Fy" valueReference="1058" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[73].Fz" valueReference="1059" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[73].Mx" valueReference="1060" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[73].reads_rails" valueReference="1061" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[74].s" valueReference="1062" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[74].Fy" valueReference="1063" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[74].Fz" valueReference="1064" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[74].Mx" valueReference="1065" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[74].reads_rails" valueReference="1066" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[75].s" valueReference="1067" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[75].Fy" valueReference="1068" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[75].Fz" valueReference="1069" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[75].Mx" valueReference="1070" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[75].reads_rails" valueReference="1071" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[76].s" valueReference="1072" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[76].Fy" valueReference="1073" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[76].Fz" valueReference="1074" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[76].Mx" valueReference="1075" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[76].reads_rails" valueReference="1076" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[77].s" valueReference="1077" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[77].Fy" valueReference="1078" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[77].Fz" valueReference="1079" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[77].Mx" valueReference="1080" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[77].reads_rails" valueReference="1081" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[78].s" valueReference="1082" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[78].Fy" valueReference="1083" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[78].Fz" valueReference="1084" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[78].Mx" valueReference="1085" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[78].reads_rails" valueReference="1086" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[79].s" valueReference="1087" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[79].Fy" valueReference="1088" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[79].Fz" valueReference="1089" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[79].Mx" valueReference="1090" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[79].reads_rails" valueReference="1091" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[80].s" valueReference="1092" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[80].Fy" valueReference="1093" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[80].Fz" valueReference="1094" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[80].Mx" valueReference="1095" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[80].reads_rails" valueReference="1096" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[81].s" valueReference="1097" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[81].Fy" valueReference="1098" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[81].Fz" valueReference="1099" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[81].Mx" valueReference="1100" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[81].reads_rails" valueReference="1101" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[82].s" valueReference="1102" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[82].Fy" valueReference="1103" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[82].Fz" valueReference="1104" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[82].Mx" valueReference="1105" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[82].reads_rails" valueReference="1106" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[83].s" valueReference="1107" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[83].Fy" valueReference="1108" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[83].Fz" valueReference="1109" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[83].Mx" valueReference="1110" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[83].reads_rails" valueReference="1111" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[84].s" valueReference="1112" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[84].Fy" valueReference="1113" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[84].Fz" valueReference="1114" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[84].Mx" valueReference="1115" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[84].reads_rails" valueReference="1116" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[85].s" valueReference="1117" description="chainage of the wheelset" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[85].Fy" valueReference="1118" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[85].Fz" valueReference="1119" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="54690.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[85].Mx" valueReference="1120" description="load of the wheelset on the rails, moving track frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="41018.0625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[85].reads_rails" valueReference="1121" description="1 when the train reads this wheelset&apos;s rail inputs in the coming step, else 0 (its vehicle waits before the dynamic window or is done with it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.derailment_coefficient_peak" valueReference="1122" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.wheel_unloading_peak" valueReference="1123" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="train.wheelset_lateral_force_peak" valueReference="1124" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="train.carbody_lateral_acc_peak" valueReference="1039" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="train.carbody_lateral_acc_peak" valueReference="1125" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="train.carbody_vertical_acc_peak" valueReference="1040" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="train.carbody_vertical_acc_peak" valueReference="1126" description="running maximum over the train" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
@@ -3517,6 +3775,92 @@
       <Unknown index="1039" dependencies=""/>
       <Unknown index="1040" dependencies=""/>
       <Unknown index="1041" dependencies=""/>
+      <Unknown index="1042" dependencies=""/>
+      <Unknown index="1043" dependencies=""/>
+      <Unknown index="1044" dependencies=""/>
+      <Unknown index="1045" dependencies=""/>
+      <Unknown index="1046" dependencies=""/>
+      <Unknown index="1047" dependencies=""/>
+      <Unknown index="1048" dependencies=""/>
+      <Unknown index="1049" dependencies=""/>
+      <Unknown index="1050" dependencies=""/>
+      <Unknown index="1051" dependencies=""/>
+      <Unknown index="1052" dependencies=""/>
+      <Unknown index="1053" dependencies=""/>
+      <Unknown index="1054" dependencies=""/>
+      <Unknown index="1055" dependencies=""/>
+      <Unknown index="1056" dependencies=""/>
+      <Unknown index="1057" dependencies=""/>
+      <Unknown index="1058" dependencies=""/>
+      <Unknown index="1059" dependencies=""/>
+      <Unknown index="1060" dependencies=""/>
+      <Unknown index="1061" dependencies=""/>
+      <Unknown index="1062" dependencies=""/>
+      <Unknown index="1063" dependencies=""/>
+      <Unknown index="1064" dependencies=""/>
+      <Unknown index="1065" dependencies=""/>
+      <Unknown index="1066" dependencies=""/>
+      <Unknown index="1067" dependencies=""/>
+      <Unknown index="1068" dependencies=""/>
+      <Unknown index="1069" dependencies=""/>
+      <Unknown index="1070" dependencies=""/>
+      <Unknown index="1071" dependencies=""/>
+      <Unknown index="1072" dependencies=""/>
+      <Unknown index="1073" dependencies=""/>
+      <Unknown index="1074" dependencies=""/>
+      <Unknown index="1075" dependencies=""/>
+      <Unknown index="1076" dependencies=""/>
+      <Unknown index="1077" dependencies=""/>
+      <Unknown index="1078" dependencies=""/>
+      <Unknown index="1079" dependencies=""/>
+      <Unknown index="1080" dependencies=""/>
+      <Unknown index="1081" dependencies=""/>
+      <Unknown index="1082" dependencies=""/>
+      <Unknown index="1083" dependencies=""/>
+      <Unknown index="1084" dependencies=""/>
+      <Unknown index="1085" dependencies=""/>
+      <Unknown index="1086" dependencies=""/>
+      <Unknown index="1087" dependencies=""/>
+      <Unknown index="1088" dependencies=""/>
+      <Unknown index="1089" dependencies=""/>
+      <Unknown index="1090" dependencies=""/>
+      <Unknown index="1091" dependencies=""/>
+      <Unknown index="1092" dependencies=""/>
+      <Unknown index="1093" dependencies=""/>
+      <Unknown index="1094" dependencies=""/>
+      <Unknown index="1095" dependencies=""/>
+      <Unknown index="1096" dependencies=""/>
+      <Unknown index="1097" dependencies=""/>
+      <Unknown index="1098" dependencies=""/>
+      <Unknown index="1099" dependencies=""/>
+      <Unknown index="1100" dependencies=""/>
+      <Unknown index="1101" dependencies=""/>
+      <Unknown index="1102" dependencies=""/>
+      <Unknown index="1103" dependencies=""/>
+      <Unknown index="1104" dependencies=""/>
+      <Unknown index="1105" dependencies=""/>
+      <Unknown index="1106" dependencies=""/>
+      <Unknown index="1107" dependencies=""/>
+      <Unknown index="1108" dependencies=""/>
+      <Unknown index="1109" dependencies=""/>
+      <Unknown index="1110" dependencies=""/>
+      <Unknown index="1111" dependencies=""/>
+      <Unknown index="1112" dependencies=""/>
+      <Unknown index="1113" dependencies=""/>
+      <Unknown index="1114" dependencies=""/>
+      <Unknown index="1115" dependencies=""/>
+      <Unknown index="1116" dependencies=""/>
+      <Unknown index="1117" dependencies=""/>
+      <Unknown index="1118" dependencies=""/>
+      <Unknown index="1119" dependencies=""/>
+      <Unknown index="1120" dependencies=""/>
+      <Unknown index="1121" dependencies=""/>
+      <Unknown index="1122" dependencies=""/>
+      <Unknown index="1123" dependencies=""/>
+      <Unknown index="1124" dependencies=""/>
+      <Unknown index="1125" dependencies=""/>
+      <Unknown index="1126" dependencies=""/>
+      <Unknown index="1127" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="693" dependencies="1 2 3 4"/>
@@ -3868,6 +4212,92 @@
       <Unknown index="1039" dependencies="1 2 3 4"/>
       <Unknown index="1040" dependencies="1 2 3 4"/>
       <Unknown index="1041" dependencies="1 2 3 4"/>
+      <Unknown index="1042" dependencies="1 2 3 4"/>
+      <Unknown index="1043" dependencies="1 2 3 4"/>
+      <Unknown index="1044" dependencies="1 2 3 4"/>
+      <Unknown index="1045" dependencies="1 2 3 4"/>
+      <Unknown index="1046" dependencies="1 2 3 4"/>
+      <Unknown index="1047" dependencies="1 2 3 4"/>
+      <Unknown index="1048" dependencies="1 2 3 4"/>
+      <Unknown index="1049" dependencies="1 2 3 4"/>
+      <Unknown index="1050" dependencies="1 2 3 4"/>
+      <Unknown index="1051" dependencies="1 2 3 4"/>
+      <Unknown index="1052" dependencies="1 2 3 4"/>
+      <Unknown index="1053" dependencies="1 2 3 4"/>
+      <Unknown index="1054" dependencies="1 2 3 4"/>
+      <Unknown index="1055" dependencies="1 2 3 4"/>
+      <Unknown index="1056" dependencies="1 2 3 4"/>
+      <Unknown index="1057" dependencies="1 2 3 4"/>
+      <Unknown index="1058" dependencies="1 2 3 4"/>
+      <Unknown index="1059" dependencies="1 2 3 4"/>
+      <Unknown index="1060" dependencies="1 2 3 4"/>
+      <Unknown index="1061" dependencies="1 2 3 4"/>
+      <Unknown index="1062" dependencies="1 2 3 4"/>
+      <Unknown index="1063" dependencies="1 2 3 4"/>
+      <Unknown index="1064" dependencies="1 2 3 4"/>
+      <Unknown index="1065" dependencies="1 2 3 4"/>
+      <Unknown index="1066" dependencies="1 2 3 4"/>
+      <Unknown index="1067" dependencies="1 2 3 4"/>
+      <Unknown index="1068" dependencies="1 2 3 4"/>
+      <Unknown index="1069" dependencies="1 2 3 4"/>
+      <Unknown index="1070" dependencies="1 2 3 4"/>
+      <Unknown index="1071" dependencies="1 2 3 4"/>
+      <Unknown index="1072" dependencies="1 2 3 4"/>
+      <Unknown index="1073" dependencies="1 2 3 4"/>
+      <Unknown index="1074" dependencies="1 2 3 4"/>
+      <Unknown index="1075" dependencies="1 2 3 4"/>
+      <Unknown index="1076" dependencies="1 2 3 4"/>
+      <Unknown index="1077" dependencies="1 2 3 4"/>
+      <Unknown index="1078" dependencies="1 2 3 4"/>
+      <Unknown index="1079" dependencies="1 2 3 4"/>
+      <Unknown index="1080" dependencies="1 2 3 4"/>
+      <Unknown index="1081" dependencies="1 2 3 4"/>
+      <Unknown index="1082" dependencies="1 2 3 4"/>
+      <Unknown index="1083" dependencies="1 2 3 4"/>
+      <Unknown index="1084" dependencies="1 2 3 4"/>
+      <Unknown index="1085" dependencies="1 2 3 4"/>
+      <Unknown index="1086" dependencies="1 2 3 4"/>
+      <Unknown index="1087" dependencies="1 2 3 4"/>
+      <Unknown index="1088" dependencies="1 2 3 4"/>
+      <Unknown index="1089" dependencies="1 2 3 4"/>
+      <Unknown index="1090" dependencies="1 2 3 4"/>
+      <Unknown index="1091" dependencies="1 2 3 4"/>
+      <Unknown index="1092" dependencies="1 2 3 4"/>
+      <Unknown index="1093" dependencies="1 2 3 4"/>
+      <Unknown index="1094" dependencies="1 2 3 4"/>
+      <Unknown index="1095" dependencies="1 2 3 4"/>
+      <Unknown index="1096" dependencies="1 2 3 4"/>
+      <Unknown index="1097" dependencies="1 2 3 4"/>
+      <Unknown index="1098" dependencies="1 2 3 4"/>
+      <Unknown index="1099" dependencies="1 2 3 4"/>
+      <Unknown index="1100" dependencies="1 2 3 4"/>
+      <Unknown index="1101" dependencies="1 2 3 4"/>
+      <Unknown index="1102" dependencies="1 2 3 4"/>
+      <Unknown index="1103" dependencies="1 2 3 4"/>
+      <Unknown index="1104" dependencies="1 2 3 4"/>
+      <Unknown index="1105" dependencies="1 2 3 4"/>
+      <Unknown index="1106" dependencies="1 2 3 4"/>
+      <Unknown index="1107" dependencies="1 2 3 4"/>
+      <Unknown index="1108" dependencies="1 2 3 4"/>
+      <Unknown index="1109" dependencies="1 2 3 4"/>
+      <Unknown index="1110" dependencies="1 2 3 4"/>
+      <Unknown index="1111" dependencies="1 2 3 4"/>
+      <Unknown index="1112" dependencies="1 2 3 4"/>
+      <Unknown index="1113" dependencies="1 2 3 4"/>
+      <Unknown index="1114" dependencies="1 2 3 4"/>
+      <Unknown index="1115" dependencies="1 2 3 4"/>
+      <Unknown index="1116" dependencies="1 2 3 4"/>
+      <Unknown index="1117" dependencies="1 2 3 4"/>
+      <Unknown index="1118" dependencies="1 2 3 4"/>
+      <Unknown index="1119" dependencies="1 2 3 4"/>
+      <Unknown index="1120" dependencies="1 2 3 4"/>
+      <Unknown index="1121" dependencies="1 2 3 4"/>
+      <Unknown index="1122" dependencies="1 2 3 4"/>
+      <Unknown index="1123" dependencies="1 2 3 4"/>
+      <Unknown index="1124" dependencies="1 2 3 4"/>
+      <Unknown index="1125" dependencies="1 2 3 4"/>
+      <Unknown index="1126" dependencies="1 2 3 4"/>
+      <Unknown index="1127" dependencies="1 2 3 4"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

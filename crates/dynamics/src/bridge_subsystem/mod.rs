@@ -302,15 +302,16 @@ impl BridgeSubsystem {
         self.inputs[N_IN * j..N_IN * j + 4].copy_from_slice(&[s, fy, fz, mx]);
     }
 
-    /// The 4 inputs of wheelset `j` (see [`WHEELSET_INPUTS`]).
+    /// The chainage and loads of wheelset `j` (the first 4 of [`WHEELSET_INPUTS`]).
     #[inline]
     pub fn wheelset_inputs(&self, j: usize) -> &[f64] {
         &self.inputs[N_IN * j..N_IN * j + 4]
     }
 
     /// In-process use: whether the rail outputs of `wheelsets` are computed (by default
-    /// every wheelset's are, which is what an FMU does). The outputs of the others keep
-    /// their last values until they are needed again.
+    /// every wheelset's are). The outputs of the others keep their last values until they
+    /// are needed again. Through an FMU the `reads_rails` inputs say the same; a wheelset
+    /// is computed when both ask for it.
     pub fn set_rails_needed(&mut self, wheelsets: std::ops::Range<usize>, needed: bool) {
         self.rails_needed.resize(self.n_ws, true);
         self.rails_needed[wheelsets].fill(needed);
