@@ -82,15 +82,25 @@ fn flag(b: bool) -> fmi2Boolean {
 impl FmuSubsystem {
     /// Unzip (or use the unpacked directory), read, load and instantiate an FMU.
     pub fn load(path: &Path, instance_name: &str, options: &LoadOptions) -> crate::Result<Self> {
+        let md = ModelDescription::from_fmu(path)?;
+        if !md.fmi_version.starts_with("2.") {
+            return Err(Error::ModelDescription(format!(
+                "{}: fmiVersion is '{}', only FMI 2.0 is supported",
+                path.display(),
+                md.fmi_version
+            )));
+        }
+        Self::load_described(path, md, instance_name, options)
+    }
+
+    /// [`FmuSubsystem::load`] of an FMU whose model description `md` was read already.
+    pub fn load_described(
+        path: &Path,
+        md: ModelDescription,
+        instance_name: &str,
+        options: &LoadOptions,
+    ) -> crate::Result<Self> {
         let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu-")?;
-        let md_path = dir.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path).map_err(|e| {
-            Error::Load(format!(
-                "{}: cannot read modelDescription.xml: {e}",
-                path.display()
-            ))
-        })?;
-        let md = ModelDescription::parse(&xml, &path.display().to_string())?;
         let id = &md.co_simulation.model_identifier;
         let binary = binary_path(path, &dir, "linux64", id)?;
         let python_fmu = md

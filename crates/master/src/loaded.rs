@@ -23,7 +23,7 @@ impl LoadedFmu {
     pub fn load(path: &Path, instance_name: &str, options: &LoadOptions) -> crate::Result<Self> {
         let md = ModelDescription::from_fmu(path)?;
         if !md.fmi_version.starts_with("3.") {
-            return FmuSubsystem::load(path, instance_name, options).map(Self::Fmi2);
+            return FmuSubsystem::load_described(path, md, instance_name, options).map(Self::Fmi2);
         }
         let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu3-")?;
         Fmu3Subsystem::open(path, dir, unpacked, md, instance_name, options).map(Self::Fmi3)

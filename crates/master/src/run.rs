@@ -112,14 +112,15 @@ pub struct CoSimulation {
 }
 
 fn find_var<'a>(
-    vars: &'a [Variable],
+    vars: &std::collections::HashMap<&str, &'a Variable>,
     comp: &str,
     name: &str,
-    what: &str,
+    what: &dyn Fn() -> String,
 ) -> crate::Result<&'a Variable> {
-    vars.iter().find(|v| v.name == name).ok_or_else(|| {
+    vars.get(name).copied().ok_or_else(|| {
         Error::System(format!(
-            "{what}: unknown connector, component '{comp}' (its FMU) has no variable '{name}'"
+            "{}: unknown connector, component '{comp}' (its FMU) has no variable '{name}'",
+            what()
         ))
     })
 }
@@ -169,33 +170,48 @@ impl CoSimulation {
             fmus.push(f);
         }
         let index = |name: &str| ssp.components.iter().position(|c| c.name == name);
+        // Each FMU's variables by name (a system has a connection per coupling value).
+        let by_name: Vec<std::collections::HashMap<&str, &Variable>> = fmus
+            .iter()
+            .map(|f| {
+                let mut m = std::collections::HashMap::new();
+                for v in f.variables() {
+                    m.entry(v.name.as_str()).or_insert(v);
+                }
+                m
+            })
+            .collect();
         // Connections, checked against the FMUs.
         let mut connections = Vec::new();
         for (i, c) in ssp.connections.iter().enumerate() {
-            let what = format!(
-                "connection {} ({}.{} -> {}.{})",
-                i + 1,
-                c.from.0,
-                c.from.1,
-                c.to.0,
-                c.to.1
-            );
+            let what = || {
+                format!(
+                    "connection {} ({}.{} -> {}.{})",
+                    i + 1,
+                    c.from.0,
+                    c.from.1,
+                    c.to.0,
+                    c.to.1
+                )
+            };
             let dangling = |n: &str| {
                 Error::System(format!(
-                    "{what}: dangling connection, there is no component '{n}'"
+                    "{}: dangling connection, there is no component '{n}'",
+                    what()
                 ))
             };
             let a = index(&c.from.0).ok_or_else(|| dangling(&c.from.0))?;
             let b = index(&c.to.0).ok_or_else(|| dangling(&c.to.0))?;
-            let va = find_var(fmus[a].variables(), &c.from.0, &c.from.1, &what)?;
-            let vb = find_var(fmus[b].variables(), &c.to.0, &c.to.1, &what)?;
+            let va = find_var(&by_name[a], &c.from.0, &c.from.1, &what)?;
+            let vb = find_var(&by_name[b], &c.to.0, &c.to.1, &what)?;
             for (v, comp, want) in [
                 (va, &c.from.0, Causality::Output),
                 (vb, &c.to.0, Causality::Input),
             ] {
                 if v.causality != want {
                     return Err(Error::System(format!(
-                        "{what}: causality mismatch, '{comp}.{}' is an {} of its FMU but must be an {}",
+                        "{}: causality mismatch, '{comp}.{}' is an {} of its FMU but must be an {}",
+                        what(),
                         v.name,
                         v.causality.fmi_name(),
                         want.fmi_name()
@@ -204,13 +220,20 @@ impl CoSimulation {
             }
             if va.var_type != vb.var_type {
                 return Err(Error::System(format!(
-                    "{what}: type mismatch, '{}.{}' is {:?} but '{}.{}' is {:?}",
-                    c.from.0, va.name, va.var_type, c.to.0, vb.name, vb.var_type
+                    "{}: type mismatch, '{}.{}' is {:?} but '{}.{}' is {:?}",
+                    what(),
+                    c.from.0,
+                    va.name,
+                    va.var_type,
+                    c.to.0,
+                    vb.name,
+                    vb.var_type
                 )));
             }
             if va.var_type != VarType::Real {
                 return Err(Error::System(format!(
-                    "{what}: only Real connections are supported, this one is {:?}",
+                    "{}: only Real connections are supported, this one is {:?}",
+                    what(),
                     va.var_type
                 )));
             }
