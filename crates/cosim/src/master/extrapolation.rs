@@ -24,6 +24,28 @@ pub(super) struct Targets<'a> {
     pub run: Option<usize>,
 }
 
+impl Targets<'_> {
+    /// `used[s] = values[s]` for the masked slots: nothing, one block copy when every slot
+    /// is masked and the slots are consecutive, else slot by slot.
+    pub fn record_used(&self, values: &[f64], used: &mut [f64]) {
+        if !self.any {
+            return;
+        }
+        if self.every
+            && let Some(f) = self.run
+        {
+            let n = self.slots.len();
+            used[f..f + n].copy_from_slice(&values[f..f + n]);
+            return;
+        }
+        for (&s, &m) in self.slots.iter().zip(self.mask) {
+            if m {
+                used[s] = values[s];
+            }
+        }
+    }
+}
+
 /// Highest extrapolation order.
 pub const MAX_ORDER: u32 = 2;
 
@@ -109,6 +131,15 @@ impl History {
             if source_d1 {
                 components[i].get_real_output_derivatives(&b.vrs, 1, &mut buf)?;
             }
+            if source_d1 && self.order < 2 {
+                // Linear extrapolation needs only the source's first derivative (the second
+                // stays zero).
+                for (&s, &d) in b.slots.iter().zip(&buf) {
+                    self.d1[s] = d;
+                }
+                self.buf = buf;
+                continue;
+            }
             for (k, &s) in b.slots.iter().enumerate() {
                 let step = h.filter(|_| points > 0);
                 if source_d1 {
@@ -163,6 +194,7 @@ impl History {
         used: &mut [f64],
         h: f64,
     ) -> Result<bool> {
+        to.record_used(values, used);
         let Targets {
             vrs,
             slots,
@@ -171,11 +203,6 @@ impl History {
             every,
             run,
         } = to;
-        for (&s, &m) in slots.iter().zip(mask) {
-            if m {
-                used[s] = values[s];
-            }
-        }
         // No derivative to send (a component all of whose inputs come from components
         // stepped before it, in Gauss–Seidel): not set means zero (FMI 2.0.5 §4.2.1).
         if self.order == 0 || vrs.is_empty() || !any || !component.can_interpolate_inputs() {

@@ -27,9 +27,10 @@
 //! Convergence measure: for each backward connection the difference between the value
 //! its destination used and the source's new output, divided by the source variable's
 //! `nominal` when it declares one (our train declares the static axle load on its forces:
-//! `simulate`'s measure), else by max(|value|, the largest |value| this connection has
-//! carried so far in the run, 1e-30). The step has converged when the largest scaled
-//! difference is ≤ `tolerance`.
+//! `simulate`'s measure; multiplied by its reciprocal, so equal to the division up to the
+//! last bit), else by max(|value|, the largest |value| this connection has carried so far
+//! in the run, 1e-30). The step has converged when the largest scaled difference is ≤
+//! `tolerance`.
 //!
 //! Invariant between steps: every connected input holds its source output at the current
 //! communication point.
@@ -106,8 +107,10 @@ pub struct System {
     /// the connections fed back (the only ones compared; Jacobi records every one).
     used: Vec<f64>,
     scale: Vec<f64>,
-    /// The source variable's nominal value per connection (0: none declared).
-    nominal: Vec<f64>,
+    /// The reciprocal of the source variable's nominal value per connection (0: none
+    /// declared): the convergence measure multiplies by it (a division per fed-back value
+    /// and pass was the master's largest cost).
+    inv_nominal: Vec<f64>,
     states: Vec<Vec<u8>>,
     history: History,
     /// The backward connections (source at or after its destination in component order):
@@ -131,6 +134,17 @@ impl System {
         let n = components.len();
         let mut fed = std::collections::HashSet::new();
         let mut nominal = Vec::with_capacity(connections.len());
+        // Each component's Real variables by value reference (the first of aliases).
+        let reals: Vec<std::collections::HashMap<u32, &crate::Variable>> = components
+            .iter()
+            .map(|c| {
+                let mut m = std::collections::HashMap::new();
+                for v in c.variables().iter().filter(|v| v.var_type == VarType::Real) {
+                    m.entry(v.value_reference).or_insert(v);
+                }
+                m
+            })
+            .collect();
         for c in &connections {
             for (end, (comp, vr), want) in [
                 ("source", c.from, Causality::Output),
@@ -141,11 +155,7 @@ impl System {
                         "connection {end} names component {comp}, but there are only {n}"
                     ))
                 })?;
-                let var = sub
-                    .variables()
-                    .iter()
-                    .find(|v| v.var_type == VarType::Real && v.value_reference == vr)
-                    .ok_or_else(|| {
+                let var = reals[comp].get(&vr).copied().ok_or_else(|| {
                         SubsystemError::Initialization(format!(
                             "connection {end}: component '{}' has no Real variable with value reference {vr}",
                             sub.model_name()
@@ -231,7 +241,10 @@ impl System {
             values: vec![0.0; m],
             used: vec![0.0; m],
             scale: vec![0.0; m],
-            nominal,
+            inv_nominal: nominal
+                .iter()
+                .map(|&n| if n > 0.0 { 1.0 / n } else { 0.0 })
+                .collect(),
             states: vec![Vec::new(); n],
             history,
             backward,
@@ -436,17 +449,21 @@ impl System {
         for r in &self.backward_runs {
             let r = r.clone();
             let (values, used) = (&self.values[r.clone()], &self.used[r.clone()]);
-            let (nominal, scale) = (&self.nominal[r.clone()], &mut self.scale[r]);
-            for (((&v, &u), &n), sc) in values.iter().zip(used).zip(nominal).zip(scale) {
-                let scale = if n > 0.0 {
-                    n
+            let (inv_nominal, scale) = (&self.inv_nominal[r.clone()], &mut self.scale[r]);
+            for (((&v, &u), &inv), sc) in values.iter().zip(used).zip(inv_nominal).zip(scale) {
+                let diff = (v - u).abs();
+                let change = if inv > 0.0 {
+                    diff * inv
                 } else {
                     if v.abs() > *sc {
                         *sc = v.abs();
                     }
-                    if *sc > 1e-30 { *sc } else { 1e-30 }
+                    if diff > 0.0 {
+                        diff / if *sc > 1e-30 { *sc } else { 1e-30 }
+                    } else {
+                        0.0
+                    }
                 };
-                let change = (v - u).abs() / scale;
                 if change > residual {
                     residual = change;
                 }
@@ -462,28 +479,29 @@ impl System {
     /// plain values (a repeated pass). Records the end-of-step values it uses in `used`.
     fn step_one(&mut self, i: usize, t: f64, h: f64, derivatives: Option<bool>) -> Result<()> {
         let b = &mut self.writes[i];
+        let targets = extrapolation::Targets {
+            vrs: &b.vrs,
+            slots: &b.slots,
+            mask: if derivatives == Some(true) {
+                &b.all
+            } else {
+                &b.fed_back
+            },
+            any: derivatives == Some(true) || b.fed_back_any,
+            every: derivatives == Some(true) || b.fed_back_all,
+            run: b.run,
+        };
         let sent = match derivatives {
-            Some(all) => self.history.send(
+            Some(_) => self.history.send(
                 self.components[i].as_mut(),
-                extrapolation::Targets {
-                    vrs: &b.vrs,
-                    slots: &b.slots,
-                    mask: if all { &b.all } else { &b.fed_back },
-                    any: all || b.fed_back_any,
-                    every: all || b.fed_back_all,
-                    run: b.run,
-                },
+                targets,
                 &mut b.buf,
                 &self.values,
                 &mut self.used,
                 h,
             )?,
             None => {
-                for (&s, &back) in b.slots.iter().zip(&b.fed_back) {
-                    if back {
-                        self.used[s] = self.values[s];
-                    }
-                }
+                targets.record_used(&self.values, &mut self.used);
                 false
             }
         };
