@@ -111,6 +111,8 @@ pub struct TrainSubsystem {
     offsets: Vec<f64>,
     /// First wheelset of each vehicle.
     first_ws: Vec<usize>,
+    /// Vehicle of each wheelset.
+    ws_vehicle: Vec<usize>,
     speed: Speed,
     start_s: f64,
     dyn_from: f64,
@@ -182,6 +184,12 @@ impl TrainSubsystem {
             consist,
             table,
             offsets,
+            ws_vehicle: (0..first_ws.len())
+                .flat_map(|i| {
+                    let end = first_ws.get(i + 1).copied().unwrap_or(n);
+                    std::iter::repeat_n(i, end - first_ws[i])
+                })
+                .collect(),
             first_ws,
             speed: variables::default_speed(),
             start_s: 0.0,
@@ -256,7 +264,7 @@ impl TrainSubsystem {
 
     /// Vehicle index of wheelset j.
     pub fn vehicle_of(&self, j: usize) -> usize {
-        self.first_ws.partition_point(|&f| f <= j) - 1
+        self.ws_vehicle[j]
     }
 
     /// The first loss of contact of each wheel that lost it, in the order they happened
