@@ -10,8 +10,9 @@
 //! parameters `speed_kmh`, `damping_ratio`, `mode_cutoff_hz`, `irregularity_fade_start_m`,
 //! `irregularity_fade_m` (Real), `irregularity_class` (0 = none), `irregularity_seed`,
 //! `min_modes` (Integer), `bridge_id` (String); inputs `wheelset[j].s`, `.Fy`, `.Fz`,
-//! `.Mx`; outputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`, `.rail_vy`, `.rail_vz`,
-//! `.rail_vroll`, `.curvature`, `.cant`, and per span `span[i].midspan_lateral_disp`,
+//! `.Mx`, `.reads_rails` (0: the wheelset's rail outputs are not computed and keep their
+//! last values; start value 1); outputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`,
+//! `.rail_vy`, `.rail_vz`, `.rail_vroll`, `.curvature`, `.cant`, and per span `span[i].midspan_lateral_disp`,
 //! `span[i].midspan_lateral_acc`, `span[i].midspan_vertical_disp`,
 //! `span[i].midspan_vertical_acc`, per pier `pier[i].top_lateral_disp`,
 //! `pier[i].top_lateral_acc`, each also with `_peak` (running max |·|; accelerations

@@ -7,7 +7,9 @@
 //! inputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`, `.rail_vy`, `.rail_vz`,
 //! `.rail_vroll`, `.curvature`, `.cant` (same names as the bridge's outputs); outputs
 //! `wheelset[j].s` (m), `.Fy`, `.Fz` (N), `.Mx` (N·m): loads of the wheelset on the rails
-//! in the moving track frame (Fy ≈ −axle load), and the running peaks over the train
+//! in the moving track frame (Fy ≈ −axle load), `.reads_rails` (1 when the train reads the
+//! wheelset's rails in the coming step, else 0: a bridge may skip them), and the running
+//! peaks over the train
 //! `train.derailment_coefficient_peak`, `train.wheel_unloading_peak`,
 //! `train.wheelset_lateral_force_peak`, `train.carbody_lateral_acc_peak`,
 //! `train.carbody_vertical_acc_peak`.
