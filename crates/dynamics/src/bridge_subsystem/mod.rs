@@ -164,9 +164,6 @@ pub struct BridgeSubsystem {
     /// Chainage at which `shapes`/`slopes` of each wheelset were evaluated (NaN: never).
     shapes_at: Vec<f64>,
     modal_force: Vec<f64>,
-    /// Wheelsets whose rail outputs are computed (empty: every one; see
-    /// [`BridgeSubsystem::set_rails_needed`]).
-    rails_needed: Vec<bool>,
 }
 
 impl BridgeSubsystem {
@@ -263,7 +260,6 @@ impl BridgeSubsystem {
             slopes: Vec::new(),
             shapes_at: Vec::new(),
             modal_force: Vec::new(),
-            rails_needed: Vec::new(),
         }
     }
 
@@ -310,12 +306,14 @@ impl BridgeSubsystem {
     }
 
     /// In-process use: whether the rail outputs of `wheelsets` are computed (by default
-    /// every wheelset's are). The outputs of the others keep their last values until they
-    /// are needed again. Through an FMU the `reads_rails` inputs say the same; a wheelset
-    /// is computed when both ask for it.
+    /// every wheelset's are): sets their `reads_rails` inputs, what a train FMU's outputs
+    /// set through a master. The outputs of the others keep their last values until they
+    /// are needed again.
     pub fn set_rails_needed(&mut self, wheelsets: std::ops::Range<usize>, needed: bool) {
-        self.rails_needed.resize(self.n_ws, true);
-        self.rails_needed[wheelsets].fill(needed);
+        let flag = f64::from(u8::from(needed));
+        for j in wheelsets {
+            self.inputs[N_IN * j + 4] = flag;
+        }
     }
 
     /// The 8 outputs of wheelset `j` (see [`WHEELSET_OUTPUTS`]).

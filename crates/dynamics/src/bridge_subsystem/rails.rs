@@ -44,7 +44,7 @@ impl BridgeSubsystem {
             .iter_mut()
             .for_each(|c| c.0 = if b.h == 0.0 { f64::NAN } else { c.0 });
         for j in 0..self.n_ws {
-            if self.rails_needed.get(j) == Some(&false) || self.inputs[N_IN * j + 4] < 0.5 {
+            if self.inputs[N_IN * j + 4] < 0.5 {
                 continue;
             }
             let s = self.inputs[N_IN * j];
