@@ -351,18 +351,11 @@ impl TrainSubsystem {
         let j0 = (o + head) / N_OUT;
         let o_tail = N_OUT * (j0 + rest.len() / N_OUT);
         let mut whole = rest.chunks_exact_mut(N_OUT);
-        // The flag per vehicle, found once: the vehicle of the next wheelset and the first
-        // wheelset of the one after it.
-        let (mut next_first, mut reads) = (0, 0.0);
+        // The flag found once per vehicle, at its first wheelset in the run.
+        let mut reads = 0.0;
         for (j, out) in (j0..).zip(whole.by_ref()) {
-            if j >= next_first {
-                let vehicle = self.vehicle_of(j);
-                next_first = self
-                    .first_ws
-                    .get(vehicle + 1)
-                    .copied()
-                    .unwrap_or(usize::MAX);
-                reads = f64::from(u8::from(self.reads_rails(vehicle)));
+            if j == j0 || self.ws_vehicle[j] != self.ws_vehicle[j - 1] {
+                reads = f64::from(u8::from(self.reads_rails(self.ws_vehicle[j])));
             }
             let l = &self.loads[j];
             out.copy_from_slice(&[self.chainage(j, self.t), l.fy, l.fz, l.mx, reads]);

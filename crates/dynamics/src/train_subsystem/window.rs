@@ -111,7 +111,7 @@ impl TrainSubsystem {
                 let m = self.memo[i].get_or_insert_with(|| Memo {
                     t_end: f64::NAN,
                     rails: rails.to_vec(),
-                    before: 0,
+                    before,
                     before_state: veh.state.clone(),
                     after_stamp: 0,
                     loads: veh.loads().to_vec(),
