@@ -131,20 +131,14 @@ impl History {
             if source_d1 {
                 components[i].get_real_output_derivatives(&b.vrs, 1, &mut buf)?;
             }
-            if source_d1 && self.order < 2 {
-                // Linear extrapolation needs only the source's first derivative (the second
-                // stays zero).
-                for (&s, &d) in b.slots.iter().zip(&buf) {
-                    self.d1[s] = d;
-                }
-                self.buf = buf;
-                continue;
-            }
             for (k, &s) in b.slots.iter().enumerate() {
                 let step = h.filter(|_| points > 0);
                 if source_d1 {
-                    // Exact first derivative; the second by its backward difference.
-                    self.d2[s] = step.map_or(0.0, |h| (buf[k] - self.d1[s]) / h);
+                    // Exact first derivative; the second by its backward difference (only
+                    // quadratic extrapolation uses it: linear leaves it zero).
+                    if self.order >= 2 {
+                        self.d2[s] = step.map_or(0.0, |h| (buf[k] - self.d1[s]) / h);
+                    }
                     self.d1[s] = buf[k];
                 } else {
                     // Backward differences; with order 2, the slope at the newest point of
