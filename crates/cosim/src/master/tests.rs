@@ -312,20 +312,33 @@ impl Subsystem for Follower {
     }
 }
 
-/// Run a Poly source into a Follower with `order`; the largest |used − y(t + h)| over the
-/// steps from `skip` on.
-fn follow(c: [f64; 3], derivatives: bool, order: u32, alg: Algorithm, skip: usize) -> f64 {
-    let comps: Vec<Box<dyn Subsystem>> = vec![
-        Box::new(Follower::new()),
+/// A Poly source (coefficients `c`, output derivatives if `derivatives`) feeding a Follower,
+/// the follower component 0 (`follower_first`) or 1, initialised with extrapolation
+/// `order`.
+fn poly_into_follower(c: [f64; 3], derivatives: bool, follower_first: bool, order: u32) -> System {
+    let (poly, follower): (Box<dyn Subsystem>, Box<dyn Subsystem>) = (
         Box::new(Poly::new(c, derivatives)),
-    ];
+        Box::new(Follower::new()),
+    );
+    let (comps, from, to) = if follower_first {
+        (vec![follower, poly], 1, 0)
+    } else {
+        (vec![poly, follower], 0, 1)
+    };
     let conns = vec![Connection {
-        from: (1, 0),
-        to: (0, 0),
+        from: (from, 0),
+        to: (to, 0),
     }];
     let mut sys = System::new(comps, conns).unwrap();
     sys.set_extrapolation(order).unwrap();
     sys.initialize(0.0, None).unwrap();
+    sys
+}
+
+/// Run a Poly source into a Follower with `order`; the largest |used − y(t + h)| over the
+/// steps from `skip` on.
+fn follow(c: [f64; 3], derivatives: bool, order: u32, alg: Algorithm, skip: usize) -> f64 {
+    let mut sys = poly_into_follower(c, derivatives, true, order);
     let (h, mut worst) = (0.01, 0.0f64);
     let mut out = [0.0];
     for k in 0..100 {
@@ -368,17 +381,7 @@ fn extrapolating_master_follows_a_ramp_exactly() {
 /// predicted exactly, so every step converges in one pass.
 #[test]
 fn iterative_predictor_converges_a_ramp_in_one_pass() {
-    let comps: Vec<Box<dyn Subsystem>> = vec![
-        Box::new(Follower::new()),
-        Box::new(Poly::new([2.0, 3.0, 0.0], true)),
-    ];
-    let conns = vec![Connection {
-        from: (1, 0),
-        to: (0, 0),
-    }];
-    let mut sys = System::new(comps, conns).unwrap();
-    sys.set_extrapolation(1).unwrap();
-    sys.initialize(0.0, None).unwrap();
+    let mut sys = poly_into_follower([2.0, 3.0, 0.0], true, true, 1);
     for k in 0..50 {
         let r = sys
             .step(
@@ -403,17 +406,7 @@ fn iterative_predictor_converges_a_ramp_in_one_pass() {
 #[test]
 fn jacobi_after_gauss_seidel_restarts_the_derivative_history() {
     for (derivatives, exact_from) in [(true, 11), (false, 12)] {
-        let comps: Vec<Box<dyn Subsystem>> = vec![
-            Box::new(Poly::new([2.0, 3.0, 0.0], derivatives)),
-            Box::new(Follower::new()),
-        ];
-        let conns = vec![Connection {
-            from: (0, 0),
-            to: (1, 0),
-        }];
-        let mut sys = System::new(comps, conns).unwrap();
-        sys.set_extrapolation(1).unwrap();
-        sys.initialize(0.0, None).unwrap();
+        let mut sys = poly_into_follower([2.0, 3.0, 0.0], derivatives, false, 1);
         let h = 0.01;
         let mut out = [0.0];
         for k in 0..20 {
