@@ -95,7 +95,18 @@ pub struct SolverSettings {
     /// Default 100.
     #[serde(default = "default_settle_m")]
     pub vehicle_settle_m: f64,
+    /// With the dynamic window: only the first vehicle of each kind runs the approach; an
+    /// equal vehicle behind it starts [`SHARED_APPROACH_END_M`] before the bridge from
+    /// that one's recorded state there (rigid track is the same under every wheelset; the
+    /// train subsystem's `approach` module). Default true. Peaks within 0.1 % of every
+    /// vehicle running its own approach (docs/study.md, "What a case costs").
+    #[serde(default = "default_true")]
+    pub share_approach: bool,
 }
+
+/// Where the shared approach ends: this far before the bridge (m), with the follower's
+/// every wheelset still on rigid track.
+pub const SHARED_APPROACH_END_M: f64 = 5.0;
 
 fn default_settle_m() -> f64 {
     100.0
@@ -118,6 +129,7 @@ impl Default for SolverSettings {
             irregularity_fade_m: 20.0,
             vehicle_window: true,
             vehicle_settle_m: default_settle_m(),
+            share_approach: true,
         }
     }
 }
@@ -155,6 +167,9 @@ impl SolverSettings {
         if self.vehicle_window {
             train.push(("dynamic_from_m", lo - self.vehicle_settle_m));
             train.push(("dynamic_to_m", hi));
+            if self.share_approach {
+                train.push(("approach_shared_to_m", lo - SHARED_APPROACH_END_M));
+            }
         }
         RunPlan {
             start_chainage_m: s0,

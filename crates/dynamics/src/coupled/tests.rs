@@ -74,6 +74,57 @@ fn vehicle_window_matches_integrating_every_vehicle_0p1pct() {
 }
 
 #[test]
+fn shared_approach_matches_every_vehicle_running_its_own_0p1pct() {
+    // Issue 13's rule for a speed-up that is not bit-exact: every peak bridge response and
+    // every vehicle's running-safety peak within 0.1 % of the run in which every vehicle
+    // runs its own approach. Default 21-vehicle train, front 40 m before the bridge: the
+    // DF4 and loaded wagons 1–4 start inside the 100 m window (leading wheelsets less than
+    // 60 m behind the front), so loaded wagons 6–10 follow wagon 5 and empty wagons 12–20
+    // follow wagon 11 (vehicle indices from 0 at the DF4): 5 + 9 followers.
+    let (mut c, mut o) = small(60.0, Some(5));
+    c.irregularity = Some(IrregularityParams::fra(5, 2000.0, 3));
+    o.consist = Consist::default_train();
+    let run = |share: bool| {
+        let mut o = o.clone();
+        o.settings.share_approach = share;
+        let modes = modes_of(&c, &o).unwrap();
+        let (bridge, train, plan) = subsystems(&c, &o, modes).unwrap();
+        let p = CoupledPair::initialise(bridge, train, plan.t_end_s, &o.settings).unwrap();
+        let followers = (0..p.train.n_vehicles())
+            .filter(|&i| p.train.leader_of(i).is_some())
+            .count();
+        (simulate_with(&c, &o, &mut |_, _| {}).unwrap(), followers)
+    };
+    let ((shared, followers), (own, none)) = (run(true), run(false));
+    assert_eq!((followers, none), (14, 0));
+    let peaks = |r: &SimulationOutput| -> Vec<f64> {
+        let s = &r.result;
+        let bridge = s
+            .midspan_lateral_disp
+            .iter()
+            .chain(&s.midspan_lateral_acc)
+            .chain(&s.midspan_vertical_acc)
+            .chain(&r.midspan_vertical_disp)
+            .map(|p| p.abs_max());
+        let vehicles = r.vehicle_safety.iter().flat_map(|p| {
+            [
+                p.derailment_coefficient,
+                p.wheel_unloading,
+                p.wheelset_lateral_force_n,
+                p.carbody_lateral_acc,
+                p.carbody_vertical_acc,
+            ]
+        });
+        bridge.chain(vehicles).collect()
+    };
+    let (a, b) = (peaks(&shared), peaks(&own));
+    assert_eq!(a.len(), 4 + 5 * 21);
+    for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+        assert!((x - y).abs() <= 1e-3 * y.abs(), "peak {k}: {x} vs {y}");
+    }
+}
+
+#[test]
 fn rail_outputs_only_for_vehicles_that_read_them_change_no_bit() {
     // Pure speed-up: the bridge skipping the rails of vehicles waiting before the dynamic
     // window or done with it must leave every load and monitor value bit-identical to

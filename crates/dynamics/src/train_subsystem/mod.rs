@@ -35,6 +35,7 @@
 //! | `state` | FMU state save/restore, by vehicle (only the changed ones) |
 //! | `derivatives` | input derivatives (extrapolated rails over a step) and output derivatives |
 
+mod approach;
 mod derivatives;
 mod state;
 mod variables;
@@ -51,7 +52,7 @@ use variables::Role;
 const TAG: [u8; 4] = *b"CBTR";
 /// Outputs per wheelset (the bridge's inputs).
 const N_OUT: usize = WHEELSET_INPUTS.len();
-const VERSION: u32 = 4;
+const VERSION: u32 = 5;
 
 /// Where a vehicle is relative to the dynamic window (module doc).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -119,6 +120,18 @@ pub struct TrainSubsystem {
     start_s: f64,
     dyn_from: f64,
     dyn_to: f64,
+    /// End of the shared approach (`approach_shared_to_m`, `approach` module doc).
+    shared_to: f64,
+    /// Per vehicle, the first vehicle of the consist equal to it when that is an earlier
+    /// one; its kind's template when the kind has more than one vehicle; its leader
+    /// when it is a follower, and whether it is a leader (`approach::find_leaders`).
+    twins: Vec<Option<usize>>,
+    kind: Vec<Option<usize>>,
+    leader: Vec<Option<usize>>,
+    is_leader: Vec<bool>,
+    templates: Vec<approach::Template>,
+    /// Followers that found no template samples (`approach` module doc).
+    shared_fallbacks: usize,
     t0: f64,
     t: f64,
     /// End time of the step in progress.
@@ -181,6 +194,7 @@ impl TrainSubsystem {
         let table = variables::table(&axle);
         let first = |names: &[&str]| format!("wheelset[0].{}", names[0]);
         let input_block = table.block(&first(&WHEELSET_OUTPUTS), WHEELSET_OUTPUTS.len() * n);
+        let twins = approach::twins(&consist);
         let output_block = table.block(&first(&WHEELSET_INPUTS), WHEELSET_INPUTS.len() * n);
         TrainSubsystem {
             consist,
@@ -197,6 +211,13 @@ impl TrainSubsystem {
             start_s: 0.0,
             dyn_from: DYNAMIC_WINDOW_DEFAULT_M.0,
             dyn_to: DYNAMIC_WINDOW_DEFAULT_M.1,
+            shared_to: DYNAMIC_WINDOW_DEFAULT_M.0,
+            kind: approach::kinds(&twins),
+            twins,
+            leader: Vec::new(),
+            is_leader: Vec::new(),
+            templates: Vec::new(),
+            shared_fallbacks: 0,
             t0: 0.0,
             t: 0.0,
             t_end: 0.0,
@@ -334,7 +355,7 @@ impl TrainSubsystem {
             || match self.phase.get(i) {
                 Some(Phase::Dynamic) | None => true,
                 Some(Phase::Waiting) => {
-                    self.chainage(self.first_ws[i], self.t) + ahead >= self.dyn_from
+                    self.chainage(self.first_ws[i], self.t) + ahead >= self.enters_at(i)
                 }
                 Some(Phase::Done) => false,
             }

@@ -1,5 +1,5 @@
-//! The FMU state of the train subsystem as plain bytes: the vehicle states, then
-//! parameters, times, phases, the rail inputs and wheel loads, and the loads and peaks of
+//! The FMU state of the train subsystem as plain bytes: the vehicle states, the
+//! shared-approach templates (`approach`), then parameters, times, phases, the rail inputs and wheel loads, and the loads and peaks of
 //! the previous communication point (output derivatives).
 //!
 //! Only the vehicles inside the dynamic window change in a step, so a state is written
@@ -15,6 +15,7 @@
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicU64, Ordering};
 
+use super::approach::Template;
 use super::{Phase, TAG, TrainSubsystem, VERSION};
 use crate::vehicle::VehicleState;
 use curvebridge_cosim::state::{StateReader, StateWriter, get_f64s, put_f64s};
@@ -65,6 +66,32 @@ fn get_vehicle(bytes: &[u8], v: &mut VehicleState) {
     v.set_peak_values(&peaks);
 }
 
+/// Write a template's values (sample chainages, then its sample states as
+/// [`put_vehicle`]) at the start of `out`.
+fn put_template(out: &mut [u8], t: &Template) {
+    put_f64s(out, &t.at);
+    let mut at = 8 * t.at.len();
+    for s in &t.states {
+        put_vehicle(&mut out[at..], s);
+        at += 8 * s.flat_len();
+    }
+}
+
+/// Read a template from its block's values (what [`put_template`] wrote).
+fn get_template(bytes: &[u8], t: &mut Template) {
+    get_f64s(bytes, &mut t.at);
+    let mut at = 8 * t.at.len();
+    for s in &mut t.states {
+        get_vehicle(&bytes[at..], s);
+        at += 8 * s.flat_len();
+    }
+}
+
+/// Values of a template's block.
+fn template_len(t: &Template) -> usize {
+    t.at.len() + t.states.iter().map(VehicleState::flat_len).sum::<usize>()
+}
+
 impl TrainSubsystem {
     /// The whole state as bytes (`save_state`).
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
@@ -75,6 +102,14 @@ impl TrainSubsystem {
             let [a, b, c, d, e, f, g, h, k, l] = v.parts();
             w.u64(stamp)
                 .f64s_parts(&[a, b, c, d, e, f, g, h, k, l, &v.peak_values()]);
+        }
+        w.u64(self.templates.len() as u64);
+        for t in &self.templates {
+            let n = template_len(t);
+            StateWriter::append(out).u64(t.stamp).u64(n as u64);
+            let at = out.len();
+            out.resize(at + 8 * n, 0);
+            put_template(&mut out[at..], t);
         }
         self.write_tail(out);
     }
@@ -96,6 +131,14 @@ impl TrainSubsystem {
             }
             at += 16 + 8 * n;
         }
+        at += 8;
+        for t in &self.templates {
+            if out[at..at + 8] != t.stamp.to_le_bytes() {
+                out[at..at + 8].copy_from_slice(&t.stamp.to_le_bytes());
+                put_template(&mut out[at + 16..], t);
+            }
+            at += 16 + 8 * template_len(t);
+        }
         out.truncate(at);
         self.write_tail(out);
     }
@@ -111,6 +154,15 @@ impl TrainSubsystem {
             for v in &self.vehicles {
                 r.u64()?;
                 if r.f64s_place()?.1 != v.state.flat_len() {
+                    return Ok(false);
+                }
+            }
+            if r.u64()? != self.templates.len() as u64 {
+                return Ok(false);
+            }
+            for t in &self.templates {
+                r.u64()?;
+                if r.f64s_place()?.1 != template_len(t) {
                     return Ok(false);
                 }
             }
@@ -130,6 +182,11 @@ impl TrainSubsystem {
             out[at..at + 8].fill(0);
             at += 16 + 8 * v.state.flat_len();
         }
+        at += 8;
+        for t in &self.templates {
+            out[at..at + 8].fill(0);
+            at += 16 + 8 * template_len(t);
+        }
         out
     }
 
@@ -140,6 +197,7 @@ impl TrainSubsystem {
             .f64(self.start_s)
             .f64(self.dyn_from)
             .f64(self.dyn_to)
+            .f64(self.shared_to)
             .f64(self.t0)
             .f64(self.t)
             .f64(self.h);
@@ -169,7 +227,21 @@ impl TrainSubsystem {
                 let (at, n) = r.f64s_place()?;
                 blocks.push((stamp, at, n));
             }
-            let scalars = [r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+            let n_templates = r.u64()? as usize;
+            for _ in 0..n_templates.min(bytes.len() / 16) {
+                let stamp = r.u64()?;
+                let (at, n) = r.f64s_place()?;
+                blocks.push((stamp, at, n));
+            }
+            let scalars = [
+                r.f64()?,
+                r.f64()?,
+                r.f64()?,
+                r.f64()?,
+                r.f64()?,
+                r.f64()?,
+                r.f64()?,
+            ];
             let h = r.f64()?;
             let (built, eq) = (r.bool()?, r.bool()?);
             let p = Places {
@@ -219,7 +291,7 @@ impl TrainSubsystem {
         }
         if p.built
             && (n_vehicles != self.vehicles.len()
-                || blocks.len() != n_vehicles
+                || blocks.len() != n_vehicles + self.templates.len()
                 || p.phases.1 != n_vehicles)
         {
             return Err(SubsystemError::State(format!(
@@ -237,6 +309,16 @@ impl TrainSubsystem {
                 "state holds {n} values of a vehicle, model has {}",
                 v.state.flat_len()
             )));
+        }
+        let held = blocks.get(n_vehicles..).unwrap_or_default();
+        if held
+            .iter()
+            .zip(&self.templates)
+            .any(|(b, t)| b.2 != template_len(t))
+        {
+            return Err(SubsystemError::State(
+                "state holds shared-approach samples of another shape".into(),
+            ));
         }
         Ok(())
     }
@@ -258,11 +340,19 @@ impl TrainSubsystem {
         self.phase = (0..p.phases.1)
             .map(|k| Phase::from_code(f(p.phases, k)).expect("checked"))
             .collect();
-        let [_, start, dyn_from, dyn_to, t0, t] = p.scalars;
+        let [_, start, dyn_from, dyn_to, shared_to, t0, t] = p.scalars;
         (self.start_s, self.dyn_from, self.dyn_to) = (start, dyn_from, dyn_to);
-        (self.t0, self.t, self.equilibrated) = (t0, t, p.eq);
+        (self.shared_to, self.t0, self.t, self.equilibrated) = (shared_to, t0, t, p.eq);
+        self.find_leaders();
         self.lazy.resize(self.vehicles.len(), false);
-        for (i, &(held, at, n)) in blocks.iter().enumerate() {
+        let (vehicles, templates) = blocks.split_at(self.vehicles.len().min(blocks.len()));
+        for (t, &(held, at, n)) in self.templates.iter_mut().zip(templates) {
+            if !(same_epoch && held == t.stamp) {
+                get_template(&bytes[at..at + 8 * n], t);
+                t.stamp = if same_epoch { held } else { fresh_stamp() };
+            }
+        }
+        for (i, &(held, at, n)) in vehicles.iter().enumerate() {
             if same_epoch && held == self.stamps[i] {
                 continue;
             }
@@ -291,9 +381,10 @@ impl TrainSubsystem {
 }
 
 /// Where the parts of a state after the vehicle blocks are (`(offset, count)` of each
-/// f64 block) and its scalars: speed, start, window, t0, t; the step; built, equilibrated.
+/// f64 block) and its scalars: speed, start, window, end of the shared approach, t0, t;
+/// the step; built, equilibrated.
 struct Places {
-    scalars: [f64; 6],
+    scalars: [f64; 7],
     h: f64,
     built: bool,
     eq: bool,

@@ -371,3 +371,109 @@ fn input_derivatives_extrapolate_and_output_derivatives_are_rates() {
     }
     assert!(t.get_real_output_derivatives(ws, 2, &mut rate).is_err());
 }
+
+/// Three loaded C62s on rigid track with class-5 irregularity before a 2 × 16 m bridge
+/// from 60 m; the window from 45 m, the shared approach (when `shared`) to 55 m. The
+/// speed makes one vehicle length exactly 800 steps of 1 ms, so that every vehicle meets
+/// the rails at the same chainages, half a step's travel clear of the window's start.
+fn convoy(shared: bool) -> (TrainSubsystem, BridgeSubsystem) {
+    let p = VehicleParams::embedded("c62-loaded").unwrap();
+    let mut t = TrainSubsystem::new(Consist {
+        vehicles: vec![p.clone(), p.clone(), p],
+        ..Consist::default_train()
+    });
+    let length = t.wheelset_offsets()[t.vehicle_wheelsets(1).start];
+    let v = length / 0.8;
+    let n = t.n_wheelsets();
+    let mut b = BridgeSubsystem::with_modes(
+        TrackGeometry::Uniform {
+            curvature: 1.0 / 400.0,
+            cant: 0.05,
+        },
+        BridgeModes::analytic(AnalyticBeam::typical(16.0, 2, 60.0)),
+        n,
+    );
+    let mut params = vec![
+        ("speed_kmh", 3.6 * v),
+        ("start_chainage_m", 50.0 + 0.5 * v * 1e-3),
+        ("dynamic_from_m", 45.0),
+        ("dynamic_to_m", 92.0),
+    ];
+    if shared {
+        params.push(("approach_shared_to_m", 55.0));
+    }
+    for (name, x) in params {
+        curvebridge_cosim::set_real_by_name(&mut t, name, x).unwrap();
+    }
+    curvebridge_cosim::set_real_by_name(&mut b, "speed_kmh", 3.6 * v).unwrap();
+    b.set_integer(&[vr::IRREGULARITY_CLASS, vr::IRREGULARITY_SEED], &[5, 9])
+        .unwrap();
+    t.setup(0.0, None).unwrap();
+    b.setup(0.0, Some(3.0)).unwrap();
+    t.initialize().unwrap();
+    b.initialize().unwrap();
+    (t, b)
+}
+
+/// Every value of vehicle `i`'s state (parts and peaks).
+fn values_of(t: &TrainSubsystem, i: usize) -> Vec<f64> {
+    let s = t.state_of(i);
+    let parts = s.parts().into_iter().flatten().copied();
+    parts.chain(s.peak_values()).collect()
+}
+
+#[test]
+fn a_follower_takes_its_leaders_recorded_approach() {
+    // With commensurate spacing the leader's samples fall on the follower's own start
+    // chainages, so the shared approach must reproduce the follower's own approach to
+    // round-off (1e-9 of each value's scale): same motion, same running peaks. At 2.1 s
+    // the follower (vehicle 2) is past the handover (55 m) and not yet on the bridge,
+    // and the bridge carries only the other two, which run alike in both runs.
+    let (mut own, mut bo) = convoy(false);
+    let (mut shared, mut bs) = convoy(true);
+    assert_eq!(
+        (0..3).map(|i| shared.leader_of(i)).collect::<Vec<_>>(),
+        [None, None, Some(1)]
+    );
+    assert!((0..3).all(|i| own.leader_of(i).is_none()));
+    let mut waited = 0;
+    for k in 0..2100 {
+        exchange(&mut own, &mut bo, 1e-3, k);
+        exchange(&mut shared, &mut bs, 1e-3, k);
+        waited += usize::from(!shared.is_dynamic(2) && own.is_dynamic(2));
+    }
+    // It waited from 45 m to 55 m: 10 m at 16.8 m/s, about 595 steps.
+    assert!((580..610).contains(&waited), "{waited}");
+    assert_eq!(shared.shared_approach_fallbacks(), 0);
+    let (a, b) = (values_of(&shared, 2), values_of(&own, 2));
+    let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+        assert!((x - y).abs() <= 1e-9 * scale, "value {k}: {x} vs {y}");
+    }
+    for i in 0..2 {
+        assert_eq!(values_of(&shared, i), values_of(&own, i), "vehicle {i}");
+    }
+}
+
+#[test]
+fn shared_approach_templates_survive_save_restore_bit_identically() {
+    // Saved after the leader recorded its samples (≈ step 1100) and before the follower
+    // takes them (≈ step 1900): a fresh subsystem restored from the bytes must make the
+    // handover exactly as the original; `update_state` over a state from before the
+    // recording must equal a fresh save.
+    let (mut t, mut b) = convoy(true);
+    let (mut early, _) = advance_and_save(&mut t, &mut b, 0..800);
+    let saved = advance_and_save(&mut t, &mut b, 800..1500);
+    t.update_state(&mut early).unwrap();
+    assert_eq!(early, saved.0);
+    let first = {
+        let s = advance_and_save(&mut t, &mut b, 1500..2100);
+        physical(&t, s)
+    };
+    assert!(t.is_dynamic(2));
+    let (mut t2, mut b2) = convoy(true);
+    restore(&mut t2, &mut b2, &saved);
+    let redo = advance_and_save(&mut t2, &mut b2, 1500..2100);
+    assert_eq!(first, physical(&t2, redo));
+    assert_eq!(t2.shared_approach_fallbacks(), 0);
+}

@@ -29,6 +29,7 @@ pub(super) enum Role {
     Start,
     DynamicFrom,
     DynamicTo,
+    SharedTo,
     Input(usize, usize),
     Output(usize, usize),
     Peak(usize),
@@ -82,6 +83,13 @@ pub(super) fn table(axle: &[f64]) -> VarTable<Role> {
             to,
             "a vehicle is frozen once its trailing wheelset has passed this chainage",
             Role::DynamicTo,
+        ),
+        (
+            "approach_shared_to_m",
+            "m",
+            from,
+            "rails before this chainage are rigid track, the same under every wheelset: a vehicle equal to one ahead of it starts its integration here from that one's recorded state instead of running the approach itself",
+            Role::SharedTo,
         ),
     ]);
     t.indexed(
@@ -145,7 +153,7 @@ impl Subsystem for TrainSubsystem {
             let role = self.table.role(r)?;
             self.table.check_finite(r, x)?;
             match role {
-                Role::Speed | Role::Start | Role::DynamicFrom | Role::DynamicTo
+                Role::Speed | Role::Start | Role::DynamicFrom | Role::DynamicTo | Role::SharedTo
                     if !self.vehicles.is_empty() =>
                 {
                     return Err(self.table.not_settable(r, "after initialisation"));
@@ -154,6 +162,7 @@ impl Subsystem for TrainSubsystem {
                 Role::Start => self.start_s = x,
                 Role::DynamicFrom => self.dyn_from = x,
                 Role::DynamicTo => self.dyn_to = x,
+                Role::SharedTo => self.shared_to = x,
                 Role::Input(j, k) => self.rail_values_mut()[8 * j + k] = x,
                 _ => return Err(self.table.not_settable(r, "(it is an output)")),
             }
@@ -178,6 +187,7 @@ impl Subsystem for TrainSubsystem {
                 Role::Start => self.start_s,
                 Role::DynamicFrom => self.dyn_from,
                 Role::DynamicTo => self.dyn_to,
+                Role::SharedTo => self.shared_to,
                 Role::Input(j, k) => self.rail_values()[8 * j + k],
                 Role::Output(j, k) => self.output(j, k),
                 Role::Peak(i) => peaks[i],
@@ -216,6 +226,7 @@ impl Subsystem for TrainSubsystem {
     fn initialize(&mut self) -> Result<()> {
         self.phase = vec![Phase::Waiting; self.consist.vehicles.len()];
         self.build(self.h)?;
+        self.find_leaders();
         self.equilibrate()?;
         self.equilibrated = false;
         Ok(())

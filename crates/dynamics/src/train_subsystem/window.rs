@@ -18,6 +18,7 @@
 //! start state (`state_of`). An off-bridge vehicle in a repeated pass so costs no copy,
 //! where a restore from bytes and a copy of the end state would cost two.
 
+use super::approach::Template;
 use super::state::fresh_stamp;
 use super::{MAX_CONTACT_LOSSES, Memo, Phase, TrainSubsystem};
 use crate::vehicle::{ContactLoss, Vehicle};
@@ -32,8 +33,7 @@ impl TrainSubsystem {
         let mut vehicles: Vec<Vehicle> = Vec::with_capacity(self.consist.vehicles.len());
         for (i, p) in self.consist.vehicles.iter().enumerate() {
             // Equal vehicles share one model (matrices and operators): one copy in cache.
-            let twin = self.consist.vehicles[..i].iter().position(|q| q == p);
-            let mut veh = match twin {
+            let mut veh = match self.twins[i] {
                 Some(k) => vehicles[k].fresh(),
                 None => Vehicle::new(p, v, h)
                     .map_err(|e| SubsystemError::Initialization(format!("vehicle {i}: {e}")))?,
@@ -51,6 +51,13 @@ impl TrainSubsystem {
         }
         self.checkpoint_phase = self.phase.clone();
         self.lazy = vec![false; vehicles.len()];
+        if self.templates.is_empty() {
+            // One per kind, shaped as its first vehicle's state.
+            self.templates = (0..vehicles.len())
+                .filter(|&i| self.twins[i].is_none() && self.kind[i].is_some())
+                .map(|i| Template::empty(&vehicles[i].state))
+                .collect();
+        }
         self.vehicles = vehicles;
         self.h = h;
         Ok(())
@@ -87,14 +94,30 @@ impl TrainSubsystem {
             self.lazy[i] = false;
             self.stamps[i] = m.after_stamp;
             self.loads[f..f + n].copy_from_slice(&m.loads);
+            self.record_template(i);
             return Ok(());
         }
         self.materialize(i);
         let (lead, trail) = (self.chainage(f, t1), self.chainage(f + n - 1, t1));
+        let (leader, enters_at) = (self.leader_of(i), self.enters_at(i));
+        if self.phase[i] == Phase::Waiting
+            && lead >= enters_at
+            && let Some(l) = leader
+            && self.take_template(i, l)
+        {
+            // A follower at the end of the shared approach: from its leader's state,
+            // its first step of its own.
+            self.phase[i] = Phase::Dynamic;
+            self.vehicles[i].step(&self.rails[f..f + n]);
+            self.stamps[i] = fresh_stamp();
+            self.record_contact_losses(i);
+            self.loads[f..f + n].copy_from_slice(self.vehicles[i].loads());
+            return Ok(());
+        }
         let rails = &self.rails[f..f + n];
         let veh = &mut self.vehicles[i];
         match self.phase[i] {
-            Phase::Waiting if lead >= self.dyn_from => {
+            Phase::Waiting if lead >= enters_at => {
                 veh.equilibrate(rails).map_err(|e| SubsystemError::Step {
                     t: self.t,
                     reason: format!("vehicle {i} entering the dynamic window: {e}"),
@@ -127,11 +150,13 @@ impl TrainSubsystem {
                 m.after_stamp = self.stamps[i];
                 m.loads.copy_from_slice(veh.loads());
                 self.record_contact_losses(i);
+                self.record_template(i);
             }
             Phase::Dynamic => {
                 veh.step(rails);
                 self.stamps[i] = fresh_stamp();
                 self.record_contact_losses(i);
+                self.record_template(i);
             }
             Phase::Waiting | Phase::Done => return Ok(()),
         }
@@ -181,7 +206,7 @@ impl TrainSubsystem {
         !self.equilibrated
             || match self.phase[i] {
                 Phase::Dynamic => true,
-                Phase::Waiting => self.chainage(self.first_ws[i], t1) >= self.dyn_from,
+                Phase::Waiting => self.chainage(self.first_ws[i], t1) >= self.enters_at(i),
                 Phase::Done => false,
             }
     }
