@@ -32,7 +32,7 @@ use crate::inventory::InventoryRow;
 
 /// Version of this set-up, part of every study fingerprint (results of another set-up are
 /// never mixed into a folder).
-pub const SETUP_VERSION: u32 = 2;
+pub const SETUP_VERSION: u32 = 3;
 
 /// The sample's own coordinate at every bridge's first abutment (m), layout `abutment`:
 /// far enough into the sample that the whole run (the train's rear starts about 530 m
