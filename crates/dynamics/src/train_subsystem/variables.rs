@@ -84,13 +84,6 @@ pub(super) fn table(axle: &[f64]) -> VarTable<Role> {
             "a vehicle is frozen once its trailing wheelset has passed this chainage",
             Role::DynamicTo,
         ),
-        (
-            "approach_shared_to_m",
-            "m",
-            from,
-            "rails before this chainage are rigid track, the same under every wheelset: a vehicle equal to one ahead of it starts its integration here from that one's recorded state instead of running the approach itself",
-            Role::SharedTo,
-        ),
     ]);
     t.indexed(
         "wheelset",
@@ -129,6 +122,14 @@ pub(super) fn table(axle: &[f64]) -> VarTable<Role> {
             Role::Peak(i),
         );
     }
+    // Last, so that every earlier value reference stays what it was before it came.
+    t.parameters([(
+        "approach_shared_to_m",
+        "m",
+        from,
+        "rails before this chainage are rigid track, the same under every wheelset: a vehicle equal to one ahead of it starts its integration here from that one's recorded state instead of running the approach itself",
+        Role::SharedTo,
+    )]);
     t
 }
 
