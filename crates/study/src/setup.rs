@@ -15,7 +15,10 @@
 //!   developed irregularity before the bridge; every vehicle but the first is integrated
 //!   from [`VEHICLE_SETTLE_M`] before the bridge (20 m ahead of the fade, on smooth track
 //!   in steady-curving equilibrium), so its motion on the bridge is its response to the
-//!   developed irregularity, not the start-up transient of a fade just upstream: 210 m
+//!   developed irregularity, not the start-up transient of a fade just upstream. (With the
+//!   solver's shared approach only the first loaded and the first empty wagon integrate
+//!   those 250 m; the other wagons of each kind start 5 m before the bridge from that
+//!   leader's state there: the same motion, `curvebridge_dynamics` train subsystem.) 210 m
 //!   is 15 wagon lengths, 9.5 s at 80 km/h and 19 s at 40 km/h, many times the decay time
 //!   of the vehicles' suspension modes (1–3 Hz bounce, pitch, roll and sway, damped by a
 //!   few tens of per cent: a few seconds at most). The seed does not give its lead-in;

@@ -3,7 +3,9 @@
 //!
 //! Variables (`curvebridge_cosim::Subsystem`), j = wheelset 0-based from the front:
 //! parameters `speed_kmh`, `start_chainage_m` (chainage of wheelset 0 at the start time),
-//! `dynamic_from_m`, `dynamic_to_m` (the dynamic window, below);
+//! `dynamic_from_m`, `dynamic_to_m` (the dynamic window, below), `approach_shared_to_m`
+//! (the shared approach, `approach` module doc: a vehicle equal to one ahead of it starts
+//! there from that one's recorded state);
 //! inputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`, `.rail_vy`, `.rail_vz`,
 //! `.rail_vroll`, `.curvature`, `.cant` (same names as the bridge's outputs); outputs
 //! `wheelset[j].s` (m), `.Fy`, `.Fz` (N), `.Mx` (N·m): loads of the wheelset on the rails
@@ -32,6 +34,7 @@
 //! |---|---|
 //! | `variables` | the variable table and the `Subsystem` interface |
 //! | `window` | building the vehicles, equilibrium, stepping a vehicle through the dynamic window |
+//! | `approach` | the shared approach: a leader's recorded states, a follower's start from them |
 //! | `state` | FMU state save/restore, by vehicle (only the changed ones) |
 //! | `derivatives` | input derivatives (extrapolated rails over a step) and output derivatives |
 
