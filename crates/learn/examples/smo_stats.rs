@@ -1,10 +1,18 @@
 //! Where the SMO iterations of one task fold go (development aid): task 1's training set,
 //! fold 0, every k, γ, class and C with the cross-validation's warm starts;
 //! `cargo run --release -p curvebridge-learn --example smo_stats -- DATASET [MODE]`.
+//! MODE (the starts): 0 the cross-validation's (the k − 1 solution, at the first k the
+//! previous C's), 1 the previous C's, 2 the previous C's scaled, 4/5 the lower objective of
+//! those, 6 as 0 but cold at k = 2, else cold. It also counts the binary problems solved
+//! twice (same kernel bits, labels, C and start) and the iterations of the problems a
+//! smaller C's solution with no α at its bound would answer (it is then optimal for every
+//! larger C too).
 use curvebridge_bridge::FEATURE_NAMES;
 use curvebridge_learn::svm::{kernel, smo};
 use curvebridge_learn::{Dataset, cv, fisher, scaler::Scaler};
 use ndarray::Axis;
+use std::collections::HashSet;
+use std::hash::{DefaultHasher, Hash, Hasher};
 use std::time::Instant;
 
 fn main() {
@@ -32,6 +40,7 @@ fn main() {
     let mut state: Vec<Vec<Vec<Option<Vec<f64>>>>> = vec![vec![vec![None; nc]; classes.len()]; ng];
     let mut per_k = Vec::new();
     let mut all = Vec::new();
+    let (mut keys, mut repeats, mut answered) = (HashSet::new(), 0usize, 0usize);
     for k in 1..=z.ncols() {
         let before: usize = iters.iter().flatten().sum();
         let zk = z
@@ -40,11 +49,14 @@ fn main() {
         let d2 = kernel::sq_dists(zk.view());
         for (gi, &g) in cfg.gamma_grid.iter().enumerate() {
             let km = kernel::rbf(&d2, g);
+            let mut hk = DefaultHasher::new();
+            km.iter().for_each(|v| v.to_bits().hash(&mut hk));
             for (cl, prev) in classes.iter().zip(state[gi].iter_mut()) {
                 let yb: Vec<bool> = tr.iter().map(|&i| y[i] == *cl).collect();
                 if !yb.iter().any(|&p| p) {
                     continue;
                 }
+                let mut unbounded = vec![false; nc];
                 for (ci, &c) in cfg.c_grid.iter().enumerate() {
                     let own = prev[ci].take();
                     let scaled: Option<Vec<f64>> = (ci > 0).then(|| {
@@ -57,7 +69,7 @@ fn main() {
                             .collect()
                     });
                     let start = match mode {
-                        0 => match (&own, ci) {
+                        0 | 6 if !(mode == 6 && k == 2) => match (&own, ci) {
                             (Some(a), _) => Some(a.clone()),
                             (None, 0) => None,
                             (None, _) => prev[ci - 1].clone(),
@@ -93,11 +105,22 @@ fn main() {
                         }
                         _ => None,
                     };
+                    let mut h = hk.clone();
+                    (&yb, c.to_bits()).hash(&mut h);
+                    start
+                        .iter()
+                        .flatten()
+                        .for_each(|v| v.to_bits().hash(&mut h));
+                    repeats += usize::from(!keys.insert(h.finish()));
                     let t = Instant::now();
                     let sol = smo::solve_from(&km, &yb, c, cfg.tol, start.as_deref());
                     secs[ci][gi] += t.elapsed().as_secs_f64();
                     iters[ci][gi] += sol.iterations;
                     all.push((sol.iterations, k, g, c, *cl));
+                    if unbounded[..ci].iter().any(|&u| u) {
+                        answered += sol.iterations;
+                    }
+                    unbounded[ci] = sol.coef.iter().all(|a| a.abs() < c);
                     prev[ci] = Some(sol.coef.iter().map(|a| a.abs()).collect());
                 }
             }
@@ -118,6 +141,11 @@ fn main() {
     println!("top 1 % solves: {top} iterations");
     let tot: usize = iters.iter().flatten().sum();
     let ts: f64 = secs.iter().flatten().sum();
+    println!(
+        "binary problems solved twice: {repeats}; iterations of problems a smaller C's \
+         unbounded solution answers: {answered} ({:.2} %)",
+        100.0 * answered as f64 / tot as f64
+    );
     println!("mode {mode}: {tot} iterations, {ts:.2} s");
     for ci in 0..nc {
         let row: Vec<String> = (0..ng)
