@@ -1,6 +1,6 @@
 //! Benchmark (plain timing, no harness): the whole learning stage (6 tasks × 22 feature
 //! counts × the 5 × 5 C–γ grid × 5 folds, then the final model) on the campaign's
-//! `docs/results/dataset.csv` (400 rows, 10 levels; `LEARN_BENCH_DATASET` names another),
+//! `docs/results/dataset.csv` (400 rows, 9 levels (2–10); `LEARN_BENCH_DATASET` names another),
 //! one thread per core. Run: `cargo bench -p curvebridge-learn --bench stage`. Prints the
 //! best wall and CPU time of `BENCH_RUNS` runs (default 3). Target
 //! (issue 13): ≤ 10 s wall on 2 cores. On a shared virtual machine one run's time varies by
