@@ -98,7 +98,11 @@ pub(super) fn kinds(twins: &[Option<usize>]) -> Vec<Option<usize>> {
             })
         })
         .collect();
-    twins.iter().enumerate().map(|(i, t)| first[t.unwrap_or(i)]).collect()
+    twins
+        .iter()
+        .enumerate()
+        .map(|(i, t)| first[t.unwrap_or(i)])
+        .collect()
 }
 
 impl TrainSubsystem {

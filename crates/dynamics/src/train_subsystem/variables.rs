@@ -154,7 +154,11 @@ impl Subsystem for TrainSubsystem {
             let role = self.table.role(r)?;
             self.table.check_finite(r, x)?;
             match role {
-                Role::Speed | Role::Start | Role::DynamicFrom | Role::DynamicTo | Role::SharedTo
+                Role::Speed
+                | Role::Start
+                | Role::DynamicFrom
+                | Role::DynamicTo
+                | Role::SharedTo
                     if !self.vehicles.is_empty() =>
                 {
                     return Err(self.table.not_settable(r, "after initialisation"));
