@@ -32,6 +32,35 @@ fn small(kmh: f64, class: Option<u8>) -> (SimulationCase, RunOptions) {
     (c, o)
 }
 
+/// `small` at 60 km/h, class 5, with the default 21-vehicle train (so that vehicles
+/// wait, run and finish during the run).
+fn with_default_train() -> (SimulationCase, RunOptions) {
+    let (mut c, mut o) = small(60.0, Some(5));
+    c.irregularity = Some(IrregularityParams::fra(5, 2000.0, 3));
+    o.consist = Consist::default_train();
+    (c, o)
+}
+
+/// The coupled pair of a case, initialised, and its number of steps.
+fn initialised_pair(c: &SimulationCase, o: &RunOptions) -> (CoupledPair, usize) {
+    let modes = modes_of(c, o).unwrap();
+    let (bridge, train, plan) = subsystems(c, o, modes).unwrap();
+    let p = CoupledPair::initialise(bridge, train, plan.t_end_s, &o.settings).unwrap();
+    (p, plan.steps)
+}
+
+/// The peak (largest magnitude) of every midspan response of a run.
+fn bridge_peaks(r: &SimulationOutput) -> Vec<f64> {
+    let s = &r.result;
+    s.midspan_lateral_disp
+        .iter()
+        .chain(&s.midspan_lateral_acc)
+        .chain(&s.midspan_vertical_acc)
+        .chain(&r.midspan_vertical_disp)
+        .map(|p| p.abs_max())
+        .collect()
+}
+
 #[test]
 fn same_seed_same_result_bitwise_and_other_seed_differs() {
     let (c, o) = small(60.0, Some(5));
@@ -52,23 +81,11 @@ fn vehicle_window_matches_integrating_every_vehicle_0p1pct() {
     // the bridge must leave every peak bridge response within 0.1 % (a tenth of the
     // 1 % step-halving criterion of `verify`). Default 21-vehicle train, so that most
     // vehicles enter the window during the run.
-    let (mut c, mut o) = small(60.0, Some(5));
-    c.irregularity = Some(IrregularityParams::fra(5, 2000.0, 3));
-    o.consist = Consist::default_train();
+    let (c, mut o) = with_default_train();
     let window = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
     o.settings.vehicle_window = false;
     let full = simulate_with(&c, &o, &mut |_, _| {}).unwrap();
-    let all = |r: &SimulationOutput| -> Vec<f64> {
-        let s = &r.result;
-        s.midspan_lateral_disp
-            .iter()
-            .chain(&s.midspan_lateral_acc)
-            .chain(&s.midspan_vertical_acc)
-            .chain(&r.midspan_vertical_disp)
-            .map(|p| p.abs_max())
-            .collect()
-    };
-    for (a, b) in all(&window).iter().zip(all(&full)) {
+    for (a, b) in bridge_peaks(&window).iter().zip(bridge_peaks(&full)) {
         assert!((a - b).abs() <= 1e-3 * b, "{a} vs {b}");
     }
 }
@@ -81,15 +98,11 @@ fn shared_approach_matches_every_vehicle_running_its_own_0p1pct() {
     // DF4 and loaded wagons 1–4 start inside the 100 m window (leading wheelsets less than
     // 60 m behind the front), so loaded wagons 6–10 follow wagon 5 and empty wagons 12–20
     // follow wagon 11 (vehicle indices from 0 at the DF4): 5 + 9 followers.
-    let (mut c, mut o) = small(60.0, Some(5));
-    c.irregularity = Some(IrregularityParams::fra(5, 2000.0, 3));
-    o.consist = Consist::default_train();
+    let (c, o) = with_default_train();
     let run = |share: bool| {
         let mut o = o.clone();
         o.settings.share_approach = share;
-        let modes = modes_of(&c, &o).unwrap();
-        let (bridge, train, plan) = subsystems(&c, &o, modes).unwrap();
-        let p = CoupledPair::initialise(bridge, train, plan.t_end_s, &o.settings).unwrap();
+        let (p, _) = initialised_pair(&c, &o);
         let followers = (0..p.train.n_vehicles())
             .filter(|&i| p.train.leader_of(i).is_some())
             .count();
@@ -98,14 +111,6 @@ fn shared_approach_matches_every_vehicle_running_its_own_0p1pct() {
     let ((shared, followers), (own, none)) = (run(true), run(false));
     assert_eq!((followers, none), (14, 0));
     let peaks = |r: &SimulationOutput| -> Vec<f64> {
-        let s = &r.result;
-        let bridge = s
-            .midspan_lateral_disp
-            .iter()
-            .chain(&s.midspan_lateral_acc)
-            .chain(&s.midspan_vertical_acc)
-            .chain(&r.midspan_vertical_disp)
-            .map(|p| p.abs_max());
         let vehicles = r.vehicle_safety.iter().flat_map(|p| {
             [
                 p.derailment_coefficient,
@@ -115,7 +120,10 @@ fn shared_approach_matches_every_vehicle_running_its_own_0p1pct() {
                 p.carbody_vertical_acc,
             ]
         });
-        bridge.chain(vehicles).collect()
+        bridge_peaks(r)
+            .into_iter()
+            .chain(vehicles)
+            .collect::<Vec<f64>>()
     };
     let (a, b) = (peaks(&shared), peaks(&own));
     assert_eq!(a.len(), 4 + 5 * 21);
@@ -130,15 +138,11 @@ fn rail_outputs_only_for_vehicles_that_read_them_change_no_bit() {
     // window or done with it must leave every load and monitor value bit-identical to
     // computing every wheelset's rails. Default train, so that vehicles wait, run and
     // finish during the run.
-    let (mut c, mut o) = small(60.0, Some(5));
-    c.irregularity = Some(IrregularityParams::fra(5, 2000.0, 3));
-    o.consist = Consist::default_train();
+    let (c, o) = with_default_train();
     let pair = |mask: bool| {
-        let modes = modes_of(&c, &o).unwrap();
-        let (bridge, train, plan) = subsystems(&c, &o, modes).unwrap();
-        let mut p = CoupledPair::initialise(bridge, train, plan.t_end_s, &o.settings).unwrap();
+        let (mut p, steps) = initialised_pair(&c, &o);
         p.mask_rails = mask;
-        (p, plan.steps)
+        (p, steps)
     };
     let ((mut masked, steps), (mut full, _)) = (pair(true), pair(false));
     let bits = |p: &CoupledPair| -> Vec<u64> {

@@ -12,22 +12,36 @@ fn pair_with_window(window: (f64, f64)) -> (TrainSubsystem, BridgeSubsystem) {
     let mut c = Consist::single(VehicleParams::embedded("c62-loaded").unwrap());
     c.vehicles
         .push(VehicleParams::embedded("c62-empty").unwrap());
-    let mut t = TrainSubsystem::new(c);
-    let n = t.n_wheelsets();
+    let params = [
+        ("start_chainage_m", 12.0),
+        ("dynamic_from_m", window.0),
+        ("dynamic_to_m", window.1),
+    ];
+    initialised(TrainSubsystem::new(c), 10.0, &params, &[])
+}
+
+/// `train` with the train parameters `params`, and a 2 × 16 m closed-form bridge from
+/// `bridge_start_m` on a 400 m curve with class-5 irregularity (seed 9) and the bridge
+/// parameters `bridge_params`, both set up from t = 0 and initialised.
+fn initialised(
+    mut t: TrainSubsystem,
+    bridge_start_m: f64,
+    params: &[(&str, f64)],
+    bridge_params: &[(&str, f64)],
+) -> (TrainSubsystem, BridgeSubsystem) {
     let mut b = BridgeSubsystem::with_modes(
         TrackGeometry::Uniform {
             curvature: 1.0 / 400.0,
             cant: 0.05,
         },
-        BridgeModes::analytic(AnalyticBeam::typical(16.0, 2, 10.0)),
-        n,
+        BridgeModes::analytic(AnalyticBeam::typical(16.0, 2, bridge_start_m)),
+        t.n_wheelsets(),
     );
-    for (name, x) in [
-        ("start_chainage_m", 12.0),
-        ("dynamic_from_m", window.0),
-        ("dynamic_to_m", window.1),
-    ] {
+    for &(name, x) in params {
         curvebridge_cosim::set_real_by_name(&mut t, name, x).unwrap();
+    }
+    for &(name, x) in bridge_params {
+        curvebridge_cosim::set_real_by_name(&mut b, name, x).unwrap();
     }
     b.set_integer(&[vr::IRREGULARITY_CLASS, vr::IRREGULARITY_SEED], &[5, 9])
         .unwrap();
@@ -378,21 +392,12 @@ fn input_derivatives_extrapolate_and_output_derivatives_are_rates() {
 /// the rails at the same chainages, half a step's travel clear of the window's start.
 fn convoy(shared: bool) -> (TrainSubsystem, BridgeSubsystem) {
     let p = VehicleParams::embedded("c62-loaded").unwrap();
-    let mut t = TrainSubsystem::new(Consist {
+    let t = TrainSubsystem::new(Consist {
         vehicles: vec![p.clone(), p.clone(), p],
         ..Consist::default_train()
     });
     let length = t.wheelset_offsets()[t.vehicle_wheelsets(1).start];
     let v = length / 0.8;
-    let n = t.n_wheelsets();
-    let mut b = BridgeSubsystem::with_modes(
-        TrackGeometry::Uniform {
-            curvature: 1.0 / 400.0,
-            cant: 0.05,
-        },
-        BridgeModes::analytic(AnalyticBeam::typical(16.0, 2, 60.0)),
-        n,
-    );
     let mut params = vec![
         ("speed_kmh", 3.6 * v),
         ("start_chainage_m", 50.0 + 0.5 * v * 1e-3),
@@ -402,17 +407,7 @@ fn convoy(shared: bool) -> (TrainSubsystem, BridgeSubsystem) {
     if shared {
         params.push(("approach_shared_to_m", 55.0));
     }
-    for (name, x) in params {
-        curvebridge_cosim::set_real_by_name(&mut t, name, x).unwrap();
-    }
-    curvebridge_cosim::set_real_by_name(&mut b, "speed_kmh", 3.6 * v).unwrap();
-    b.set_integer(&[vr::IRREGULARITY_CLASS, vr::IRREGULARITY_SEED], &[5, 9])
-        .unwrap();
-    t.setup(0.0, None).unwrap();
-    b.setup(0.0, Some(3.0)).unwrap();
-    t.initialize().unwrap();
-    b.initialize().unwrap();
-    (t, b)
+    initialised(t, 60.0, &params, &[("speed_kmh", 3.6 * v)])
 }
 
 /// Every value of vehicle `i`'s state (parts and peaks).
