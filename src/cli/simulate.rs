@@ -45,6 +45,11 @@ pub struct Args {
     /// running-safety peaks then cover the whole run).
     #[arg(long)]
     pub whole_train: bool,
+    /// Every vehicle runs its own approach, instead of each one equal to a vehicle ahead
+    /// of it starting 5 m before the bridge from that one's recorded state (peaks within
+    /// 0.1 %, about 30 % slower).
+    #[arg(long)]
+    pub own_approach: bool,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -249,6 +254,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let mut opts = RunOptions::default();
     opts.settings.vehicle_window = !args.whole_train;
+    opts.settings.share_approach = !args.own_approach;
     let (spec, route) = args.source.resolve(&TestCurve {
         spans: 2,
         pier_height_m: 20.0,
