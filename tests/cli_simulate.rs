@@ -102,7 +102,7 @@ fn simulate_rejects_bad_input_with_one_line_errors() {
 }
 
 #[test]
-fn verify_json_lists_passing_cases_a_to_e() {
+fn verify_json_lists_passing_cases_a_to_f() {
     let out = bin().args(["verify", "--json"]).output().unwrap();
     assert!(
         out.status.success(),
@@ -111,7 +111,7 @@ fn verify_json_lists_passing_cases_a_to_e() {
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let cases = v["cases"].as_array().unwrap();
-    for prefix in ["a:", "b:", "c:", "d:", "e:"] {
+    for prefix in ["a:", "b:", "c:", "d:", "e:", "f:"] {
         assert!(
             cases
                 .iter()

@@ -10,7 +10,10 @@
 //! (c) steady curving of one wagon on rigid track, from straight-track equilibrium into a
 //!     curve: net lateral wheel–rail force = m (v²/R − g h/s), 2 %, at 40/60/80 km/h;
 //! (d) straight, level, irregularity-free track: zero lateral bridge response;
-//! (e) halving dt changes every peak bridge response by under 1 %.
+//! (e) halving dt changes every peak bridge response by under 1 %;
+//! (f) the shared approach (two equal wagons, the second starting 5 m before the bridge
+//!     from the first one's recorded state) against both running their own approach:
+//!     every peak bridge response and the follower's running-safety peaks within 0.1 %.
 
 use crate::DynamicsError;
 use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry};
@@ -451,7 +454,53 @@ pub fn run_all() -> Result<Vec<CaseResult>, DynamicsError> {
             0.01,
         ));
     }
+    out.extend(shared_approach()?);
     Ok(out)
+}
+
+/// Case (f): the small case's train with a 195 m approach and every vehicle integrated
+/// from 200 m before the bridge, so that both loaded wagons enter the window on their own
+/// and the second follows the first; with and without the shared approach.
+fn shared_approach() -> Result<Vec<CaseResult>, DynamicsError> {
+    let curve = TrackGeometry::Uniform {
+        curvature: 1.0 / 400.0,
+        cant: (0.06f64 / 1.5).asin(),
+    };
+    let run = |share: bool| {
+        let (c, mut o) = small_case(curve.clone(), 60.0, Some(5), 1e-3);
+        o.settings.approach_m = 195.0;
+        o.settings.vehicle_settle_m = 200.0;
+        o.settings.share_approach = share;
+        simulate_with(&c, &o, &mut |_, _| {})
+    };
+    let (shared, own) = (run(true)?, run(false)?);
+    // The running-safety peaks of the follower (vehicle 2, the second loaded wagon).
+    let safety = |o: &SimulationOutput| {
+        let s = &o.vehicle_safety[2];
+        [
+            ("derailment_coefficient", s.derailment_coefficient),
+            ("wheel_unloading", s.wheel_unloading),
+            ("wheelset_lateral_force", s.wheelset_lateral_force_n),
+            ("carbody_lateral_acc", s.carbody_lateral_acc),
+            ("carbody_vertical_acc", s.carbody_vertical_acc),
+        ]
+        .map(|(n, x)| (format!("follower {n}"), x))
+    };
+    let all = |o: &SimulationOutput| peaks(o).into_iter().chain(safety(o)).collect::<Vec<_>>();
+    Ok(all(&shared)
+        .into_iter()
+        .zip(all(&own))
+        .map(|((name, s), (_, o))| {
+            CaseResult::new(
+                format!(
+                    "f: shared approach vs own approach, R = 400 m, class 5, 60 km/h, peak {name}"
+                ),
+                s,
+                o,
+                1e-3,
+            )
+        })
+        .collect())
 }
 
 #[cfg(test)]
