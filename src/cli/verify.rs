@@ -1,5 +1,6 @@
 //! `curvebridge verify`: the built-in verification cases of the coupled solver (Frýba,
-//! Yang & Yau, steady curving, straight-track symmetry, time-step convergence).
+//! Yang & Yau, steady curving, straight-track symmetry, time-step convergence, the shared
+//! approach).
 
 use curvebridge_dynamics::verify::{CaseResult, run_all};
 
