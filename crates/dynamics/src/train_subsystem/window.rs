@@ -99,20 +99,16 @@ impl TrainSubsystem {
         }
         self.materialize(i);
         let (lead, trail) = (self.chainage(f, t1), self.chainage(f + n - 1, t1));
-        let (leader, enters_at) = (self.leader_of(i), self.enters_at(i));
+        let enters_at = self.enters_at(i);
         if self.phase[i] == Phase::Waiting
             && lead >= enters_at
-            && let Some(l) = leader
+            && let Some(l) = self.leader_of(i)
             && self.take_template(i, l)
         {
-            // A follower at the end of the shared approach: from its leader's state,
-            // its first step of its own.
+            // A follower at the end of the shared approach, in its leader's state there (a
+            // new state): from here it steps as every vehicle in the window, this step too.
             self.phase[i] = Phase::Dynamic;
-            self.vehicles[i].step(&self.rails[f..f + n]);
             self.stamps[i] = fresh_stamp();
-            self.record_contact_losses(i);
-            self.loads[f..f + n].copy_from_slice(self.vehicles[i].loads());
-            return Ok(());
         }
         let rails = &self.rails[f..f + n];
         let veh = &mut self.vehicles[i];
