@@ -92,24 +92,44 @@ fn template_len(t: &Template) -> usize {
     t.at.len() + t.states.iter().map(VehicleState::flat_len).sum::<usize>()
 }
 
+/// Append a stamped block: the stamp, the count `n` of its values, then the values `put`
+/// writes (the same bytes as `StateWriter::u64(stamp).f64s(values)`).
+fn push_block(out: &mut Vec<u8>, stamp: u64, n: usize, put: impl FnOnce(&mut [u8])) {
+    StateWriter::append(out).u64(stamp).u64(n as u64);
+    let at = out.len();
+    out.resize(at + 8 * n, 0);
+    put(&mut out[at..]);
+}
+
+/// Rewrite the stamped block of `n` values at `at` with `put` when its stamp is not
+/// `stamp` (module doc); the offset after it.
+fn rewrite_block(
+    out: &mut [u8],
+    at: usize,
+    stamp: u64,
+    n: usize,
+    put: impl FnOnce(&mut [u8]),
+) -> usize {
+    if out[at..at + 8] != stamp.to_le_bytes() {
+        out[at..at + 8].copy_from_slice(&stamp.to_le_bytes());
+        put(&mut out[at + 16..]);
+    }
+    at + 16 + 8 * n
+}
+
 impl TrainSubsystem {
     /// The whole state as bytes (`save_state`).
     pub(super) fn write_state(&self, out: &mut Vec<u8>) {
-        let mut w = StateWriter::new(out, TAG, VERSION);
-        w.u64(epoch()).u64(self.vehicles.len() as u64);
+        StateWriter::new(out, TAG, VERSION)
+            .u64(epoch())
+            .u64(self.vehicles.len() as u64);
         for (i, &stamp) in self.stamps.iter().enumerate() {
             let v = self.state_of(i);
-            let [a, b, c, d, e, f, g, h, k, l] = v.parts();
-            w.u64(stamp)
-                .f64s_parts(&[a, b, c, d, e, f, g, h, k, l, &v.peak_values()]);
+            push_block(out, stamp, v.flat_len(), |b| put_vehicle(b, v));
         }
-        w.u64(self.templates.len() as u64);
+        StateWriter::append(out).u64(self.templates.len() as u64);
         for t in &self.templates {
-            let n = template_len(t);
-            StateWriter::append(out).u64(t.stamp).u64(n as u64);
-            let at = out.len();
-            out.resize(at + 8 * n, 0);
-            put_template(&mut out[at..], t);
+            push_block(out, t.stamp, template_len(t), |b| put_template(b, t));
         }
         self.write_tail(out);
     }
@@ -124,20 +144,11 @@ impl TrainSubsystem {
         let mut at = HEAD;
         for (i, &stamp) in self.stamps.iter().enumerate() {
             let v = self.state_of(i);
-            let n = v.flat_len();
-            if out[at..at + 8] != stamp.to_le_bytes() {
-                out[at..at + 8].copy_from_slice(&stamp.to_le_bytes());
-                put_vehicle(&mut out[at + 16..], v);
-            }
-            at += 16 + 8 * n;
+            at = rewrite_block(out, at, stamp, v.flat_len(), |b| put_vehicle(b, v));
         }
         at += 8;
         for t in &self.templates {
-            if out[at..at + 8] != t.stamp.to_le_bytes() {
-                out[at..at + 8].copy_from_slice(&t.stamp.to_le_bytes());
-                put_template(&mut out[at + 16..], t);
-            }
-            at += 16 + 8 * template_len(t);
+            at = rewrite_block(out, at, t.stamp, template_len(t), |b| put_template(b, t));
         }
         out.truncate(at);
         self.write_tail(out);
