@@ -13,6 +13,11 @@ fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
 export CURVEBRIDGE_PYTHON="$root/.venv/bin/python"
 
+# The release profile's fat LTO and single code generation unit (Cargo.toml) make the
+# same bits more slowly to build: every test binary would take a long link (about 10 more
+# minutes on 2 cores), so the tests build without them.
+export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
+
 echo "== cargo build --release"
 cargo build --release --workspace
 export CURVEBRIDGE_BIN="$root/target/release/curvebridge"
