@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_train" guid="{d667d8bd-9acf-4ad3-1eb0-0edeccc89a08}" description="curvebridge train subsystem: multibody vehicles of a consist with wheel–rail contact on curves, driven by the rail motion, curvature and cant under each wheelset" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_train" guid="{d053f1ef-0acb-5f29-4fd9-b0baaf40ba4a}" description="curvebridge train subsystem: multibody vehicles of a consist with wheel–rail contact on curves, driven by the rail motion, curvature and cant under each wheelset" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="train" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -31,6 +31,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -3426,6 +3429,9 @@
     <ScalarVariable name="approach_shared_to_m" valueReference="1127" description="rails before this chainage are rigid track, the same under every wheelset: a vehicle equal to one ahead of it starts its integration here from that one&apos;s recorded state instead of running the approach itself" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1000000000.0" unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="internal_step_s" valueReference="1128" description="step the vehicles are integrated at: a longer communication step is taken as several internal steps, the rail inputs extrapolated by the derivatives the master set (else held); a step that is no multiple of it as equal shorter ones" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.001" unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -3866,441 +3872,441 @@
       <Unknown index="1127" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="693" dependencies="1 2 3 4 1128"/>
-      <Unknown index="694" dependencies="1 2 3 4 1128"/>
-      <Unknown index="695" dependencies="1 2 3 4 1128"/>
-      <Unknown index="696" dependencies="1 2 3 4 1128"/>
-      <Unknown index="697" dependencies="1 2 3 4 1128"/>
-      <Unknown index="698" dependencies="1 2 3 4 1128"/>
-      <Unknown index="699" dependencies="1 2 3 4 1128"/>
-      <Unknown index="700" dependencies="1 2 3 4 1128"/>
-      <Unknown index="701" dependencies="1 2 3 4 1128"/>
-      <Unknown index="702" dependencies="1 2 3 4 1128"/>
-      <Unknown index="703" dependencies="1 2 3 4 1128"/>
-      <Unknown index="704" dependencies="1 2 3 4 1128"/>
-      <Unknown index="705" dependencies="1 2 3 4 1128"/>
-      <Unknown index="706" dependencies="1 2 3 4 1128"/>
-      <Unknown index="707" dependencies="1 2 3 4 1128"/>
-      <Unknown index="708" dependencies="1 2 3 4 1128"/>
-      <Unknown index="709" dependencies="1 2 3 4 1128"/>
-      <Unknown index="710" dependencies="1 2 3 4 1128"/>
-      <Unknown index="711" dependencies="1 2 3 4 1128"/>
-      <Unknown index="712" dependencies="1 2 3 4 1128"/>
-      <Unknown index="713" dependencies="1 2 3 4 1128"/>
-      <Unknown index="714" dependencies="1 2 3 4 1128"/>
-      <Unknown index="715" dependencies="1 2 3 4 1128"/>
-      <Unknown index="716" dependencies="1 2 3 4 1128"/>
-      <Unknown index="717" dependencies="1 2 3 4 1128"/>
-      <Unknown index="718" dependencies="1 2 3 4 1128"/>
-      <Unknown index="719" dependencies="1 2 3 4 1128"/>
-      <Unknown index="720" dependencies="1 2 3 4 1128"/>
-      <Unknown index="721" dependencies="1 2 3 4 1128"/>
-      <Unknown index="722" dependencies="1 2 3 4 1128"/>
-      <Unknown index="723" dependencies="1 2 3 4 1128"/>
-      <Unknown index="724" dependencies="1 2 3 4 1128"/>
-      <Unknown index="725" dependencies="1 2 3 4 1128"/>
-      <Unknown index="726" dependencies="1 2 3 4 1128"/>
-      <Unknown index="727" dependencies="1 2 3 4 1128"/>
-      <Unknown index="728" dependencies="1 2 3 4 1128"/>
-      <Unknown index="729" dependencies="1 2 3 4 1128"/>
-      <Unknown index="730" dependencies="1 2 3 4 1128"/>
-      <Unknown index="731" dependencies="1 2 3 4 1128"/>
-      <Unknown index="732" dependencies="1 2 3 4 1128"/>
-      <Unknown index="733" dependencies="1 2 3 4 1128"/>
-      <Unknown index="734" dependencies="1 2 3 4 1128"/>
-      <Unknown index="735" dependencies="1 2 3 4 1128"/>
-      <Unknown index="736" dependencies="1 2 3 4 1128"/>
-      <Unknown index="737" dependencies="1 2 3 4 1128"/>
-      <Unknown index="738" dependencies="1 2 3 4 1128"/>
-      <Unknown index="739" dependencies="1 2 3 4 1128"/>
-      <Unknown index="740" dependencies="1 2 3 4 1128"/>
-      <Unknown index="741" dependencies="1 2 3 4 1128"/>
-      <Unknown index="742" dependencies="1 2 3 4 1128"/>
-      <Unknown index="743" dependencies="1 2 3 4 1128"/>
-      <Unknown index="744" dependencies="1 2 3 4 1128"/>
-      <Unknown index="745" dependencies="1 2 3 4 1128"/>
-      <Unknown index="746" dependencies="1 2 3 4 1128"/>
-      <Unknown index="747" dependencies="1 2 3 4 1128"/>
-      <Unknown index="748" dependencies="1 2 3 4 1128"/>
-      <Unknown index="749" dependencies="1 2 3 4 1128"/>
-      <Unknown index="750" dependencies="1 2 3 4 1128"/>
-      <Unknown index="751" dependencies="1 2 3 4 1128"/>
-      <Unknown index="752" dependencies="1 2 3 4 1128"/>
-      <Unknown index="753" dependencies="1 2 3 4 1128"/>
-      <Unknown index="754" dependencies="1 2 3 4 1128"/>
-      <Unknown index="755" dependencies="1 2 3 4 1128"/>
-      <Unknown index="756" dependencies="1 2 3 4 1128"/>
-      <Unknown index="757" dependencies="1 2 3 4 1128"/>
-      <Unknown index="758" dependencies="1 2 3 4 1128"/>
-      <Unknown index="759" dependencies="1 2 3 4 1128"/>
-      <Unknown index="760" dependencies="1 2 3 4 1128"/>
-      <Unknown index="761" dependencies="1 2 3 4 1128"/>
-      <Unknown index="762" dependencies="1 2 3 4 1128"/>
-      <Unknown index="763" dependencies="1 2 3 4 1128"/>
-      <Unknown index="764" dependencies="1 2 3 4 1128"/>
-      <Unknown index="765" dependencies="1 2 3 4 1128"/>
-      <Unknown index="766" dependencies="1 2 3 4 1128"/>
-      <Unknown index="767" dependencies="1 2 3 4 1128"/>
-      <Unknown index="768" dependencies="1 2 3 4 1128"/>
-      <Unknown index="769" dependencies="1 2 3 4 1128"/>
-      <Unknown index="770" dependencies="1 2 3 4 1128"/>
-      <Unknown index="771" dependencies="1 2 3 4 1128"/>
-      <Unknown index="772" dependencies="1 2 3 4 1128"/>
-      <Unknown index="773" dependencies="1 2 3 4 1128"/>
-      <Unknown index="774" dependencies="1 2 3 4 1128"/>
-      <Unknown index="775" dependencies="1 2 3 4 1128"/>
-      <Unknown index="776" dependencies="1 2 3 4 1128"/>
-      <Unknown index="777" dependencies="1 2 3 4 1128"/>
-      <Unknown index="778" dependencies="1 2 3 4 1128"/>
-      <Unknown index="779" dependencies="1 2 3 4 1128"/>
-      <Unknown index="780" dependencies="1 2 3 4 1128"/>
-      <Unknown index="781" dependencies="1 2 3 4 1128"/>
-      <Unknown index="782" dependencies="1 2 3 4 1128"/>
-      <Unknown index="783" dependencies="1 2 3 4 1128"/>
-      <Unknown index="784" dependencies="1 2 3 4 1128"/>
-      <Unknown index="785" dependencies="1 2 3 4 1128"/>
-      <Unknown index="786" dependencies="1 2 3 4 1128"/>
-      <Unknown index="787" dependencies="1 2 3 4 1128"/>
-      <Unknown index="788" dependencies="1 2 3 4 1128"/>
-      <Unknown index="789" dependencies="1 2 3 4 1128"/>
-      <Unknown index="790" dependencies="1 2 3 4 1128"/>
-      <Unknown index="791" dependencies="1 2 3 4 1128"/>
-      <Unknown index="792" dependencies="1 2 3 4 1128"/>
-      <Unknown index="793" dependencies="1 2 3 4 1128"/>
-      <Unknown index="794" dependencies="1 2 3 4 1128"/>
-      <Unknown index="795" dependencies="1 2 3 4 1128"/>
-      <Unknown index="796" dependencies="1 2 3 4 1128"/>
-      <Unknown index="797" dependencies="1 2 3 4 1128"/>
-      <Unknown index="798" dependencies="1 2 3 4 1128"/>
-      <Unknown index="799" dependencies="1 2 3 4 1128"/>
-      <Unknown index="800" dependencies="1 2 3 4 1128"/>
-      <Unknown index="801" dependencies="1 2 3 4 1128"/>
-      <Unknown index="802" dependencies="1 2 3 4 1128"/>
-      <Unknown index="803" dependencies="1 2 3 4 1128"/>
-      <Unknown index="804" dependencies="1 2 3 4 1128"/>
-      <Unknown index="805" dependencies="1 2 3 4 1128"/>
-      <Unknown index="806" dependencies="1 2 3 4 1128"/>
-      <Unknown index="807" dependencies="1 2 3 4 1128"/>
-      <Unknown index="808" dependencies="1 2 3 4 1128"/>
-      <Unknown index="809" dependencies="1 2 3 4 1128"/>
-      <Unknown index="810" dependencies="1 2 3 4 1128"/>
-      <Unknown index="811" dependencies="1 2 3 4 1128"/>
-      <Unknown index="812" dependencies="1 2 3 4 1128"/>
-      <Unknown index="813" dependencies="1 2 3 4 1128"/>
-      <Unknown index="814" dependencies="1 2 3 4 1128"/>
-      <Unknown index="815" dependencies="1 2 3 4 1128"/>
-      <Unknown index="816" dependencies="1 2 3 4 1128"/>
-      <Unknown index="817" dependencies="1 2 3 4 1128"/>
-      <Unknown index="818" dependencies="1 2 3 4 1128"/>
-      <Unknown index="819" dependencies="1 2 3 4 1128"/>
-      <Unknown index="820" dependencies="1 2 3 4 1128"/>
-      <Unknown index="821" dependencies="1 2 3 4 1128"/>
-      <Unknown index="822" dependencies="1 2 3 4 1128"/>
-      <Unknown index="823" dependencies="1 2 3 4 1128"/>
-      <Unknown index="824" dependencies="1 2 3 4 1128"/>
-      <Unknown index="825" dependencies="1 2 3 4 1128"/>
-      <Unknown index="826" dependencies="1 2 3 4 1128"/>
-      <Unknown index="827" dependencies="1 2 3 4 1128"/>
-      <Unknown index="828" dependencies="1 2 3 4 1128"/>
-      <Unknown index="829" dependencies="1 2 3 4 1128"/>
-      <Unknown index="830" dependencies="1 2 3 4 1128"/>
-      <Unknown index="831" dependencies="1 2 3 4 1128"/>
-      <Unknown index="832" dependencies="1 2 3 4 1128"/>
-      <Unknown index="833" dependencies="1 2 3 4 1128"/>
-      <Unknown index="834" dependencies="1 2 3 4 1128"/>
-      <Unknown index="835" dependencies="1 2 3 4 1128"/>
-      <Unknown index="836" dependencies="1 2 3 4 1128"/>
-      <Unknown index="837" dependencies="1 2 3 4 1128"/>
-      <Unknown index="838" dependencies="1 2 3 4 1128"/>
-      <Unknown index="839" dependencies="1 2 3 4 1128"/>
-      <Unknown index="840" dependencies="1 2 3 4 1128"/>
-      <Unknown index="841" dependencies="1 2 3 4 1128"/>
-      <Unknown index="842" dependencies="1 2 3 4 1128"/>
-      <Unknown index="843" dependencies="1 2 3 4 1128"/>
-      <Unknown index="844" dependencies="1 2 3 4 1128"/>
-      <Unknown index="845" dependencies="1 2 3 4 1128"/>
-      <Unknown index="846" dependencies="1 2 3 4 1128"/>
-      <Unknown index="847" dependencies="1 2 3 4 1128"/>
-      <Unknown index="848" dependencies="1 2 3 4 1128"/>
-      <Unknown index="849" dependencies="1 2 3 4 1128"/>
-      <Unknown index="850" dependencies="1 2 3 4 1128"/>
-      <Unknown index="851" dependencies="1 2 3 4 1128"/>
-      <Unknown index="852" dependencies="1 2 3 4 1128"/>
-      <Unknown index="853" dependencies="1 2 3 4 1128"/>
-      <Unknown index="854" dependencies="1 2 3 4 1128"/>
-      <Unknown index="855" dependencies="1 2 3 4 1128"/>
-      <Unknown index="856" dependencies="1 2 3 4 1128"/>
-      <Unknown index="857" dependencies="1 2 3 4 1128"/>
-      <Unknown index="858" dependencies="1 2 3 4 1128"/>
-      <Unknown index="859" dependencies="1 2 3 4 1128"/>
-      <Unknown index="860" dependencies="1 2 3 4 1128"/>
-      <Unknown index="861" dependencies="1 2 3 4 1128"/>
-      <Unknown index="862" dependencies="1 2 3 4 1128"/>
-      <Unknown index="863" dependencies="1 2 3 4 1128"/>
-      <Unknown index="864" dependencies="1 2 3 4 1128"/>
-      <Unknown index="865" dependencies="1 2 3 4 1128"/>
-      <Unknown index="866" dependencies="1 2 3 4 1128"/>
-      <Unknown index="867" dependencies="1 2 3 4 1128"/>
-      <Unknown index="868" dependencies="1 2 3 4 1128"/>
-      <Unknown index="869" dependencies="1 2 3 4 1128"/>
-      <Unknown index="870" dependencies="1 2 3 4 1128"/>
-      <Unknown index="871" dependencies="1 2 3 4 1128"/>
-      <Unknown index="872" dependencies="1 2 3 4 1128"/>
-      <Unknown index="873" dependencies="1 2 3 4 1128"/>
-      <Unknown index="874" dependencies="1 2 3 4 1128"/>
-      <Unknown index="875" dependencies="1 2 3 4 1128"/>
-      <Unknown index="876" dependencies="1 2 3 4 1128"/>
-      <Unknown index="877" dependencies="1 2 3 4 1128"/>
-      <Unknown index="878" dependencies="1 2 3 4 1128"/>
-      <Unknown index="879" dependencies="1 2 3 4 1128"/>
-      <Unknown index="880" dependencies="1 2 3 4 1128"/>
-      <Unknown index="881" dependencies="1 2 3 4 1128"/>
-      <Unknown index="882" dependencies="1 2 3 4 1128"/>
-      <Unknown index="883" dependencies="1 2 3 4 1128"/>
-      <Unknown index="884" dependencies="1 2 3 4 1128"/>
-      <Unknown index="885" dependencies="1 2 3 4 1128"/>
-      <Unknown index="886" dependencies="1 2 3 4 1128"/>
-      <Unknown index="887" dependencies="1 2 3 4 1128"/>
-      <Unknown index="888" dependencies="1 2 3 4 1128"/>
-      <Unknown index="889" dependencies="1 2 3 4 1128"/>
-      <Unknown index="890" dependencies="1 2 3 4 1128"/>
-      <Unknown index="891" dependencies="1 2 3 4 1128"/>
-      <Unknown index="892" dependencies="1 2 3 4 1128"/>
-      <Unknown index="893" dependencies="1 2 3 4 1128"/>
-      <Unknown index="894" dependencies="1 2 3 4 1128"/>
-      <Unknown index="895" dependencies="1 2 3 4 1128"/>
-      <Unknown index="896" dependencies="1 2 3 4 1128"/>
-      <Unknown index="897" dependencies="1 2 3 4 1128"/>
-      <Unknown index="898" dependencies="1 2 3 4 1128"/>
-      <Unknown index="899" dependencies="1 2 3 4 1128"/>
-      <Unknown index="900" dependencies="1 2 3 4 1128"/>
-      <Unknown index="901" dependencies="1 2 3 4 1128"/>
-      <Unknown index="902" dependencies="1 2 3 4 1128"/>
-      <Unknown index="903" dependencies="1 2 3 4 1128"/>
-      <Unknown index="904" dependencies="1 2 3 4 1128"/>
-      <Unknown index="905" dependencies="1 2 3 4 1128"/>
-      <Unknown index="906" dependencies="1 2 3 4 1128"/>
-      <Unknown index="907" dependencies="1 2 3 4 1128"/>
-      <Unknown index="908" dependencies="1 2 3 4 1128"/>
-      <Unknown index="909" dependencies="1 2 3 4 1128"/>
-      <Unknown index="910" dependencies="1 2 3 4 1128"/>
-      <Unknown index="911" dependencies="1 2 3 4 1128"/>
-      <Unknown index="912" dependencies="1 2 3 4 1128"/>
-      <Unknown index="913" dependencies="1 2 3 4 1128"/>
-      <Unknown index="914" dependencies="1 2 3 4 1128"/>
-      <Unknown index="915" dependencies="1 2 3 4 1128"/>
-      <Unknown index="916" dependencies="1 2 3 4 1128"/>
-      <Unknown index="917" dependencies="1 2 3 4 1128"/>
-      <Unknown index="918" dependencies="1 2 3 4 1128"/>
-      <Unknown index="919" dependencies="1 2 3 4 1128"/>
-      <Unknown index="920" dependencies="1 2 3 4 1128"/>
-      <Unknown index="921" dependencies="1 2 3 4 1128"/>
-      <Unknown index="922" dependencies="1 2 3 4 1128"/>
-      <Unknown index="923" dependencies="1 2 3 4 1128"/>
-      <Unknown index="924" dependencies="1 2 3 4 1128"/>
-      <Unknown index="925" dependencies="1 2 3 4 1128"/>
-      <Unknown index="926" dependencies="1 2 3 4 1128"/>
-      <Unknown index="927" dependencies="1 2 3 4 1128"/>
-      <Unknown index="928" dependencies="1 2 3 4 1128"/>
-      <Unknown index="929" dependencies="1 2 3 4 1128"/>
-      <Unknown index="930" dependencies="1 2 3 4 1128"/>
-      <Unknown index="931" dependencies="1 2 3 4 1128"/>
-      <Unknown index="932" dependencies="1 2 3 4 1128"/>
-      <Unknown index="933" dependencies="1 2 3 4 1128"/>
-      <Unknown index="934" dependencies="1 2 3 4 1128"/>
-      <Unknown index="935" dependencies="1 2 3 4 1128"/>
-      <Unknown index="936" dependencies="1 2 3 4 1128"/>
-      <Unknown index="937" dependencies="1 2 3 4 1128"/>
-      <Unknown index="938" dependencies="1 2 3 4 1128"/>
-      <Unknown index="939" dependencies="1 2 3 4 1128"/>
-      <Unknown index="940" dependencies="1 2 3 4 1128"/>
-      <Unknown index="941" dependencies="1 2 3 4 1128"/>
-      <Unknown index="942" dependencies="1 2 3 4 1128"/>
-      <Unknown index="943" dependencies="1 2 3 4 1128"/>
-      <Unknown index="944" dependencies="1 2 3 4 1128"/>
-      <Unknown index="945" dependencies="1 2 3 4 1128"/>
-      <Unknown index="946" dependencies="1 2 3 4 1128"/>
-      <Unknown index="947" dependencies="1 2 3 4 1128"/>
-      <Unknown index="948" dependencies="1 2 3 4 1128"/>
-      <Unknown index="949" dependencies="1 2 3 4 1128"/>
-      <Unknown index="950" dependencies="1 2 3 4 1128"/>
-      <Unknown index="951" dependencies="1 2 3 4 1128"/>
-      <Unknown index="952" dependencies="1 2 3 4 1128"/>
-      <Unknown index="953" dependencies="1 2 3 4 1128"/>
-      <Unknown index="954" dependencies="1 2 3 4 1128"/>
-      <Unknown index="955" dependencies="1 2 3 4 1128"/>
-      <Unknown index="956" dependencies="1 2 3 4 1128"/>
-      <Unknown index="957" dependencies="1 2 3 4 1128"/>
-      <Unknown index="958" dependencies="1 2 3 4 1128"/>
-      <Unknown index="959" dependencies="1 2 3 4 1128"/>
-      <Unknown index="960" dependencies="1 2 3 4 1128"/>
-      <Unknown index="961" dependencies="1 2 3 4 1128"/>
-      <Unknown index="962" dependencies="1 2 3 4 1128"/>
-      <Unknown index="963" dependencies="1 2 3 4 1128"/>
-      <Unknown index="964" dependencies="1 2 3 4 1128"/>
-      <Unknown index="965" dependencies="1 2 3 4 1128"/>
-      <Unknown index="966" dependencies="1 2 3 4 1128"/>
-      <Unknown index="967" dependencies="1 2 3 4 1128"/>
-      <Unknown index="968" dependencies="1 2 3 4 1128"/>
-      <Unknown index="969" dependencies="1 2 3 4 1128"/>
-      <Unknown index="970" dependencies="1 2 3 4 1128"/>
-      <Unknown index="971" dependencies="1 2 3 4 1128"/>
-      <Unknown index="972" dependencies="1 2 3 4 1128"/>
-      <Unknown index="973" dependencies="1 2 3 4 1128"/>
-      <Unknown index="974" dependencies="1 2 3 4 1128"/>
-      <Unknown index="975" dependencies="1 2 3 4 1128"/>
-      <Unknown index="976" dependencies="1 2 3 4 1128"/>
-      <Unknown index="977" dependencies="1 2 3 4 1128"/>
-      <Unknown index="978" dependencies="1 2 3 4 1128"/>
-      <Unknown index="979" dependencies="1 2 3 4 1128"/>
-      <Unknown index="980" dependencies="1 2 3 4 1128"/>
-      <Unknown index="981" dependencies="1 2 3 4 1128"/>
-      <Unknown index="982" dependencies="1 2 3 4 1128"/>
-      <Unknown index="983" dependencies="1 2 3 4 1128"/>
-      <Unknown index="984" dependencies="1 2 3 4 1128"/>
-      <Unknown index="985" dependencies="1 2 3 4 1128"/>
-      <Unknown index="986" dependencies="1 2 3 4 1128"/>
-      <Unknown index="987" dependencies="1 2 3 4 1128"/>
-      <Unknown index="988" dependencies="1 2 3 4 1128"/>
-      <Unknown index="989" dependencies="1 2 3 4 1128"/>
-      <Unknown index="990" dependencies="1 2 3 4 1128"/>
-      <Unknown index="991" dependencies="1 2 3 4 1128"/>
-      <Unknown index="992" dependencies="1 2 3 4 1128"/>
-      <Unknown index="993" dependencies="1 2 3 4 1128"/>
-      <Unknown index="994" dependencies="1 2 3 4 1128"/>
-      <Unknown index="995" dependencies="1 2 3 4 1128"/>
-      <Unknown index="996" dependencies="1 2 3 4 1128"/>
-      <Unknown index="997" dependencies="1 2 3 4 1128"/>
-      <Unknown index="998" dependencies="1 2 3 4 1128"/>
-      <Unknown index="999" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1000" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1001" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1002" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1003" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1004" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1005" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1006" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1007" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1008" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1009" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1010" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1011" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1012" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1013" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1014" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1015" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1016" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1017" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1018" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1019" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1020" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1021" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1022" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1023" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1024" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1025" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1026" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1027" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1028" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1029" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1030" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1031" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1032" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1033" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1034" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1035" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1036" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1037" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1038" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1039" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1040" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1041" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1042" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1043" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1044" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1045" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1046" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1047" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1048" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1049" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1050" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1051" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1052" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1053" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1054" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1055" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1056" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1057" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1058" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1059" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1060" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1061" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1062" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1063" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1064" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1065" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1066" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1067" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1068" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1069" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1070" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1071" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1072" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1073" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1074" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1075" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1076" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1077" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1078" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1079" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1080" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1081" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1082" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1083" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1084" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1085" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1086" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1087" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1088" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1089" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1090" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1091" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1092" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1093" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1094" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1095" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1096" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1097" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1098" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1099" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1100" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1101" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1102" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1103" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1104" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1105" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1106" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1107" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1108" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1109" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1110" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1111" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1112" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1113" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1114" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1115" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1116" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1117" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1118" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1119" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1120" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1121" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1122" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1123" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1124" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1125" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1126" dependencies="1 2 3 4 1128"/>
-      <Unknown index="1127" dependencies="1 2 3 4 1128"/>
+      <Unknown index="693" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="694" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="695" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="696" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="697" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="698" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="699" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="700" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="701" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="702" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="703" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="704" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="705" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="706" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="707" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="708" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="709" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="710" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="711" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="712" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="713" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="714" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="715" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="716" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="717" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="718" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="719" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="720" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="721" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="722" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="723" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="724" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="725" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="726" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="727" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="728" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="729" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="730" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="731" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="732" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="733" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="734" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="735" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="736" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="737" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="738" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="739" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="740" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="741" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="742" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="743" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="744" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="745" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="746" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="747" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="748" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="749" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="750" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="751" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="752" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="753" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="754" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="755" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="756" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="757" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="758" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="759" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="760" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="761" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="762" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="763" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="764" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="765" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="766" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="767" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="768" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="769" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="770" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="771" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="772" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="773" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="774" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="775" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="776" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="777" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="778" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="779" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="780" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="781" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="782" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="783" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="784" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="785" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="786" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="787" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="788" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="789" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="790" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="791" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="792" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="793" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="794" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="795" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="796" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="797" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="798" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="799" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="800" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="801" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="802" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="803" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="804" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="805" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="806" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="807" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="808" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="809" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="810" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="811" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="812" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="813" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="814" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="815" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="816" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="817" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="818" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="819" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="820" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="821" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="822" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="823" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="824" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="825" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="826" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="827" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="828" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="829" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="830" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="831" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="832" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="833" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="834" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="835" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="836" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="837" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="838" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="839" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="840" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="841" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="842" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="843" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="844" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="845" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="846" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="847" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="848" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="849" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="850" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="851" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="852" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="853" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="854" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="855" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="856" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="857" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="858" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="859" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="860" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="861" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="862" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="863" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="864" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="865" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="866" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="867" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="868" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="869" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="870" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="871" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="872" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="873" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="874" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="875" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="876" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="877" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="878" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="879" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="880" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="881" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="882" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="883" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="884" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="885" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="886" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="887" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="888" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="889" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="890" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="891" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="892" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="893" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="894" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="895" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="896" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="897" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="898" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="899" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="900" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="901" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="902" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="903" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="904" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="905" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="906" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="907" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="908" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="909" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="910" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="911" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="912" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="913" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="914" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="915" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="916" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="917" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="918" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="919" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="920" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="921" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="922" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="923" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="924" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="925" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="926" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="927" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="928" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="929" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="930" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="931" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="932" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="933" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="934" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="935" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="936" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="937" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="938" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="939" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="940" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="941" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="942" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="943" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="944" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="945" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="946" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="947" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="948" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="949" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="950" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="951" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="952" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="953" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="954" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="955" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="956" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="957" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="958" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="959" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="960" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="961" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="962" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="963" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="964" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="965" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="966" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="967" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="968" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="969" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="970" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="971" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="972" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="973" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="974" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="975" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="976" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="977" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="978" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="979" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="980" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="981" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="982" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="983" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="984" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="985" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="986" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="987" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="988" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="989" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="990" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="991" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="992" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="993" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="994" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="995" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="996" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="997" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="998" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="999" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1000" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1001" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1002" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1003" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1004" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1005" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1006" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1007" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1008" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1009" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1010" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1011" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1012" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1013" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1014" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1015" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1016" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1017" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1018" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1019" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1020" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1021" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1022" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1023" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1024" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1025" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1026" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1027" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1028" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1029" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1030" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1031" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1032" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1033" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1034" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1035" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1036" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1037" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1038" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1039" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1040" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1041" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1042" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1043" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1044" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1045" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1046" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1047" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1048" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1049" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1050" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1051" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1052" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1053" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1054" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1055" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1056" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1057" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1058" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1059" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1060" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1061" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1062" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1063" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1064" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1065" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1066" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1067" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1068" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1069" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1070" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1071" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1072" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1073" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1074" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1075" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1076" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1077" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1078" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1079" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1080" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1081" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1082" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1083" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1084" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1085" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1086" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1087" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1088" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1089" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1090" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1091" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1092" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1093" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1094" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1095" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1096" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1097" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1098" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1099" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1100" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1101" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1102" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1103" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1104" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1105" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1106" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1107" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1108" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1109" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1110" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1111" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1112" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1113" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1114" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1115" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1116" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1117" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1118" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1119" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1120" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1121" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1122" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1123" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1124" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1125" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1126" dependencies="1 2 3 4 1128 1129"/>
+      <Unknown index="1127" dependencies="1 2 3 4 1128 1129"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -26,6 +26,7 @@ pub mod irregularity_cache;
 pub(crate) mod linalg;
 pub mod modes;
 pub mod settings;
+pub mod substep;
 pub mod train_subsystem;
 pub mod vehicle;
 pub mod verify;

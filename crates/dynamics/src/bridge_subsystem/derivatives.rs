@@ -4,7 +4,8 @@
 //! Inputs: the derivatives set before a step (orders 1 and 2 of `wheelset[j].s`, `.Fy`,
 //! `.Fz`, `.Mx`) extrapolate those inputs to the end of the step, u(t + h) = u + h u′ +
 //! h²/2 u″, which is the value the modal step and the rail outputs use (the loads of the
-//! Newmark step are its end-of-step loads); they hold for that step only. A master that
+//! Newmark step are its end-of-step loads); over a step taken in several internal steps
+//! (`crate::substep`), to the end of each. They hold for that communication step only. A master that
 //! sends the train's chainage with its rate v and the loads with their rates so gives
 //! the bridge `simulate`'s predicted loads at the right positions.
 //!
@@ -109,10 +110,15 @@ impl BridgeSubsystem {
         )
     }
 
-    /// Before a step of `h`: extrapolate the inputs with their derivatives, and keep the
-    /// outputs of this communication point for the backward differences.
-    pub(super) fn begin_step(&mut self, h: f64) {
-        if self.has_input_derivatives {
+    /// Before a communication step of `h` in `n` sub-steps: extrapolate the inputs with
+    /// their derivatives to its end (one step), or keep them as the base of each
+    /// sub-step's extrapolation (`do_step`); and keep the outputs of this communication
+    /// point for the backward differences.
+    pub(super) fn begin_step(&mut self, h: f64, n: usize) {
+        if self.has_input_derivatives && n > 1 {
+            self.input_base.clear();
+            self.input_base.extend_from_slice(&self.inputs);
+        } else if self.has_input_derivatives {
             extrapolate(&mut self.inputs, &mut self.input_d1, &mut self.input_d2, h);
             self.has_input_derivatives = false;
         }

@@ -8,7 +8,8 @@
 //!
 //! Variables (`curvebridge_cosim::Subsystem`), j = wheelset 0-based, i = span / pier:
 //! parameters `speed_kmh`, `damping_ratio`, `mode_cutoff_hz`, `irregularity_fade_start_m`,
-//! `irregularity_fade_m` (Real), `irregularity_class` (0 = none), `irregularity_seed`,
+//! `irregularity_fade_m`, `internal_step_s` (Real; the step the modes are integrated at,
+//! `crate::substep`), `irregularity_class` (0 = none), `irregularity_seed`,
 //! `min_modes` (Integer), `bridge_id` (String); inputs `wheelset[j].s`, `.Fy`, `.Fz`,
 //! `.Mx`, `.reads_rails` (0: the wheelset's rail outputs are not computed and keep their
 //! last values; start value 1); outputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`,
@@ -47,6 +48,9 @@ use variables::RealRole;
 pub const RAIL_SEMI_SPACING_M: f64 = 0.75;
 /// Wavelength band of generated irregularity (m): 1–50 m (docs/references.md §2.3).
 pub const IRREGULARITY_BAND_M: (f64, f64) = (1.0, 50.0);
+/// Start value of `internal_step_s`: the step the modes are integrated at (s),
+/// `simulate`'s default `dt`.
+pub const DEFAULT_INTERNAL_STEP_S: f64 = 1e-3;
 const TAG: [u8; 4] = *b"CBBR";
 const VERSION: u32 = 4;
 /// Names of the per-wheelset inputs and outputs. `reads_rails` (the train's output of
@@ -147,6 +151,11 @@ pub struct BridgeSubsystem {
     input_d1: Vec<f64>,
     input_d2: Vec<f64>,
     has_input_derivatives: bool,
+    /// The inputs as set at the communication point, when a step with input derivatives
+    /// is sub-stepped (each sub-step's inputs are extrapolated from them).
+    input_base: Vec<f64>,
+    /// `internal_step_s` (`crate::substep`).
+    h_int: f64,
     /// Outputs and monitors at the previous communication point and the step since (for
     /// output derivatives by backward difference).
     prev_outputs: Vec<f64>,
@@ -249,6 +258,8 @@ impl BridgeSubsystem {
             input_d1: vec![0.0; WHEELSET_INPUTS.len() * n_ws],
             input_d2: vec![0.0; WHEELSET_INPUTS.len() * n_ws],
             has_input_derivatives: false,
+            input_base: Vec::new(),
+            h_int: DEFAULT_INTERNAL_STEP_S,
             prev_outputs: vec![0.0; WHEELSET_OUTPUTS.len() * n_ws],
             prev_mon: vec![0.0; 2 * n_mon],
             prev_h: 0.0,
@@ -281,6 +292,11 @@ impl BridgeSubsystem {
     /// Number of wheelsets.
     pub fn n_wheelsets(&self) -> usize {
         self.n_ws
+    }
+
+    /// The internal step (s): what the `internal_step_s` parameter sets.
+    pub fn internal_step(&self) -> f64 {
+        self.h_int
     }
 
     /// The modes in use (after initialisation).

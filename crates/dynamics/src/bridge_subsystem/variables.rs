@@ -43,6 +43,7 @@ pub(super) enum RealRole {
     Cutoff,
     FadeStart,
     FadeLen,
+    InternalStep,
     Input(usize, usize),
     Output(usize, usize),
     /// (slot, peak?) into the monitor value arrays.
@@ -173,6 +174,14 @@ pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<
     ] {
         t.other_parameter(name, start, desc);
     }
+    // Last, so that every earlier variable keeps its value reference and position.
+    t.parameter(
+        "internal_step_s",
+        "s",
+        super::DEFAULT_INTERNAL_STEP_S,
+        "step the modes are integrated at: a longer communication step is taken as several internal steps, the wheelset inputs extrapolated by the derivatives the master set (else held); a step that is no multiple of it as equal shorter ones",
+        RealRole::InternalStep,
+    );
     t
 }
 
@@ -230,6 +239,15 @@ impl Subsystem for BridgeSubsystem {
                     param(self)?;
                     self.fade_m = x.max(0.0)
                 }
+                RealRole::InternalStep => {
+                    param(self)?;
+                    self.h_int = crate::substep::check_internal_step(x).map_err(|reason| {
+                        SubsystemError::InvalidValue {
+                            name: "internal_step_s".into(),
+                            reason,
+                        }
+                    })?
+                }
                 RealRole::Input(j, k) => self.inputs[N_IN * j + k] = x,
                 _ => return Err(self.table.not_settable(r, "(it is an output)")),
             }
@@ -255,6 +273,7 @@ impl Subsystem for BridgeSubsystem {
                 RealRole::Cutoff => self.modal.cutoff_hz,
                 RealRole::FadeStart => self.fade_start_m,
                 RealRole::FadeLen => self.fade_m,
+                RealRole::InternalStep => self.h_int,
                 RealRole::Input(j, k) => self.inputs[N_IN * j + k],
                 RealRole::Output(j, k) => self.outputs[8 * j + k],
                 RealRole::Monitor(s, false) => self.mon[s],
@@ -375,10 +394,33 @@ impl Subsystem for BridgeSubsystem {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         curvebridge_cosim::check_step(self.built.is_some(), t, h)?;
-        self.begin_step(h);
-        self.advance(h);
-        self.compute_outputs();
-        self.update_monitors(h);
+        let (n, hs) = crate::substep::plan(h, self.h_int);
+        self.begin_step(h, n);
+        if n == 1 {
+            self.advance(h);
+            self.compute_outputs();
+            self.update_monitors(h);
+        } else {
+            // Sub-steps at the internal step (`crate::substep`), the inputs extrapolated to
+            // the end of each or held; the rails under the wheelsets at the end only.
+            let extrapolated = self.has_input_derivatives;
+            for i in 0..n {
+                if extrapolated {
+                    let tau = crate::substep::elapsed(i, n, hs, h);
+                    crate::substep::extrapolate_to(
+                        &mut self.inputs,
+                        &self.input_base,
+                        &self.input_d1,
+                        &self.input_d2,
+                        tau,
+                    );
+                }
+                self.advance(hs);
+                self.update_monitors(hs);
+            }
+            self.clear_input_derivatives();
+            self.compute_outputs();
+        }
         self.t = t + h;
         if self.q.iter().any(|x| !x.is_finite()) {
             return Err(SubsystemError::Step {

@@ -170,6 +170,9 @@ fn subsystems(
         for &(name, x) in params {
             curvebridge_cosim::set_real_by_name(sub, name, x).map_err(sub_err)?;
         }
+        // Every step of the run is one internal step (`crate::substep`).
+        curvebridge_cosim::set_real_by_name(sub, "internal_step_s", opts.settings.dt)
+            .map_err(sub_err)?;
     }
     if let Some(irr) = &case.irregularity {
         bridge.set_irregularity_template(Some(irr.clone()));

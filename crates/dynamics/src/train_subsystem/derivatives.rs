@@ -3,7 +3,8 @@
 //!
 //! Inputs: the derivatives of the rail inputs set before a step extrapolate them to the
 //! end of the step, r(t + h) = r + h r′ + h²/2 r″, the rails the vehicles are stepped to
-//! (`Vehicle::step` takes end-of-step rails); they hold for that step only.
+//! (`Vehicle::step` takes end-of-step rails); over a step taken in several internal steps
+//! (`crate::substep`), to the end of each. They hold for that communication step only.
 //!
 //! Outputs: the chainage's derivative is the speed (exact); the loads' and running
 //! peaks' are backward differences over the last step (0 before the first step), so an
@@ -41,10 +42,17 @@ impl TrainSubsystem {
         )
     }
 
-    /// Before a step of `h`: extrapolate the rails with their derivatives, and keep the
-    /// loads and peaks of this communication point for the backward differences.
-    pub(super) fn begin_step(&mut self, h: f64) {
-        if self.has_input_derivatives {
+    /// Before a communication step of `h` in `n` sub-steps: extrapolate the rails with
+    /// their derivatives to its end (one step), or keep them as the base of each
+    /// sub-step's extrapolation (`do_step`); and keep the loads and peaks of this
+    /// communication point for the backward differences.
+    pub(super) fn begin_step(&mut self, h: f64, n: usize) {
+        if self.has_input_derivatives && n > 1 {
+            let mut base = std::mem::take(&mut self.rail_base);
+            base.clear();
+            base.extend_from_slice(self.rail_values());
+            self.rail_base = base;
+        } else if self.has_input_derivatives {
             let (mut d1, mut d2) = (
                 std::mem::take(&mut self.rail_d1),
                 std::mem::take(&mut self.rail_d2),

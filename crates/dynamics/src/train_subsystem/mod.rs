@@ -5,7 +5,8 @@
 //! parameters `speed_kmh`, `start_chainage_m` (chainage of wheelset 0 at the start time),
 //! `dynamic_from_m`, `dynamic_to_m` (the dynamic window, below), `approach_shared_to_m`
 //! (the shared approach, `approach` module doc: a vehicle equal to one ahead of it starts
-//! there from that one's recorded state);
+//! there from that one's recorded state), `internal_step_s` (the step the vehicles are
+//! integrated at; a longer communication step is sub-stepped, `crate::substep`);
 //! inputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`, `.rail_vy`, `.rail_vz`,
 //! `.rail_vroll`, `.curvature`, `.cant` (same names as the bridge's outputs); outputs
 //! `wheelset[j].s` (m), `.Fy`, `.Fz` (N), `.Mx` (N·m): loads of the wheelset on the rails
@@ -105,6 +106,10 @@ struct Memo {
     loads: Vec<WheelsetLoad>,
 }
 
+/// Start value of `internal_step_s`: the step the vehicles are integrated at (s),
+/// `simulate`'s default `dt`.
+pub const DEFAULT_INTERNAL_STEP_S: f64 = 1e-3;
+
 /// Default bounds of the dynamic window (m): effectively unbounded.
 pub const DYNAMIC_WINDOW_DEFAULT_M: (f64, f64) = (-1.0e9, 1.0e9);
 
@@ -157,6 +162,12 @@ pub struct TrainSubsystem {
     rail_d1: Vec<f64>,
     rail_d2: Vec<f64>,
     has_input_derivatives: bool,
+    /// The rail inputs as set at the communication point, when a step with input
+    /// derivatives is sub-stepped (each sub-step's rails are extrapolated from them).
+    rail_base: Vec<f64>,
+    /// `internal_step_s` (`crate::substep`), and the sub-steps of the last step.
+    h_int: f64,
+    substeps: usize,
     /// Loads and running peaks at the previous communication point and the step since
     /// (output derivatives by backward difference).
     prev_loads: Vec<[f64; 3]>,
@@ -237,6 +248,9 @@ impl TrainSubsystem {
             rail_d1: vec![0.0; 8 * n],
             rail_d2: vec![0.0; 8 * n],
             has_input_derivatives: false,
+            rail_base: Vec::new(),
+            h_int: DEFAULT_INTERNAL_STEP_S,
+            substeps: 1,
             prev_loads: vec![[0.0; 3]; n],
             prev_peaks: [0.0; 5],
             prev_h: 0.0,
@@ -253,6 +267,11 @@ impl TrainSubsystem {
     /// Number of wheelsets.
     pub fn n_wheelsets(&self) -> usize {
         self.offsets.len()
+    }
+
+    /// The internal step (s): what the `internal_step_s` parameter sets.
+    pub fn internal_step(&self) -> f64 {
+        self.h_int
     }
 
     /// The consist.
@@ -348,12 +367,13 @@ impl TrainSubsystem {
     }
 
     /// Whether vehicle `i` may read its rails in the step after the current time, of any
-    /// length up to twice the last one or 5 m of travel: integrated now, or waiting that
-    /// close to the dynamic window, or before the train's first equilibrium. A superset
-    /// of [`TrainSubsystem::needs_rails`] for that step, also after the step's phase
-    /// changes (what a bridge sees of the train's outputs at the end of a step).
+    /// length up to twice the last one (communication or internal step, the longer) or
+    /// 5 m of travel: integrated now, or waiting that close to the dynamic window, or
+    /// before the train's first equilibrium. A superset of
+    /// [`TrainSubsystem::needs_rails`] for that step, also after the step's phase changes
+    /// (what a bridge sees of the train's outputs at the end of a step).
     pub(super) fn reads_rails(&self, i: usize) -> bool {
-        let ahead = 5.0 + 2.0 * self.speed.m_s() * self.h;
+        let ahead = 5.0 + 2.0 * self.speed.m_s() * self.h.max(self.prev_h);
         !self.equilibrated
             || match self.phase.get(i) {
                 Some(Phase::Dynamic) | None => true,

@@ -472,3 +472,153 @@ fn shared_approach_templates_survive_save_restore_bit_identically() {
     assert_eq!(first, physical(&t2, redo));
     assert_eq!(t2.shared_approach_fallbacks(), 0);
 }
+
+/// Every Real output of `s` (the train's loads and peaks, the bridge's rails and
+/// monitors).
+fn outputs_of(s: &dyn Subsystem) -> Vec<f64> {
+    let vrs: Vec<u32> = s
+        .variables()
+        .iter()
+        .filter(|v| {
+            v.var_type == curvebridge_cosim::VarType::Real && v.causality == Causality::Output
+        })
+        .map(|v| v.value_reference)
+        .collect();
+    let mut out = vec![0.0; vrs.len()];
+    s.get_real(&vrs, &mut out).unwrap();
+    out
+}
+
+/// The pair after 300 coupled steps of 1 ms: both vehicles on the bridge, integrated.
+fn pair_on_the_bridge() -> (TrainSubsystem, BridgeSubsystem) {
+    let (mut t, mut b) = pair();
+    for k in 0..300 {
+        exchange(&mut t, &mut b, 1e-3, k);
+    }
+    assert!(t.is_dynamic(0) && t.is_dynamic(1));
+    (t, b)
+}
+
+#[test]
+fn a_step_of_k_internal_steps_is_k_steps_bit_for_bit_when_inputs_are_held() {
+    let (t, b) = pair_on_the_bridge();
+    let (h, t0) = (1e-3, 0.3);
+    for k in [2usize, 5, 10] {
+        let (mut t1, mut b1, mut t2, mut b2) = (t.clone(), b.clone(), t.clone(), b.clone());
+        t1.do_step(t0, k as f64 * h).unwrap();
+        b1.do_step(t0, k as f64 * h).unwrap();
+        for i in 0..k {
+            t2.do_step(t0 + i as f64 * h, h).unwrap();
+            b2.do_step(t0 + i as f64 * h, h).unwrap();
+        }
+        assert_eq!(outputs_of(&t1), outputs_of(&t2), "train, k = {k}");
+        assert_eq!(outputs_of(&b1), outputs_of(&b2), "bridge, k = {k}");
+        for i in 0..t1.n_vehicles() {
+            assert_eq!(values_of(&t1, i), values_of(&t2, i), "vehicle {i}, k = {k}");
+        }
+        // And the sub-steps moved the train: not k times the same step.
+        assert_ne!(outputs_of(&t1), outputs_of(&t), "k = {k}");
+    }
+}
+
+/// One step of 5 ms of `s` with input derivatives (`r1`, `r2` per input field, `per`
+/// fields a wheelset) against 5 steps of 1 ms with the closed-form ramp's values set at
+/// each step's end.
+fn check_ramp<S: Subsystem + Clone>(s: &S, r1: &[f64], r2: &[f64]) {
+    let (h, t0, k) = (1e-3, 0.3, 5usize);
+    let hc = k as f64 * h;
+    let vrs: Vec<u32> = s
+        .variables()
+        .iter()
+        .filter(|v| {
+            v.var_type == curvebridge_cosim::VarType::Real && v.causality == Causality::Input
+        })
+        .map(|v| v.value_reference)
+        .collect();
+    let mut u = vec![0.0; vrs.len()];
+    s.get_real(&vrs, &mut u).unwrap();
+    let d1: Vec<f64> = (0..u.len()).map(|i| r1[i % r1.len()]).collect();
+    let d2: Vec<f64> = (0..u.len()).map(|i| r2[i % r2.len()]).collect();
+    let ramp = |tau: f64| -> Vec<f64> {
+        (0..u.len())
+            .map(|i| u[i] + (tau * d1[i] + 0.5 * tau * tau * d2[i]))
+            .collect()
+    };
+    let mut one = s.clone();
+    one.set_real_input_derivatives(&vrs, 1, &d1).unwrap();
+    one.set_real_input_derivatives(&vrs, 2, &d2).unwrap();
+    one.do_step(t0, hc).unwrap();
+    let mut steps = s.clone();
+    for i in 0..k {
+        steps.set_real(&vrs, &ramp((i + 1) as f64 * h)).unwrap();
+        steps.do_step(t0 + i as f64 * h, h).unwrap();
+    }
+    let name = s.model_name();
+    assert_eq!(outputs_of(&one), outputs_of(&steps), "{name}");
+    assert_ne!(outputs_of(&one), outputs_of(s), "{name}");
+    // The inputs after the step are the ramp's end, u + h u′ + h²/2 u″.
+    let mut end = vec![0.0; vrs.len()];
+    one.get_real(&vrs, &mut end).unwrap();
+    for i in 0..u.len() {
+        let want = u[i] + hc * d1[i] + 0.5 * hc * hc * d2[i];
+        assert!(
+            (end[i] - want).abs() <= 1e-12 * want.abs().max(1.0),
+            "{name} input {i}"
+        );
+    }
+    // Derivatives hold for that step only: the next one is taken with held inputs.
+    one.do_step(t0 + hc, hc).unwrap();
+    let mut after = vec![0.0; vrs.len()];
+    one.get_real(&vrs, &mut after).unwrap();
+    assert_eq!(after, end, "{name}");
+}
+
+#[test]
+fn sub_steps_take_inputs_on_the_closed_form_ramp_of_their_derivatives() {
+    let (t, b) = pair_on_the_bridge();
+    // Bridge: chainages at the speed, loads on a quadratic (per wheelset s, Fy, Fz, Mx,
+    // reads_rails); train: every rail input (8 per wheelset) on a quadratic.
+    check_ramp(
+        &b,
+        &[60.0 / 3.6, 300.0, -2.0e4, 50.0, 0.0],
+        &[0.0, -4.0e4, 1.0e6, 0.0, 0.0],
+    );
+    check_ramp(
+        &t,
+        &[1e-3, -2e-3, 1e-4, 3e-2, 0.1, -1e-3, 1e-6, 2e-4],
+        &[0.5, 0.2, -0.1, 0.0, -3.0, 1.0, 0.0, 0.0],
+    );
+}
+
+#[test]
+fn any_communication_step_is_accepted_and_sub_stepped_at_the_internal_step() {
+    let (t, b) = pair_on_the_bridge();
+    for hc in [2e-3, 2.5e-3, 0.01, 0.02] {
+        let (mut t1, mut b1) = (t.clone(), b.clone());
+        t1.do_step(0.3, hc).unwrap();
+        b1.do_step(0.3, hc).unwrap();
+        assert_eq!(t1.internal_step(), 1e-3);
+        assert!(outputs_of(&t1).iter().all(|x| x.is_finite()));
+        // In-process re-stepping repeats one step only.
+        let err = t1.restep_vehicle(0).unwrap_err().to_string();
+        assert!(err.contains("internal steps"), "{err}");
+    }
+    // An internal step the vehicles' friction law cannot take is refused at
+    // initialisation, naming the parameter.
+    let mut c = TrainSubsystem::new(Consist::single(
+        VehicleParams::embedded("c62-loaded").unwrap(),
+    ));
+    curvebridge_cosim::set_real_by_name(&mut c, "internal_step_s", 0.002).unwrap();
+    c.setup(0.0, None).unwrap();
+    let err = c.initialize().unwrap_err().to_string();
+    assert!(
+        err.contains("internal_step_s = 0.002 s") && err.contains("friction"),
+        "{err}"
+    );
+    for bad in [0.0, -1e-3, 0.02] {
+        let mut c = TrainSubsystem::new(Consist::single(
+            VehicleParams::embedded("c62-loaded").unwrap(),
+        ));
+        assert!(curvebridge_cosim::set_real_by_name(&mut c, "internal_step_s", bad).is_err());
+    }
+}

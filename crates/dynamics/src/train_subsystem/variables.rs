@@ -30,6 +30,7 @@ pub(super) enum Role {
     DynamicFrom,
     DynamicTo,
     SharedTo,
+    InternalStep,
     Input(usize, usize),
     Output(usize, usize),
     Peak(usize),
@@ -130,6 +131,13 @@ pub(super) fn table(axle: &[f64]) -> VarTable<Role> {
         "rails before this chainage are rigid track, the same under every wheelset: a vehicle equal to one ahead of it starts its integration here from that one's recorded state instead of running the approach itself",
         Role::SharedTo,
     )]);
+    t.parameters([(
+        "internal_step_s",
+        "s",
+        super::DEFAULT_INTERNAL_STEP_S,
+        "step the vehicles are integrated at: a longer communication step is taken as several internal steps, the rail inputs extrapolated by the derivatives the master set (else held); a step that is no multiple of it as equal shorter ones",
+        Role::InternalStep,
+    )]);
     t
 }
 
@@ -159,6 +167,7 @@ impl Subsystem for TrainSubsystem {
                 | Role::DynamicFrom
                 | Role::DynamicTo
                 | Role::SharedTo
+                | Role::InternalStep
                     if !self.vehicles.is_empty() =>
                 {
                     return Err(self.table.not_settable(r, "after initialisation"));
@@ -168,6 +177,14 @@ impl Subsystem for TrainSubsystem {
                 Role::DynamicFrom => self.dyn_from = x,
                 Role::DynamicTo => self.dyn_to = x,
                 Role::SharedTo => self.shared_to = x,
+                Role::InternalStep => {
+                    self.h_int = crate::substep::check_internal_step(x).map_err(|reason| {
+                        SubsystemError::InvalidValue {
+                            name: "internal_step_s".into(),
+                            reason,
+                        }
+                    })?
+                }
                 Role::Input(j, k) => self.rail_values_mut()[8 * j + k] = x,
                 _ => return Err(self.table.not_settable(r, "(it is an output)")),
             }
@@ -193,6 +210,7 @@ impl Subsystem for TrainSubsystem {
                 Role::DynamicFrom => self.dyn_from,
                 Role::DynamicTo => self.dyn_to,
                 Role::SharedTo => self.shared_to,
+                Role::InternalStep => self.h_int,
                 Role::Input(j, k) => self.rail_values()[8 * j + k],
                 Role::Output(j, k) => self.output(j, k),
                 Role::Peak(i) => peaks[i],
@@ -230,7 +248,12 @@ impl Subsystem for TrainSubsystem {
 
     fn initialize(&mut self) -> Result<()> {
         self.phase = vec![Phase::Waiting; self.consist.vehicles.len()];
-        self.build(self.h)?;
+        self.build(self.h_int).map_err(|e| match e {
+            SubsystemError::Initialization(m) => {
+                SubsystemError::Initialization(format!("internal_step_s = {} s: {m}", self.h_int))
+            }
+            e => e,
+        })?;
         self.find_leaders();
         self.equilibrate()?;
         self.equilibrated = false;
@@ -239,52 +262,29 @@ impl Subsystem for TrainSubsystem {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         curvebridge_cosim::check_step(!self.vehicles.is_empty(), t, h)?;
-        self.begin_step(h);
-        if h != self.h {
-            self.build(h)?;
+        let (n, hs) = crate::substep::plan(h, self.h_int);
+        self.begin_step(h, n);
+        self.substeps = n;
+        if n == 1 {
+            return self.step_once(t, h);
         }
-        if !self.equilibrated {
-            self.equilibrate()?;
-            self.equilibrated = true;
-            // Vehicles already inside the window start from this equilibrium now.
-            for i in 0..self.vehicles.len() {
-                if self.phase[i] == Phase::Waiting
-                    && self.chainage(self.first_ws[i], t) >= self.dyn_from
-                {
-                    self.phase[i] = Phase::Dynamic;
-                }
+        // Sub-steps at the internal step (`crate::substep`), the rails extrapolated to the
+        // end of each or held.
+        let extrapolated = self.has_input_derivatives;
+        for i in 0..n {
+            if extrapolated {
+                let tau = crate::substep::elapsed(i, n, hs, h);
+                let (base, d1, d2) = (
+                    std::mem::take(&mut self.rail_base),
+                    std::mem::take(&mut self.rail_d1),
+                    std::mem::take(&mut self.rail_d2),
+                );
+                crate::substep::extrapolate_to(self.rail_values_mut(), &base, &d1, &d2, tau);
+                (self.rail_base, self.rail_d1, self.rail_d2) = (base, d1, d2);
             }
+            self.step_once(t + i as f64 * hs, hs)?;
         }
-        // Only an integrated vehicle needs its state kept for `restep_vehicle`; a master
-        // that restores saved states (`memo_on`) repeats steps through those instead.
-        for (i, ((c, v), p)) in self
-            .checkpoint
-            .iter_mut()
-            .zip(&self.vehicles)
-            .zip(&self.phase)
-            .enumerate()
-        {
-            if *p == Phase::Dynamic && !self.memo_on {
-                c.clone_from(&v.state);
-                self.checkpoint_stamps[i] = self.stamps[i];
-            }
-        }
-        self.checkpoint_phase.clone_from(&self.phase);
-        self.t_end = t + h;
-        for i in 0..self.vehicles.len() {
-            self.step_vehicle(i)?;
-        }
-        self.t = t + h;
-        if self
-            .loads
-            .iter()
-            .any(|l| !(l.fy.is_finite() && l.fz.is_finite()))
-        {
-            return Err(SubsystemError::Step {
-                t,
-                reason: "wheel–rail forces are not finite".into(),
-            });
-        }
+        self.clear_input_derivatives();
         Ok(())
     }
 

@@ -63,6 +63,58 @@ impl TrainSubsystem {
         Ok(())
     }
 
+    /// One step of `h` from `t` at the current rails: the train's first equilibrium if
+    /// not yet made, then every vehicle through the dynamic window (`do_step` takes a
+    /// communication step as one or several of these, `crate::substep`).
+    pub(super) fn step_once(&mut self, t: f64, h: f64) -> Result<()> {
+        if h != self.h {
+            self.build(h)?;
+        }
+        if !self.equilibrated {
+            self.equilibrate()?;
+            self.equilibrated = true;
+            // Vehicles already inside the window start from this equilibrium now.
+            for i in 0..self.vehicles.len() {
+                if self.phase[i] == Phase::Waiting
+                    && self.chainage(self.first_ws[i], t) >= self.dyn_from
+                {
+                    self.phase[i] = Phase::Dynamic;
+                }
+            }
+        }
+        // Only an integrated vehicle needs its state kept for `restep_vehicle`; a master
+        // that restores saved states (`memo_on`) repeats steps through those instead.
+        for (i, ((c, v), p)) in self
+            .checkpoint
+            .iter_mut()
+            .zip(&self.vehicles)
+            .zip(&self.phase)
+            .enumerate()
+        {
+            if *p == Phase::Dynamic && !self.memo_on {
+                c.clone_from(&v.state);
+                self.checkpoint_stamps[i] = self.stamps[i];
+            }
+        }
+        self.checkpoint_phase.clone_from(&self.phase);
+        self.t_end = t + h;
+        for i in 0..self.vehicles.len() {
+            self.step_vehicle(i)?;
+        }
+        self.t = t + h;
+        if self
+            .loads
+            .iter()
+            .any(|l| !(l.fy.is_finite() && l.fz.is_finite()))
+        {
+            return Err(SubsystemError::Step {
+                t,
+                reason: "wheel–rail forces are not finite".into(),
+            });
+        }
+        Ok(())
+    }
+
     pub(super) fn equilibrate(&mut self) -> Result<()> {
         self.lazy.fill(false);
         for (i, veh) in self.vehicles.iter_mut().enumerate() {
@@ -239,6 +291,15 @@ impl TrainSubsystem {
                 t: self.t,
                 reason: "restep_vehicle after restore_state: repeat the step from a saved state"
                     .into(),
+            });
+        }
+        if self.substeps > 1 {
+            return Err(SubsystemError::Step {
+                t: self.t,
+                reason: format!(
+                    "restep_vehicle after a step taken in {} internal steps: only a single step can be repeated",
+                    self.substeps
+                ),
             });
         }
         match self.checkpoint_phase[i] {
