@@ -5,7 +5,7 @@
 use anyhow::Context;
 use curvebridge_cosim::Algorithm;
 use curvebridge_master::Extremes;
-use curvebridge_master::{CoSimulation, LoadOptions, Settings};
+use curvebridge_master::{CoSimulation, CsvStream, LoadOptions, Settings};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -61,7 +61,8 @@ pub struct Args {
     /// that interpolate their inputs (canInterpolateInputs) get their time derivatives,
     /// from the source FMU's output derivatives or backward differences (Jacobi,
     /// Gauss–Seidel, and the predictor of the iterative algorithm's first pass)
-    /// [default: 2 for jacobi and gauss-seidel, 1 for iterative].
+    /// [default: for jacobi and gauss-seidel 2 up to a 1 ms step, 1 up to 2 ms, 0 above;
+    /// 1 for iterative].
     #[arg(long, value_parser = clap::value_parser!(u32).range(0..=2))]
     pub extrapolation: Option<u32>,
     /// Write the recorded variables to this CSV file [default: stdout, unless --json].
@@ -71,7 +72,10 @@ pub struct Args {
     #[arg(long)]
     pub output_interval: Option<f64>,
     /// Recorded variables as <component>.<variable>, comma-separated; `*` matches any
-    /// characters (`bridge.span[*].*`) [default: every Real output].
+    /// characters (`bridge.span[*].*`; `*` alone: every Real variable) [default: every
+    /// Real output that feeds no connection — of the shipped system the bridge's
+    /// monitored responses with their peaks and the train's safety peaks; every Real
+    /// output when all are connected].
     #[arg(long, value_delimiter = ',')]
     pub outputs: Vec<String>,
     /// Set a parameter (or input start value) after the SSD's values, e.g.
@@ -120,7 +124,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         relaxation: args.relaxation,
         extrapolation: args
             .extrapolation
-            .unwrap_or_else(|| curvebridge_master::default_extrapolation(&algorithm)),
+            .unwrap_or_else(|| curvebridge_master::default_extrapolation(&algorithm, args.step)),
         output_interval: args.output_interval,
         outputs: args.outputs.clone(),
         set: args.set.clone(),
@@ -132,12 +136,30 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut sim = CoSimulation::open(&args.system, &settings)
         .map_err(anyhow::Error::msg)
         .with_context(|| format!("cosim {shown}"))?;
+    // Rows are streamed to the output as they are taken: nothing is held (memory does
+    // not grow with the stop time), only each column's running extremes.
+    let out: Option<Box<dyn std::io::Write>> = match &args.out {
+        Some(path) => {
+            let file = std::fs::File::create(path)
+                .with_context(|| format!("cannot create {}", path.display()))?;
+            Some(Box::new(std::io::BufWriter::new(file)))
+        }
+        None if !args.json => Some(Box::new(std::io::BufWriter::new(std::io::stdout().lock()))),
+        None => None,
+    };
+    let mut stream = CsvStream::new(out, sim.columns())
+        .map_err(anyhow::Error::msg)
+        .with_context(|| {
+            args.out
+                .as_ref()
+                .map_or("stdout".into(), |p| p.display().to_string())
+        })?;
     interrupt::install();
     let bar = progress_bar(&sim);
     let start = sim.time_span().0;
     let mut last = 0u64;
-    let (rec, summary) = sim
-        .run(&settings, &mut |t| {
+    let summary = sim
+        .run_into(&settings, &mut stream, &mut |t| {
             if let Some(b) = &bar {
                 let ms = ((t - start) * 1000.0) as u64;
                 if ms >= last + 10 {
@@ -152,21 +174,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    // Free every instance before writing.
     drop(sim);
-    match &args.out {
-        Some(path) => {
-            let file = std::fs::File::create(path)
-                .with_context(|| format!("cannot create {}", path.display()))?;
-            rec.write_csv(std::io::BufWriter::new(file))
-                .map_err(anyhow::Error::msg)
-                .with_context(|| path.display().to_string())?;
-        }
-        None if !args.json => rec
-            .write_csv(std::io::stdout().lock())
-            .map_err(anyhow::Error::msg)?,
-        None => {}
-    }
+    let rec = stream
+        .finish()
+        .map_err(anyhow::Error::msg)
+        .with_context(|| {
+            args.out
+                .as_ref()
+                .map_or("stdout".into(), |p| p.display().to_string())
+        })?;
     let name = match args.algorithm {
         AlgorithmArg::Jacobi => "jacobi",
         AlgorithmArg::GaussSeidel => "gauss-seidel",
@@ -199,7 +215,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.out.is_some() {
         println!("{line}");
         if let Some(p) = &args.out {
-            println!("wrote {} ({} rows)", p.display(), rec.times.len());
+            println!("wrote {} ({} rows)", p.display(), rec.rows());
         }
     } else {
         eprintln!("{line}");

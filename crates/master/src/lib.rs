@@ -27,5 +27,5 @@ pub mod ssp;
 pub use error::{Error, Result};
 pub use fmu::{FmuSubsystem, LoadOptions};
 pub use model_description::ModelDescription;
-pub use record::{Column, Extremes, Recording};
+pub use record::{Column, CsvStream, Extremes, Recording, RowSink, RunningExtremes};
 pub use run::{CoSimulation, Settings, Summary, default_extrapolation};

@@ -5,14 +5,15 @@
 //! variables at an output interval.
 //!
 //! Communication points are `t_k = start + k·h` (computed, not accumulated, so no drift
-//! reaches the FMUs). Any failure — a missing FMU, an unknown connector, a type or
+//! reaches the FMUs); a run that is no whole number of steps ends with one shorter step
+//! at the stop time. Any failure — a missing FMU, an unknown connector, a type or
 //! causality mismatch, a failing fmi2DoStep — is an error naming the component and,
 //! for steps, the time and status; dropping the [`CoSimulation`] frees every instance.
 
 use crate::error::Error;
 use crate::fmu::LoadOptions;
 use crate::loaded::LoadedFmu;
-use crate::record::{self, Column, Recording};
+use crate::record::{self, Column, Recording, RowSink};
 use crate::ssp::SspSystem;
 use curvebridge_cosim::{Algorithm, Causality, Connection, Subsystem, System, VarType, Variable};
 use curvebridge_fmi2::spelling::FmiName;
@@ -33,11 +34,12 @@ pub struct Settings {
     pub relaxation: f64,
     /// Extrapolation order of the exchanged values for FMUs that interpolate their
     /// inputs (0 = none, 1 = linear, 2 = quadratic; `curvebridge_cosim::master`);
-    /// default [`default_extrapolation`] of the default algorithm.
+    /// default [`default_extrapolation`] of the default algorithm and step.
     pub extrapolation: u32,
     /// Time between recorded rows (s), a multiple of `step`; `None` = every step.
     pub output_interval: Option<f64>,
-    /// Recorded variables as `<component>.<variable>`; empty = every Real output.
+    /// Recorded variables as `<component>.<variable>` (`*` wildcards); empty = every Real
+    /// output that feeds no connection (every Real output if all do).
     pub outputs: Vec<String>,
     /// Parameter or input start values `<component>.<variable>=<value>`, applied after the
     /// SSD's parameter values.
@@ -45,14 +47,23 @@ pub struct Settings {
     pub load: LoadOptions,
 }
 
-/// The extrapolation order an algorithm is run with unless told otherwise: quadratic for
-/// the explicit ones (Jacobi, Gauss–Seidel: on our FMU pair it halves linear
-/// extrapolation's coupling error at the same cost, docs/cosim.md), linear for the
-/// iterative one (its first pass then predicts the loads as `simulate` does, 2Fₖ − Fₖ₋₁).
-pub fn default_extrapolation(algorithm: &Algorithm) -> u32 {
+/// The extrapolation order an algorithm is run with at a communication step of `step`
+/// (s) unless told otherwise. The explicit ones (Jacobi, Gauss–Seidel): quadratic up to
+/// 1 ms (on our FMU pair it halves linear extrapolation's coupling error at the same
+/// cost), linear up to 2 ms, none above — measured on the shipped system (docs/cosim.md,
+/// "Any communication step"): over a step of several internal steps quadratic
+/// extrapolation of the wheel–rail forces and rails overshoots (at 2 ms the train's
+/// lateral-force peak came out twice `simulate`'s, against 0.84 % off with linear), and
+/// above 2 ms linear extrapolation makes the stiff explicit coupling unstable (at 10 ms
+/// it diverges, held inputs do not). The iterative one: linear (its first pass then
+/// predicts the loads as `simulate` does, 2Fₖ − Fₖ₋₁).
+pub fn default_extrapolation(algorithm: &Algorithm, step: f64) -> u32 {
+    let up_to = |ms: f64| step <= ms * 1e-3 * (1.0 + 1e-9);
     match algorithm {
         Algorithm::Iterative { .. } => 1,
-        Algorithm::Jacobi | Algorithm::GaussSeidel => 2,
+        Algorithm::Jacobi | Algorithm::GaussSeidel if up_to(1.0) => 2,
+        Algorithm::Jacobi | Algorithm::GaussSeidel if up_to(2.0) => 1,
+        Algorithm::Jacobi | Algorithm::GaussSeidel => 0,
     }
 }
 
@@ -64,7 +75,7 @@ impl Default for Settings {
             stop_time: None,
             algorithm: Algorithm::Jacobi,
             relaxation: 1.0,
-            extrapolation: default_extrapolation(&Algorithm::Jacobi),
+            extrapolation: default_extrapolation(&Algorithm::Jacobi, 1e-3),
             output_interval: None,
             outputs: Vec::new(),
             set: Vec::new(),
@@ -251,7 +262,9 @@ impl CoSimulation {
         }
         crate::params::apply(&mut fmus, &component_names, &values)?;
         // Recorded variables.
-        let (probes, columns) = record::probes(&fmus, &component_names, &settings.outputs)?;
+        let sources = connections.iter().map(|c| c.from).collect();
+        let (probes, columns) =
+            record::probes(&fmus, &component_names, &settings.outputs, &sources)?;
         let components: Vec<Box<dyn Subsystem>> = fmus
             .into_iter()
             .map(|f| Box::new(f) as Box<dyn Subsystem>)
@@ -317,25 +330,51 @@ impl CoSimulation {
         Ok(())
     }
 
-    /// Step from the start to the stop time. `progress(t)` is called after each step; when
-    /// it returns false the run stops with an error (the instances are freed on drop).
+    /// Step from the start to the stop time, holding every recorded row (see
+    /// [`CoSimulation::run_into`] to stream them instead).
     pub fn run(
         &mut self,
         settings: &Settings,
         progress: &mut dyn FnMut(f64) -> bool,
     ) -> crate::Result<(Recording, Summary)> {
+        let mut rec = Recording {
+            columns: self.columns.clone(),
+            ..Default::default()
+        };
+        let summary = self.run_into(settings, &mut rec, progress)?;
+        Ok((rec, summary))
+    }
+
+    /// Step from the start to the stop time, handing each recorded row to `sink` as it is
+    /// taken (a [`record::CsvStream`] writes it and keeps nothing). `progress(t)` is called
+    /// after each step; when it returns false the run stops with an error (the instances
+    /// are freed on drop).
+    pub fn run_into(
+        &mut self,
+        settings: &Settings,
+        sink: &mut dyn RowSink,
+        progress: &mut dyn FnMut(f64) -> bool,
+    ) -> crate::Result<Summary> {
         let h = settings.step;
         if !(h > 0.0 && h.is_finite()) {
             return Err(Error::System(format!("step {h} s must be positive")));
         }
         let span = self.stop - self.start;
-        let n = (span / h).round() as usize;
-        if n == 0 || ((n as f64) * h - span).abs() > 1e-9 * span.max(1.0) {
-            return Err(Error::System(format!(
-                "the run from {} s to {} s is not a whole number of {h} s steps",
-                self.start, self.stop
-            )));
-        }
+        // A run that is no whole number of steps ends with one shorter step.
+        let whole = (span / h).round();
+        let (n, shortened) = if whole >= 1.0 && (whole * h - span).abs() <= 1e-9 * span.max(1.0) {
+            (whole as usize, false)
+        } else {
+            ((span / h).ceil() as usize, true)
+        };
+        let (start, stop) = (self.start, self.stop);
+        let time_at = |done: usize| {
+            if shortened && done == n {
+                stop
+            } else {
+                start + done as f64 * h
+            }
+        };
         let every = match settings.output_interval {
             None => 1,
             Some(dt) => {
@@ -349,14 +388,9 @@ impl CoSimulation {
             }
         };
         let t0 = Instant::now();
-        let mut rec = Recording {
-            columns: self.columns.clone(),
-            ..Default::default()
-        };
         let mut row = Vec::with_capacity(self.columns.len());
         self.sample(&mut row)?;
-        rec.times.push(self.start);
-        rec.rows.push(row.clone());
+        sink.push(self.start, &row)?;
         let mut summary = Summary {
             components: self.component_names.len(),
             connections: self.system.connections.len(),
@@ -370,7 +404,8 @@ impl CoSimulation {
         };
         for k in 0..n {
             let t = self.start + k as f64 * h;
-            let r = self.system.step(t, h, settings.algorithm)?;
+            let hk = if shortened && k + 1 == n { stop - t } else { h };
+            let r = self.system.step(t, hk, settings.algorithm)?;
             summary.iterations_total += r.iterations;
             summary.iterations_max = summary.iterations_max.max(r.iterations);
             summary.residual_max = summary.residual_max.max(r.residual);
@@ -380,15 +415,14 @@ impl CoSimulation {
             let done = k + 1;
             if done % every == 0 || done == n {
                 self.sample(&mut row)?;
-                rec.times.push(self.start + done as f64 * h);
-                rec.rows.push(row.clone());
+                sink.push(time_at(done), &row)?;
             }
-            let t = self.start + done as f64 * h;
+            let t = time_at(done);
             if !progress(t) {
                 return Err(Error::System(format!("interrupted at t = {t} s")));
             }
         }
         summary.run_wall_s = t0.elapsed().as_secs_f64();
-        Ok((rec, summary))
+        Ok(summary)
     }
 }
