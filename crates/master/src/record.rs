@@ -109,11 +109,14 @@ impl RowSink for RunningExtremes {
 }
 
 /// Rows written as CSV as they come (the header first), with the running extremes of
-/// every column; no row is held. `None` as the writer keeps the extremes only.
+/// every column; no row is held. `None` as the writer keeps the extremes only. Values are
+/// written in the shortest form that reads back to the same `f64` (`ryu`: `1e-5`, `0.0`),
+/// numbers need no quoting, so a row is formatted straight into one line buffer.
 pub struct CsvStream<W: std::io::Write> {
-    out: Option<csv::Writer<W>>,
+    out: Option<W>,
     extremes: RunningExtremes,
-    field: String,
+    line: Vec<u8>,
+    number: ryu::Buffer,
 }
 
 fn csv_error(e: impl std::fmt::Display) -> Error {
@@ -127,14 +130,16 @@ impl<W: std::io::Write> CsvStream<W> {
             Some(w) => {
                 let mut w = csv::Writer::from_writer(w);
                 w.write_record(headers(columns)).map_err(csv_error)?;
-                Some(w)
+                w.flush().map_err(csv_error)?;
+                Some(w.into_inner().map_err(csv_error)?)
             }
             None => None,
         };
         Ok(CsvStream {
             out,
             extremes: RunningExtremes::new(columns),
-            field: String::new(),
+            line: Vec::new(),
+            number: ryu::Buffer::new(),
         })
     }
 
@@ -156,13 +161,16 @@ impl<W: std::io::Write> RowSink for CsvStream<W> {
     fn push(&mut self, t: f64, row: &[f64]) -> crate::Result<()> {
         self.extremes.push(t, row)?;
         if let Some(w) = self.out.as_mut() {
-            use std::fmt::Write;
-            for v in std::iter::once(&t).chain(row) {
-                self.field.clear();
-                write!(self.field, "{v}").expect("writing to a String");
-                w.write_field(&self.field).map_err(csv_error)?;
+            self.line.clear();
+            for (k, &v) in std::iter::once(&t).chain(row).enumerate() {
+                if k > 0 {
+                    self.line.push(b',');
+                }
+                self.line
+                    .extend_from_slice(self.number.format(v).as_bytes());
             }
-            w.write_record(None::<&[u8]>).map_err(csv_error)?;
+            self.line.push(b'\n');
+            w.write_all(&self.line).map_err(csv_error)?;
         }
         Ok(())
     }
@@ -345,7 +353,55 @@ pub fn glob(pattern: &str, text: &str) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::glob;
+    use super::{Column, CsvStream, Recording, RowSink, glob};
+
+    #[test]
+    fn a_stream_writes_what_a_recording_holds_and_the_same_extremes() {
+        let columns = vec![
+            Column {
+                name: "a.x".into(),
+                unit: Some("m".into()),
+            },
+            Column {
+                name: "b.y".into(),
+                unit: None,
+            },
+        ];
+        let rows = [
+            (0.0, [1e-5, -0.0]),
+            (0.001, [-2.5, 3.0e12]),
+            (0.002, [f64::NAN, 1.0 / 3.0]),
+        ];
+        let mut rec = Recording {
+            columns: columns.clone(),
+            ..Default::default()
+        };
+        let mut stream = CsvStream::new(Some(Vec::new()), &columns).unwrap();
+        for (t, r) in &rows {
+            rec.push(*t, r).unwrap();
+            stream.push(*t, r).unwrap();
+        }
+        assert_eq!(stream.held_rows(), 0);
+        let bytes = stream.out.take().unwrap();
+        let ext = stream.finish().unwrap();
+        assert_eq!(ext.rows(), 3);
+        let (a, b) = (rec.extremes(), ext.extremes());
+        for (x, y) in a.iter().zip(&b) {
+            assert_eq!((x.min, x.max, x.peak_abs), (y.min, y.max, y.peak_abs));
+            assert!(x.last == y.last || (x.last.is_nan() && y.last.is_nan()));
+        }
+        // Every value reads back to the same bits.
+        let text = String::from_utf8(bytes).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next().unwrap(), "time_s,a.x [m],b.y");
+        for ((t, r), line) in rows.iter().zip(lines) {
+            let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            assert_eq!(v[0].to_bits(), t.to_bits());
+            for (got, want) in v[1..].iter().zip(r) {
+                assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()));
+            }
+        }
+    }
 
     #[test]
     fn glob_matches_runs_of_characters() {

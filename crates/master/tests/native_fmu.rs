@@ -224,6 +224,8 @@ fn a_ramp_is_followed_exactly_by_the_first_order_extrapolating_master_1e12() {
             step: h,
             algorithm: Algorithm::Jacobi,
             extrapolation: order,
+            // a.x[0] feeds b: not recorded by default.
+            outputs: vec!["a.x[0]".into(), "b.x[0]".into()],
             ..Settings::default()
         };
         let mut sim = CoSimulation::open(&ssp, &settings).unwrap();
