@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_bridge" guid="{43d7671a-cf9b-8e15-8e28-032a1a5527e4}" description="curvebridge track–bridge subsystem: route, track irregularity and a multi-span bridge on a curve (modal superposition), loaded by the wheel–rail forces of N wheelsets" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="curvebridge_bridge" guid="{16b0c8ae-3bf9-6006-ea22-8cab28ebc59c}" description="curvebridge track–bridge subsystem: route, track irregularity and a multi-span bridge on a curve (modal superposition), loaded by the wheel–rail forces of N wheelsets" generationTool="curvebridge-fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -3585,7 +3585,7 @@
     <ScalarVariable name="irregularity_class" valueReference="0" description="FRA class 1–6, 0 = no irregularity" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity_seed" valueReference="1" description="seed of the irregularity phases" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="irregularity_seed" valueReference="1" description="seed of the irregularity phases: its low 32 bits (irregularity_seed_high holds the rest)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="min_modes" valueReference="2" description="keep at least this many modes" causality="parameter" variability="fixed" initial="exact">
@@ -3593,6 +3593,9 @@
     </ScalarVariable>
     <ScalarVariable name="bridge_id" valueReference="0" description="which bridge of the inventory" causality="parameter" variability="fixed" initial="exact">
       <String start="R400"/>
+    </ScalarVariable>
+    <ScalarVariable name="irregularity_seed_high" valueReference="3" description="high 32 bits of the 64-bit irregularity seed (irregularity_seed holds the low 32)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -4343,750 +4346,750 @@
       <Unknown index="1179" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="436" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="437" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="438" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="439" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="440" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="441" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="442" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="443" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="444" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="445" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="446" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="447" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="448" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="449" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="450" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="451" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="452" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="453" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="454" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="455" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="456" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="457" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="458" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="459" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="460" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="461" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="462" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="463" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="464" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="465" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="466" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="467" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="468" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="469" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="470" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="471" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="472" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="473" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="474" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="475" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="476" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="477" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="478" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="479" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="480" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="481" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="482" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="483" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="484" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="485" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="486" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="487" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="488" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="489" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="490" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="491" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="492" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="493" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="494" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="495" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="496" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="497" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="498" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="499" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="500" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="501" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="502" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="503" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="504" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="505" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="506" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="507" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="508" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="509" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="510" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="511" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="512" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="513" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="514" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="515" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="516" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="517" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="518" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="519" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="520" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="521" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="522" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="523" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="524" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="525" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="526" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="527" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="528" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="529" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="530" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="531" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="532" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="533" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="534" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="535" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="536" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="537" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="538" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="539" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="540" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="541" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="542" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="543" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="544" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="545" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="546" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="547" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="548" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="549" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="550" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="551" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="552" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="553" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="554" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="555" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="556" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="557" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="558" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="559" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="560" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="561" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="562" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="563" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="564" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="565" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="566" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="567" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="568" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="569" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="570" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="571" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="572" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="573" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="574" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="575" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="576" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="577" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="578" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="579" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="580" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="581" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="582" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="583" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="584" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="585" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="586" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="587" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="588" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="589" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="590" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="591" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="592" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="593" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="594" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="595" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="596" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="597" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="598" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="599" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="600" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="601" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="602" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="603" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="604" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="605" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="606" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="607" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="608" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="609" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="610" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="611" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="612" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="613" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="614" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="615" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="616" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="617" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="618" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="619" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="620" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="621" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="622" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="623" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="624" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="625" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="626" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="627" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="628" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="629" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="630" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="631" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="632" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="633" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="634" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="635" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="636" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="637" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="638" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="639" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="640" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="641" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="642" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="643" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="644" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="645" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="646" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="647" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="648" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="649" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="650" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="651" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="652" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="653" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="654" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="655" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="656" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="657" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="658" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="659" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="660" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="661" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="662" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="663" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="664" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="665" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="666" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="667" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="668" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="669" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="670" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="671" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="672" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="673" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="674" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="675" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="676" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="677" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="678" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="679" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="680" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="681" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="682" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="683" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="684" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="685" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="686" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="687" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="688" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="689" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="690" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="691" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="692" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="693" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="694" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="695" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="696" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="697" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="698" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="699" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="700" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="701" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="702" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="703" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="704" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="705" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="706" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="707" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="708" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="709" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="710" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="711" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="712" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="713" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="714" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="715" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="716" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="717" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="718" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="719" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="720" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="721" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="722" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="723" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="724" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="725" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="726" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="727" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="728" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="729" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="730" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="731" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="732" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="733" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="734" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="735" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="736" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="737" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="738" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="739" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="740" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="741" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="742" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="743" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="744" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="745" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="746" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="747" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="748" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="749" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="750" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="751" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="752" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="753" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="754" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="755" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="756" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="757" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="758" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="759" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="760" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="761" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="762" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="763" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="764" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="765" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="766" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="767" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="768" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="769" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="770" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="771" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="772" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="773" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="774" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="775" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="776" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="777" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="778" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="779" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="780" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="781" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="782" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="783" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="784" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="785" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="786" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="787" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="788" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="789" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="790" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="791" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="792" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="793" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="794" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="795" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="796" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="797" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="798" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="799" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="800" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="801" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="802" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="803" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="804" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="805" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="806" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="807" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="808" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="809" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="810" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="811" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="812" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="813" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="814" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="815" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="816" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="817" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="818" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="819" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="820" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="821" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="822" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="823" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="824" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="825" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="826" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="827" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="828" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="829" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="830" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="831" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="832" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="833" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="834" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="835" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="836" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="837" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="838" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="839" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="840" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="841" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="842" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="843" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="844" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="845" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="846" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="847" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="848" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="849" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="850" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="851" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="852" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="853" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="854" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="855" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="856" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="857" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="858" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="859" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="860" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="861" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="862" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="863" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="864" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="865" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="866" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="867" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="868" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="869" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="870" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="871" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="872" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="873" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="874" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="875" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="876" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="877" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="878" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="879" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="880" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="881" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="882" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="883" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="884" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="885" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="886" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="887" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="888" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="889" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="890" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="891" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="892" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="893" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="894" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="895" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="896" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="897" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="898" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="899" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="900" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="901" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="902" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="903" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="904" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="905" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="906" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="907" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="908" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="909" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="910" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="911" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="912" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="913" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="914" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="915" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="916" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="917" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="918" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="919" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="920" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="921" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="922" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="923" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="924" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="925" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="926" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="927" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="928" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="929" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="930" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="931" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="932" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="933" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="934" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="935" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="936" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="937" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="938" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="939" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="940" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="941" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="942" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="943" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="944" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="945" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="946" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="947" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="948" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="949" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="950" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="951" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="952" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="953" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="954" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="955" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="956" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="957" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="958" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="959" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="960" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="961" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="962" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="963" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="964" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="965" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="966" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="967" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="968" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="969" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="970" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="971" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="972" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="973" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="974" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="975" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="976" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="977" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="978" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="979" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="980" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="981" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="982" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="983" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="984" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="985" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="986" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="987" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="988" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="989" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="990" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="991" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="992" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="993" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="994" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="995" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="996" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="997" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="998" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="999" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1000" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1001" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1002" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1003" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1004" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1005" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1006" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1007" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1008" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1009" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1010" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1011" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1012" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1013" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1014" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1015" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1016" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1017" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1018" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1019" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1020" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1021" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1022" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1023" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1024" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1025" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1026" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1027" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1028" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1029" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1030" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1031" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1032" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1033" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1034" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1035" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1036" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1037" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1038" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1039" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1040" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1041" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1042" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1043" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1044" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1045" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1046" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1047" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1048" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1049" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1050" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1051" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1052" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1053" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1054" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1055" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1056" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1057" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1058" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1059" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1060" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1061" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1062" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1063" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1064" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1065" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1066" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1067" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1068" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1069" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1070" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1071" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1072" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1073" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1074" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1075" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1076" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1077" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1078" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1079" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1080" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1081" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1082" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1083" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1084" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1085" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1086" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1087" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1088" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1089" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1090" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1091" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1092" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1093" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1094" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1095" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1096" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1097" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1098" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1099" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1100" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1101" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1102" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1103" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1104" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1105" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1106" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1107" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1108" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1109" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1110" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1111" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1112" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1113" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1114" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1115" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1116" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1117" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1118" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1119" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1120" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1121" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1122" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1123" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1124" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1125" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1126" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1127" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1128" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1129" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1130" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1131" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1132" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1133" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1134" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1135" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1136" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1137" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1138" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1139" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1140" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1141" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1142" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1143" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1144" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1145" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1146" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1147" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1148" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1149" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1150" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1151" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1152" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1153" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1154" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1155" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1156" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1157" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1158" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1159" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1160" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1161" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1162" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1163" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1164" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1165" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1166" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1167" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1168" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1169" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1170" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1171" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1172" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1173" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1174" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1175" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1176" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1177" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1178" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
-      <Unknown index="1179" dependencies="1 2 3 4 5 1180 1181 1182 1183"/>
+      <Unknown index="436" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="437" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="438" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="439" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="440" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="441" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="442" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="443" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="444" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="445" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="446" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="447" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="448" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="449" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="450" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="451" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="452" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="453" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="454" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="455" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="456" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="457" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="458" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="459" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="460" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="461" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="462" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="463" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="464" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="465" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="466" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="467" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="468" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="469" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="470" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="471" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="472" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="473" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="474" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="475" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="476" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="477" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="478" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="479" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="480" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="481" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="482" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="483" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="484" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="485" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="486" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="487" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="488" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="489" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="490" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="491" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="492" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="493" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="494" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="495" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="496" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="497" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="498" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="499" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="500" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="501" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="502" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="503" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="504" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="505" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="506" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="507" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="508" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="509" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="510" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="511" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="512" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="513" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="514" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="515" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="516" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="517" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="518" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="519" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="520" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="521" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="522" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="523" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="524" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="525" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="526" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="527" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="528" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="529" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="530" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="531" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="532" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="533" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="534" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="535" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="536" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="537" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="538" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="539" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="540" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="541" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="542" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="543" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="544" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="545" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="546" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="547" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="548" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="549" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="550" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="551" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="552" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="553" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="554" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="555" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="556" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="557" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="558" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="559" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="560" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="561" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="562" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="563" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="564" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="565" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="566" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="567" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="568" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="569" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="570" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="571" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="572" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="573" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="574" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="575" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="576" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="577" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="578" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="579" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="580" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="581" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="582" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="583" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="584" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="585" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="586" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="587" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="588" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="589" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="590" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="591" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="592" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="593" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="594" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="595" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="596" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="597" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="598" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="599" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="600" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="601" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="602" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="603" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="604" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="605" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="606" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="607" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="608" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="609" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="610" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="611" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="612" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="613" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="614" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="615" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="616" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="617" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="618" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="619" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="620" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="621" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="622" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="623" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="624" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="625" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="626" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="627" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="628" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="629" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="630" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="631" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="632" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="633" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="634" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="635" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="636" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="637" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="638" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="639" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="640" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="641" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="642" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="643" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="644" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="645" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="646" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="647" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="648" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="649" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="650" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="651" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="652" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="653" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="654" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="655" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="656" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="657" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="658" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="659" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="660" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="661" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="662" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="663" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="664" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="665" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="666" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="667" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="668" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="669" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="670" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="671" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="672" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="673" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="674" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="675" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="676" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="677" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="678" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="679" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="680" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="681" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="682" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="683" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="684" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="685" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="686" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="687" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="688" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="689" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="690" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="691" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="692" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="693" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="694" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="695" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="696" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="697" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="698" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="699" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="700" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="701" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="702" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="703" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="704" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="705" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="706" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="707" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="708" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="709" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="710" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="711" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="712" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="713" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="714" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="715" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="716" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="717" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="718" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="719" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="720" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="721" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="722" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="723" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="724" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="725" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="726" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="727" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="728" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="729" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="730" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="731" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="732" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="733" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="734" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="735" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="736" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="737" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="738" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="739" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="740" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="741" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="742" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="743" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="744" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="745" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="746" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="747" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="748" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="749" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="750" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="751" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="752" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="753" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="754" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="755" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="756" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="757" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="758" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="759" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="760" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="761" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="762" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="763" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="764" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="765" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="766" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="767" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="768" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="769" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="770" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="771" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="772" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="773" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="774" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="775" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="776" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="777" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="778" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="779" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="780" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="781" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="782" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="783" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="784" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="785" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="786" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="787" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="788" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="789" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="790" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="791" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="792" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="793" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="794" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="795" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="796" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="797" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="798" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="799" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="800" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="801" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="802" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="803" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="804" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="805" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="806" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="807" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="808" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="809" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="810" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="811" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="812" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="813" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="814" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="815" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="816" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="817" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="818" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="819" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="820" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="821" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="822" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="823" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="824" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="825" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="826" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="827" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="828" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="829" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="830" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="831" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="832" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="833" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="834" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="835" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="836" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="837" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="838" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="839" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="840" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="841" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="842" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="843" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="844" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="845" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="846" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="847" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="848" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="849" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="850" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="851" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="852" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="853" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="854" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="855" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="856" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="857" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="858" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="859" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="860" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="861" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="862" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="863" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="864" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="865" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="866" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="867" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="868" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="869" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="870" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="871" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="872" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="873" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="874" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="875" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="876" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="877" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="878" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="879" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="880" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="881" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="882" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="883" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="884" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="885" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="886" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="887" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="888" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="889" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="890" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="891" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="892" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="893" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="894" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="895" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="896" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="897" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="898" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="899" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="900" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="901" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="902" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="903" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="904" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="905" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="906" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="907" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="908" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="909" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="910" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="911" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="912" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="913" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="914" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="915" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="916" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="917" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="918" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="919" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="920" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="921" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="922" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="923" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="924" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="925" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="926" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="927" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="928" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="929" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="930" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="931" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="932" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="933" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="934" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="935" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="936" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="937" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="938" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="939" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="940" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="941" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="942" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="943" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="944" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="945" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="946" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="947" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="948" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="949" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="950" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="951" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="952" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="953" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="954" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="955" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="956" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="957" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="958" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="959" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="960" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="961" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="962" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="963" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="964" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="965" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="966" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="967" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="968" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="969" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="970" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="971" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="972" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="973" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="974" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="975" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="976" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="977" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="978" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="979" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="980" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="981" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="982" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="983" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="984" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="985" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="986" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="987" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="988" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="989" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="990" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="991" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="992" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="993" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="994" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="995" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="996" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="997" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="998" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="999" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1000" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1001" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1002" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1003" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1004" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1005" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1006" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1007" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1008" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1009" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1010" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1011" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1012" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1013" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1014" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1015" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1016" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1017" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1018" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1019" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1020" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1021" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1022" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1023" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1024" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1025" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1026" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1027" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1028" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1029" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1030" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1031" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1032" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1033" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1034" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1035" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1036" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1037" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1038" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1039" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1040" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1041" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1042" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1043" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1044" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1045" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1046" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1047" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1048" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1049" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1050" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1051" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1052" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1053" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1054" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1055" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1056" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1057" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1058" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1059" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1060" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1061" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1062" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1063" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1064" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1065" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1066" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1067" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1068" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1069" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1070" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1071" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1072" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1073" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1074" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1075" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1076" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1077" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1078" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1079" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1080" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1081" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1082" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1083" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1084" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1085" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1086" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1087" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1088" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1089" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1090" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1091" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1092" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1093" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1094" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1095" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1096" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1097" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1098" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1099" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1100" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1101" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1102" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1103" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1104" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1105" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1106" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1107" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1108" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1109" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1110" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1111" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1112" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1113" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1114" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1115" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1116" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1117" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1118" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1119" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1120" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1121" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1122" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1123" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1124" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1125" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1126" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1127" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1128" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1129" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1130" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1131" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1132" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1133" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1134" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1135" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1136" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1137" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1138" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1139" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1140" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1141" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1142" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1143" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1144" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1145" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1146" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1147" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1148" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1149" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1150" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1151" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1152" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1153" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1154" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1155" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1156" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1157" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1158" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1159" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1160" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1161" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1162" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1163" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1164" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1165" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1166" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1167" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1168" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1169" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1170" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1171" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1172" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1173" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1174" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1175" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1176" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1177" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1178" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
+      <Unknown index="1179" dependencies="1 2 3 4 5 1180 1181 1182 1183 1184"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -34,8 +34,10 @@ use crate::config::{IrregularityLayout, StudyConfig};
 use crate::inventory::InventoryRow;
 
 /// Version of this set-up, part of every study fingerprint (results of another set-up are
-/// never mixed into a folder).
-pub const SETUP_VERSION: u32 = 3;
+/// never mixed into a folder). Version 4: the sample is drawn from the case's whole 64-bit
+/// seed (before, from its low 32 bits, sign-extended), so every sample differs from
+/// version 3's.
+pub const SETUP_VERSION: u32 = 4;
 
 /// The sample's own coordinate at every bridge's first abutment (m), layout `abutment`:
 /// far enough into the sample that the whole run (the train's rear starts about 530 m

@@ -9,7 +9,8 @@
 //! Variables (`curvebridge_cosim::Subsystem`), j = wheelset 0-based, i = span / pier:
 //! parameters `speed_kmh`, `damping_ratio`, `mode_cutoff_hz`, `irregularity_fade_start_m`,
 //! `irregularity_fade_m` (Real), `irregularity_class` (0 = none), `irregularity_seed`,
-//! `min_modes` (Integer), `bridge_id` (String); inputs `wheelset[j].s`, `.Fy`, `.Fz`,
+//! `min_modes`, `irregularity_seed_high` (Integer: the 64-bit seed is `irregularity_seed`'s
+//! 32 bits below `irregularity_seed_high`'s), `bridge_id` (String); inputs `wheelset[j].s`, `.Fy`, `.Fz`,
 //! `.Mx`, `.reads_rails` (0: the wheelset's rail outputs are not computed and keep their
 //! last values; start value 1); outputs `wheelset[j].rail_y`, `.rail_z`, `.rail_roll`,
 //! `.rail_vy`, `.rail_vz`, `.rail_vroll`, `.curvature`, `.cant`, and per span `span[i].midspan_lateral_disp`,
@@ -32,7 +33,7 @@ mod rails;
 mod state;
 mod variables;
 
-pub use variables::vr;
+pub use variables::{seed_parts, vr};
 
 use crate::filter::{Butterworth4, FilterState};
 use crate::modes::BridgeModes;
@@ -48,7 +49,7 @@ pub const RAIL_SEMI_SPACING_M: f64 = 0.75;
 /// Wavelength band of generated irregularity (m): 1–50 m (docs/references.md §2.3).
 pub const IRREGULARITY_BAND_M: (f64, f64) = (1.0, 50.0);
 const TAG: [u8; 4] = *b"CBBR";
-const VERSION: u32 = 4;
+const VERSION: u32 = 5;
 /// Names of the per-wheelset inputs and outputs. `reads_rails` (the train's output of
 /// the same name): 1 when the train reads the wheelset's rail outputs in the coming step,
 /// 0 when it does not (its vehicle waits before the dynamic window or is done with it),
@@ -130,7 +131,8 @@ pub struct BridgeSubsystem {
     fade_start_m: f64,
     fade_m: f64,
     irr_class: i32,
-    irr_seed: i32,
+    /// The whole 64-bit seed of the irregularity phases.
+    irr_seed: u64,
     irr_template: Option<IrregularityParams>,
     irr_cache: Option<std::sync::Arc<crate::IrregularityCache>>,
     bridge_id: String,
@@ -267,6 +269,14 @@ impl BridgeSubsystem {
     /// class and seed parameters override the template's.
     pub fn set_irregularity_template(&mut self, p: Option<IrregularityParams>) {
         self.irr_template = p;
+    }
+
+    /// The irregularity of an in-process run: the template with its class and whole 64-bit
+    /// seed, which become the class and seed parameters too (what an FMU would be given).
+    pub fn set_irregularity(&mut self, p: IrregularityParams) {
+        self.irr_class = i32::from(p.class);
+        self.irr_seed = p.seed;
+        self.irr_template = Some(p);
     }
 
     /// Take the irregularity sample from `cache` (shared with other runs of equal

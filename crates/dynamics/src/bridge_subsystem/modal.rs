@@ -161,7 +161,7 @@ impl BridgeSubsystem {
                 ..IrregularityParams::default()
             });
             p.class = self.irr_class as u8;
-            p.seed = self.irr_seed as u64;
+            p.seed = self.irr_seed;
             p.length_m = p.length_m.max(hi - lo.min(0.0)).max(1.0);
             // An FMU initialises again whenever a value is set in initialization mode: the
             // sample of the last build serves when its parameters are the same (it is

@@ -108,7 +108,7 @@ impl BridgeSubsystem {
             .f64(self.fade_start_m)
             .f64(self.fade_m);
         w.i32(self.irr_class)
-            .i32(self.irr_seed)
+            .u64(self.irr_seed)
             .i32(self.modal.min_modes as i32)
             .str(&self.bridge_id);
     }
@@ -127,7 +127,7 @@ impl BridgeSubsystem {
     /// values is known.
     fn read_rest(&mut self, r: &mut StateReader, built: bool, n: usize) -> Result<()> {
         let params = (r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?);
-        let ints = (r.i32()?, r.i32()?, r.i32()?);
+        let ints = (r.i32()?, r.u64()?, r.i32()?);
         let id = r.string()?;
         r.finish()?;
         if built && self.built.is_none() {

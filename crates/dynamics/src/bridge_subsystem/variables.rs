@@ -17,10 +17,12 @@ use curvebridge_cosim::{
 pub mod vr {
     /// Integer `irregularity_class`: FRA class 1–6, 0 = none.
     pub const IRREGULARITY_CLASS: u32 = 0;
-    /// Integer `irregularity_seed`.
+    /// Integer `irregularity_seed`: the low 32 bits of the 64-bit seed (as an Int32's bits).
     pub const IRREGULARITY_SEED: u32 = 1;
     /// Integer `min_modes`.
     pub const MIN_MODES: u32 = 2;
+    /// Integer `irregularity_seed_high`: the high 32 bits of the 64-bit seed.
+    pub const IRREGULARITY_SEED_HIGH: u32 = 3;
     /// String `bridge_id`.
     pub const BRIDGE_ID: u32 = 0;
 }
@@ -47,6 +49,33 @@ pub(super) enum RealRole {
     Output(usize, usize),
     /// (slot, peak?) into the monitor value arrays.
     Monitor(usize, bool),
+}
+
+/// The two Int32 parameters that carry a 64-bit irregularity seed exactly: the seed's low 32
+/// bits (`irregularity_seed`) and its high 32 bits (`irregularity_seed_high`), each as the
+/// bits of an Int32. A seed below 2³¹ is `irregularity_seed` alone.
+pub fn seed_parts(seed: u64) -> (i32, i32) {
+    (seed_low(seed), seed_high(seed))
+}
+
+/// `irregularity_seed`'s value for `seed`.
+fn seed_low(seed: u64) -> i32 {
+    seed as u32 as i32
+}
+
+/// `irregularity_seed_high`'s value for `seed`.
+fn seed_high(seed: u64) -> i32 {
+    (seed >> 32) as u32 as i32
+}
+
+/// `seed` with its low 32 bits replaced by the bits of `low`.
+fn seed_with_low(seed: u64, low: i32) -> u64 {
+    (seed & !0xFFFF_FFFF) | u64::from(low as u32)
+}
+
+/// `seed` with its high 32 bits replaced by the bits of `high`.
+fn seed_with_high(seed: u64, high: i32) -> u64 {
+    (seed & 0xFFFF_FFFF) | (u64::from(high as u32) << 32)
 }
 
 pub(super) fn default_speed() -> Speed {
@@ -158,7 +187,7 @@ pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<
         (
             "irregularity_seed",
             Start::Integer(1),
-            "seed of the irregularity phases",
+            "seed of the irregularity phases: its low 32 bits (irregularity_seed_high holds the rest)",
         ),
         (
             "min_modes",
@@ -169,6 +198,11 @@ pub(super) fn table(n_ws: usize, max_spans: usize, bridge_id: &str) -> VarTable<
             "bridge_id",
             Start::String(bridge_id.to_string()),
             "which bridge of the inventory",
+        ),
+        (
+            "irregularity_seed_high",
+            Start::Integer(0),
+            "high 32 bits of the 64-bit irregularity seed (irregularity_seed holds the low 32)",
         ),
     ] {
         t.other_parameter(name, start, desc);
@@ -281,7 +315,8 @@ impl Subsystem for BridgeSubsystem {
                         reason: format!("{x} is not 0 (none) or an FRA class 1–6"),
                     });
                 }
-                vr::IRREGULARITY_SEED => self.irr_seed = x,
+                vr::IRREGULARITY_SEED => self.irr_seed = seed_with_low(self.irr_seed, x),
+                vr::IRREGULARITY_SEED_HIGH => self.irr_seed = seed_with_high(self.irr_seed, x),
                 vr::MIN_MODES if x >= 1 => self.modal.min_modes = x as usize,
                 vr::MIN_MODES => {
                     return Err(SubsystemError::InvalidValue {
@@ -300,7 +335,8 @@ impl Subsystem for BridgeSubsystem {
         for (&r, o) in vr.iter().zip(values.iter_mut()) {
             *o = match r {
                 vr::IRREGULARITY_CLASS => self.irr_class,
-                vr::IRREGULARITY_SEED => self.irr_seed,
+                vr::IRREGULARITY_SEED => seed_low(self.irr_seed),
+                vr::IRREGULARITY_SEED_HIGH => seed_high(self.irr_seed),
                 vr::MIN_MODES => self.modal.min_modes as i32,
                 _ => return Err(SubsystemError::UnknownValueReference(r)),
             };

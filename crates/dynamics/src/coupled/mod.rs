@@ -22,7 +22,7 @@ mod step;
 pub use output::{HistoryChannel, MonitorPeak, SimulationOutput, SimulationResult};
 
 use crate::DynamicsError;
-use crate::bridge_subsystem::{self, BridgeSubsystem, TrackGeometry};
+use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry};
 use crate::modes::BridgeModes;
 use crate::settings::{RunPlan, SolverSettings, Speed};
 use crate::train_subsystem::TrainSubsystem;
@@ -172,17 +172,8 @@ fn subsystems(
         }
     }
     if let Some(irr) = &case.irregularity {
-        bridge.set_irregularity_template(Some(irr.clone()));
+        bridge.set_irregularity(irr.clone());
         bridge.set_irregularity_cache(opts.irregularity_cache.clone());
-        bridge
-            .set_integer(
-                &[
-                    bridge_subsystem::vr::IRREGULARITY_CLASS,
-                    bridge_subsystem::vr::IRREGULARITY_SEED,
-                ],
-                &[irr.class as i32, irr.seed as i32],
-            )
-            .map_err(sub_err)?;
     }
     Ok((bridge, train, plan))
 }

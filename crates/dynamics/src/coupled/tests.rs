@@ -255,3 +255,86 @@ fn generic_iterative_master_matches_in_process_loop_1pct() {
         want_l.min
     );
 }
+
+/// The rail outputs of wheelset 0 at chainage `s` (no load) after one step of a bridge
+/// subsystem that is set up but not yet initialised; the sample covers the next second
+/// of wheelset 0's run from `s` only, so it keeps the template's length.
+fn rails_at(mut b: BridgeSubsystem, plan: &RunPlan, s: f64) -> Vec<f64> {
+    for &(name, x) in &plan.bridge {
+        curvebridge_cosim::set_real_by_name(&mut b, name, x).unwrap();
+    }
+    b.set_wheelset(0, s, 0.0, 0.0, 0.0);
+    b.setup(0.0, Some(1.0)).unwrap();
+    b.initialize().unwrap();
+    b.do_step(0.0, 1e-3).unwrap();
+    b.wheelset_outputs(0).to_vec()
+}
+
+#[test]
+fn a_64_bit_seed_draws_its_own_sample_in_process_and_through_the_two_int32_parameters() {
+    // A study seed is a whole u64 (study's bridge_seed). Both ways into the bridge, the
+    // in-process run and an FMU's two Int32 parameters (irregularity_seed = low 32 bits,
+    // irregularity_seed_high = high 32 bits), must draw the sample of that u64 — the one
+    // `Irregularity::generate` gives — and not that of its low 32 bits.
+    let seed = 0xDEAD_BEEF_8765_4321_u64; // bit 31 set: the sign-extension case
+    let (mut c, o) = small(60.0, Some(5));
+    c.irregularity.as_mut().unwrap().seed = seed;
+    let modes = modes_of(&c, &o).unwrap();
+    let (inproc, train, plan) = subsystems(&c, &o, modes.clone()).unwrap();
+    let n = train.n_wheelsets();
+    let geometry = o.geometry.clone().unwrap();
+    // 190 m: past the fade-in (160–180 m), before the bridge (200 m): irregularity only.
+    let s = 190.0;
+    let fade_end = plan
+        .bridge
+        .iter()
+        .find(|(name, _)| *name == "irregularity_fade_start_m")
+        .unwrap()
+        .1
+        + o.settings.irregularity_fade_m;
+    assert!(fade_end < s && s < 200.0);
+
+    let mut fmu = BridgeSubsystem::with_modes(geometry.clone(), modes.clone(), n);
+    let template = c.irregularity.clone().unwrap();
+    fmu.set_irregularity_template(Some(IrregularityParams {
+        seed: 7,
+        ..template.clone()
+    }));
+    let (lo, hi) = crate::bridge_subsystem::seed_parts(seed);
+    use crate::bridge_subsystem::vr;
+    fmu.set_integer(
+        &[
+            vr::IRREGULARITY_CLASS,
+            vr::IRREGULARITY_SEED,
+            vr::IRREGULARITY_SEED_HIGH,
+        ],
+        &[5, lo, hi],
+    )
+    .unwrap();
+    let mut back = [0; 2];
+    fmu.get_integer(
+        &[vr::IRREGULARITY_SEED, vr::IRREGULARITY_SEED_HIGH],
+        &mut back,
+    )
+    .unwrap();
+    assert_eq!(
+        (u64::from(back[1] as u32) << 32) | u64::from(back[0] as u32),
+        seed
+    );
+
+    let truncated = {
+        let mut b = BridgeSubsystem::with_modes(geometry, modes, n);
+        b.set_irregularity(IrregularityParams {
+            seed: seed as i32 as u64,
+            ..template.clone()
+        });
+        rails_at(b, &plan, s)
+    };
+    let a = rails_at(inproc, &plan, s);
+    let f = rails_at(fmu, &plan, s);
+    assert_eq!(a, f, "in process and through the FMU parameters");
+    assert_ne!(a, truncated, "the low 32 bits alone draw another sample");
+    // The lateral rail output is the alignment of the sample drawn from the whole seed.
+    let want = curvebridge_track::Irregularity::generate(&template).unwrap();
+    assert_eq!(a[1], want.at(s).alignment);
+}
