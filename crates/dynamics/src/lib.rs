@@ -21,6 +21,7 @@
 pub mod bridge_subsystem;
 pub mod contact;
 pub mod coupled;
+pub mod error;
 pub mod filter;
 pub mod irregularity_cache;
 pub(crate) mod linalg;
@@ -36,15 +37,9 @@ pub use coupled::{
     HistoryChannel, MonitorPeak, RunOptions, SimulationCase, SimulationOutput, SimulationResult,
     simulate, simulate_with,
 };
+pub use error::DynamicsError;
 pub use irregularity_cache::IrregularityCache;
 pub use modes::{AnalyticBeam, BridgeModes};
 pub use settings::{RunPlan, SolverSettings, Speed};
 pub use train_subsystem::TrainSubsystem;
 pub use vehicle::{Consist, SafetyPeaks, VehicleParams};
-
-/// Errors of vehicle input and simulation.
-#[derive(Debug, thiserror::Error)]
-pub enum DynamicsError {
-    #[error("{0}")]
-    Invalid(String),
-}

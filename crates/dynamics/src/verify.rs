@@ -75,7 +75,7 @@ fn vr(s: &dyn Subsystem, name: &str) -> u32 {
 }
 
 fn e(err: SubsystemError) -> DynamicsError {
-    DynamicsError::Invalid(err.to_string())
+    DynamicsError::Subsystem(err)
 }
 
 /// A bridge subsystem over `modes` on straight level track, carrying one wheelset.

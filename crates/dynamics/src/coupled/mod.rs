@@ -143,7 +143,10 @@ fn modes_of(case: &SimulationCase, opts: &RunOptions) -> Result<BridgeModes, Dyn
     }
     curvebridge_bridge::modal_basis(&case.bridge, &opts.route, &opts.settings.modal)
         .map(BridgeModes::Fe)
-        .map_err(|e| DynamicsError::Invalid(format!("bridge '{}': {e}", case.bridge.id)))
+        .map_err(|source| DynamicsError::Bridge {
+            id: case.bridge.id.clone(),
+            source,
+        })
 }
 
 /// The two subsystems of a run over `modes`, their parameters set from the run plan

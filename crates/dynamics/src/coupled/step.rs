@@ -12,7 +12,7 @@ use crate::vehicle::RailInput;
 use curvebridge_cosim::Subsystem;
 
 pub(super) fn sub_err(e: curvebridge_cosim::SubsystemError) -> DynamicsError {
-    DynamicsError::Invalid(e.to_string())
+    DynamicsError::Subsystem(e)
 }
 
 /// The two subsystems of a run and the coupling iteration's working state.

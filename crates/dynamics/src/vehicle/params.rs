@@ -189,8 +189,7 @@ fn check_suspension(o: &str, name: &str, s: &SuspensionParams) -> Result<(), Dyn
 impl VehicleParams {
     /// Parse and check a vehicle TOML; `origin` names the file in errors.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, DynamicsError> {
-        let p: VehicleParams = toml::from_str(text)
-            .map_err(|e| DynamicsError::Invalid(format!("{origin}: {}", e.to_string().trim())))?;
+        let p: VehicleParams = toml::from_str(text).map_err(|e| DynamicsError::toml(origin, e))?;
         p.validate(origin)?;
         Ok(p)
     }
@@ -411,8 +410,7 @@ impl Consist {
         origin: &str,
         base_dir: Option<&std::path::Path>,
     ) -> Result<Consist, DynamicsError> {
-        let f: ConsistFile = toml::from_str(text)
-            .map_err(|e| DynamicsError::Invalid(format!("{origin}: {}", e.to_string().trim())))?;
+        let f: ConsistFile = toml::from_str(text).map_err(|e| DynamicsError::toml(origin, e))?;
         non_negative(origin, "coupler_gap_m", f.coupler_gap_m)?;
         let mut vehicles = Vec::new();
         for (i, e) in f.entries.iter().enumerate() {
@@ -458,8 +456,10 @@ impl Consist {
 
     /// Read a consist file.
     pub fn from_file(path: &std::path::Path) -> Result<Consist, DynamicsError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| DynamicsError::Invalid(format!("cannot read {}: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path).map_err(|source| DynamicsError::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
         Self::from_toml_str(&text, &path.display().to_string(), path.parent())
     }
 
