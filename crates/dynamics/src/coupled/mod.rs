@@ -22,7 +22,7 @@ mod step;
 pub use output::{HistoryChannel, MonitorPeak, SimulationOutput, SimulationResult};
 
 use crate::DynamicsError;
-use crate::bridge_subsystem::{self, BridgeSubsystem, TrackGeometry};
+use crate::bridge_subsystem::{BridgeSubsystem, TrackGeometry};
 use crate::modes::BridgeModes;
 use crate::settings::{RunPlan, SolverSettings, Speed};
 use crate::train_subsystem::TrainSubsystem;
@@ -143,7 +143,10 @@ fn modes_of(case: &SimulationCase, opts: &RunOptions) -> Result<BridgeModes, Dyn
     }
     curvebridge_bridge::modal_basis(&case.bridge, &opts.route, &opts.settings.modal)
         .map(BridgeModes::Fe)
-        .map_err(|e| DynamicsError::Invalid(format!("bridge '{}': {e}", case.bridge.id)))
+        .map_err(|source| DynamicsError::Bridge {
+            id: case.bridge.id.clone(),
+            source,
+        })
 }
 
 /// The two subsystems of a run over `modes`, their parameters set from the run plan
@@ -175,17 +178,8 @@ fn subsystems(
             .map_err(sub_err)?;
     }
     if let Some(irr) = &case.irregularity {
-        bridge.set_irregularity_template(Some(irr.clone()));
+        bridge.set_irregularity(irr.clone());
         bridge.set_irregularity_cache(opts.irregularity_cache.clone());
-        bridge
-            .set_integer(
-                &[
-                    bridge_subsystem::vr::IRREGULARITY_CLASS,
-                    bridge_subsystem::vr::IRREGULARITY_SEED,
-                ],
-                &[irr.class as i32, irr.seed as i32],
-            )
-            .map_err(sub_err)?;
     }
     Ok((bridge, train, plan))
 }
