@@ -2,13 +2,13 @@
 """Accuracy and cost of `curvebridge cosim` on the shipped system against the
 communication step (docs/cosim.md, "Any communication step").
 
-    python3 scripts/comm_step_table.py BIN FMU_DIR [--steps 1,2,5,10,20] [--runs 1]
+    python3 scripts/comm_step_table.py BIN FMU_DIR [--steps 1,2,5,10,20] [--masters 0,1,2,3] [--runs 1]
 
 FMU_DIR is what `curvebridge fmu --out FMU_DIR` wrote (system.ssp, bridge.fmu). The
 reference is `curvebridge simulate` of the same case (the R400 row of the bridge FMU's
 resources/bridges.json as a one-row inventory, 80 km/h, FRA class 5, seed 1, dt 1 ms).
-For every step and master (Jacobi with quadratic input extrapolation, Jacobi without input
-derivatives, the iterative master) it prints the worst deviation of the bridge's peak
+For every step and master (Jacobi with quadratic, linear and no input extrapolation, the
+iterative master) it prints the worst deviation of the bridge's peak
 displacements and the train's safety peaks from simulate's, of the bridge's peak deck
 accelerations from those of the iterative master at 1 ms (simulate filters them with a
 zero-phase low-pass after the run, the FMU with a causal one while running), and the
@@ -20,7 +20,6 @@ import csv
 import json
 import resource
 import subprocess
-import sys
 import tempfile
 import time
 import zipfile
