@@ -1,6 +1,7 @@
 //! FMU packaging (FMI 2.0.5 §2.3): a zip archive, deflate only, holding
-//! `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`, `resources/` and
-//! `documentation/`. Entries get a fixed timestamp, so the same inputs give the same bytes.
+//! `modelDescription.xml`, one binary per platform (`binaries/linux64/<modelIdentifier>.so`,
+//! `binaries/win64/<modelIdentifier>.dll`), `resources/`, `documentation/` and the icon
+//! `model.png`. Entries get a fixed timestamp, so the same inputs give the same bytes.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -9,42 +10,124 @@ use zip::write::SimpleFileOptions;
 
 use crate::{Error, Result};
 
+/// A platform an FMU can carry a binary for (x86-64 only).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Platform {
+    Linux64,
+    Win64,
+}
+
+impl Platform {
+    /// Every platform, in the order they are packed.
+    pub const ALL: [Platform; 2] = [Platform::Linux64, Platform::Win64];
+
+    /// The platform this code was built for.
+    pub const HOST: Platform = if cfg!(windows) {
+        Platform::Win64
+    } else {
+        Platform::Linux64
+    };
+
+    /// The FMI 2.0 directory under `binaries/` (FMI 2.0.5 §2.3).
+    pub fn fmi2_dir(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+        }
+    }
+
+    /// The FMI 3.0 platform tuple under `binaries/` (FMI 3.0 §2.5.1.1).
+    pub fn fmi3_dir(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-linux",
+            Platform::Win64 => "x86_64-windows",
+        }
+    }
+
+    /// The extension of a shared library.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
+        }
+    }
+
+    /// The Rust target that builds its binaries.
+    pub fn rust_target(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-unknown-linux-gnu",
+            Platform::Win64 => "x86_64-pc-windows-gnu",
+        }
+    }
+
+    /// The file name of the cdylib of crate `krate_file` (its name with `_`), as cargo
+    /// writes it for this platform.
+    pub fn library_file(self, krate_file: &str) -> String {
+        match self {
+            Platform::Linux64 => format!("lib{krate_file}.so"),
+            Platform::Win64 => format!("{krate_file}.dll"),
+        }
+    }
+
+    /// Parse a platform name: the FMI 2.0 or FMI 3.0 directory name, or `linux`/`windows`.
+    pub fn parse(s: &str) -> Option<Platform> {
+        Platform::ALL.into_iter().find(|p| {
+            s == p.fmi2_dir()
+                || s == p.fmi3_dir()
+                || s == (if *p == Platform::Linux64 { "linux" } else { "windows" })
+        })
+    }
+}
+
+/// One binary of an FMU: its platform and the built library.
+#[derive(Debug, Clone)]
+pub struct PlatformBinary {
+    pub platform: Platform,
+    pub path: PathBuf,
+}
+
 /// What goes into one FMU.
 #[derive(Debug, Clone)]
 pub struct FmuContents<'a> {
     pub model_identifier: &'a str,
     pub model_description: &'a str,
-    /// The built cdylib, copied to `binaries/linux64/<modelIdentifier>.so`.
-    pub binary: &'a [u8],
+    /// The built cdylibs: `binaries/<platform dir>/<modelIdentifier>.<so|dll>`, the
+    /// directory a name from [`Platform::fmi2_dir`] or [`Platform::fmi3_dir`].
+    pub binaries: Vec<(&'a str, Platform, Vec<u8>)>,
     /// Files under `resources/` (relative path, bytes).
     pub resources: Vec<(String, Vec<u8>)>,
     /// Files under `documentation/` (relative path, bytes); should hold `index.html`.
     pub documentation: Vec<(String, Vec<u8>)>,
+    /// `model.png` at the archive root (the FMI 2.0 icon convention, §2.3), if any.
+    pub icon: Option<&'a [u8]>,
 }
 
-/// Write an `.fmu` archive (FMI 2.0: the binary in `binaries/linux64/`).
+/// Write an `.fmu` archive.
 pub fn write_fmu(path: &Path, c: &FmuContents<'_>) -> Result<()> {
-    write_fmu_for(path, "linux64", c)
-}
-
-/// Write an `.fmu` archive with the binary in `binaries/<platform>/` (FMI 3.0 names the
-/// platform `x86_64-linux`).
-pub fn write_fmu_for(path: &Path, platform: &str, c: &FmuContents<'_>) -> Result<()> {
     let file = std::fs::File::create(path).map_err(|e| Error::io("create", path, e))?;
     let mut zip = zip::ZipWriter::new(std::io::BufWriter::new(file));
     let deflate = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let mut entries: Vec<(String, &[u8])> = vec![
-        (
-            "modelDescription.xml".into(),
-            c.model_description.as_bytes(),
-        ),
-        (
-            format!("binaries/{platform}/{}.so", c.model_identifier),
-            c.binary,
-        ),
-    ];
+    let mut entries: Vec<(String, &[u8], bool)> = vec![(
+        "modelDescription.xml".into(),
+        c.model_description.as_bytes(),
+        false,
+    )];
+    if let Some(icon) = c.icon {
+        entries.push(("model.png".into(), icon, false));
+    }
+    for (dir, platform, bytes) in &c.binaries {
+        entries.push((
+            format!(
+                "binaries/{dir}/{}.{}",
+                c.model_identifier,
+                platform.extension()
+            ),
+            bytes,
+            true,
+        ));
+    }
     for (dir, files) in [
         ("resources", &c.resources),
         ("documentation", &c.documentation),
@@ -53,11 +136,11 @@ pub fn write_fmu_for(path: &Path, platform: &str, c: &FmuContents<'_>) -> Result
             if name.contains('\\') || name.starts_with('/') || name.split('/').any(|p| p == "..") {
                 return Err(Error::ArchivePath(format!("{dir}/{name}")));
             }
-            entries.push((format!("{dir}/{name}"), bytes));
+            entries.push((format!("{dir}/{name}"), bytes, false));
         }
     }
-    for (name, bytes) in entries {
-        let opts = if name.ends_with(".so") {
+    for (name, bytes, executable) in entries {
+        let opts = if executable {
             deflate.unix_permissions(0o755)
         } else {
             deflate
@@ -80,11 +163,21 @@ pub struct Packed {
     pub model_description: crate::ModelDescription,
 }
 
+/// What an FMU is packed with besides its model: the binaries (one of them for the
+/// platform this runs on, which is loaded and checked), the documentation's about text
+/// and the icon.
+#[derive(Debug, Clone, Copy)]
+pub struct Extras<'a> {
+    pub binaries: &'a [PlatformBinary],
+    pub about_html: &'a str,
+    pub icon: Option<&'a [u8]>,
+}
+
 /// Build one FMU: write `resources` into a scratch directory, build the model from it
 /// with the FMU's own [`crate::Constructor`] (so the XML and GUID are those the binary
 /// computes at `fmi2Instantiate`), generate modelDescription.xml and
-/// documentation/index.html, zip everything with `binary`, and check that the binary
-/// instantiates with that GUID and those resources.
+/// documentation/index.html, zip everything with `binary` (this platform's), and check
+/// that the binary instantiates with that GUID and those resources.
 pub fn build_fmu(
     out_dir: &Path,
     construct: crate::Constructor,
@@ -92,12 +185,36 @@ pub fn build_fmu(
     binary_path: &Path,
     about_html: &str,
 ) -> Result<Packed> {
+    let binaries = [PlatformBinary {
+        platform: Platform::HOST,
+        path: binary_path.to_path_buf(),
+    }];
+    build_fmu_with(
+        out_dir,
+        construct,
+        resources,
+        &Extras {
+            binaries: &binaries,
+            about_html,
+            icon: None,
+        },
+    )
+}
+
+/// [`build_fmu`] with binaries for several platforms and an icon.
+pub fn build_fmu_with(
+    out_dir: &Path,
+    construct: crate::Constructor,
+    resources: Vec<(String, Vec<u8>)>,
+    extras: &Extras<'_>,
+) -> Result<Packed> {
     let fmi2 = Version {
         scratch_prefix: "curvebridge-fmu",
-        platform: "linux64",
+        platform_dir: Platform::fmi2_dir,
         check: check_binary,
     };
-    let (path, model_description) = pack(&fmi2, out_dir, construct, resources, binary_path, |m| {
+    let about_html = extras.about_html;
+    let (path, model_description) = pack(&fmi2, out_dir, construct, resources, extras, |m| {
         let md = crate::model_description::generate(&m.info, m.subsystem.as_ref())?;
         let doc =
             crate::documentation::index_html(&m.info, m.subsystem.as_ref(), &md.guid, about_html);
@@ -110,44 +227,60 @@ pub fn build_fmu(
 }
 
 /// What packing differs in between FMI versions: the scratch directory's name, the
-/// platform directory of the binary, and the check that the built binary instantiates
+/// directory of a platform's binary, and the check that the built binary instantiates
 /// with a model description's identity (GUID or instantiation token) and resources.
 pub struct Version {
     pub scratch_prefix: &'static str,
-    pub platform: &'static str,
+    pub platform_dir: fn(Platform) -> &'static str,
     pub check: fn(&Path, &str, &Path) -> Result<()>,
 }
 
 /// Pack one FMU of either version: build the model in a scratch directory
 /// ([`with_scratch_model`]), let `describe` write its model description — (XML, identity,
-/// documentation page) and the version's own description `D` —, check the binary against
-/// it, and zip everything into `out_dir/<modelIdentifier>.fmu`.
+/// documentation page) and the version's own description `D` —, check this platform's
+/// binary against it, and zip everything into `out_dir/<modelIdentifier>.fmu`.
 pub fn pack<D>(
     version: &Version,
     out_dir: &Path,
     construct: crate::Constructor,
     resources: Vec<(String, Vec<u8>)>,
-    binary_path: &Path,
+    extras: &Extras<'_>,
     describe: impl FnOnce(&crate::Model) -> Result<((String, String, String), D)>,
 ) -> Result<(PathBuf, D)> {
+    let host = extras
+        .binaries
+        .iter()
+        .find(|b| b.platform == Platform::HOST)
+        .ok_or_else(|| Error::Binary {
+            path: out_dir.to_path_buf(),
+            problem: format!(
+                "no binary for {}, the platform the FMU is checked on",
+                Platform::HOST.fmi2_dir()
+            ),
+        })?;
     with_scratch_model(
         version.scratch_prefix,
         construct,
         &resources,
         |scratch, model| {
             let ((xml, identity, doc), description) = describe(&model)?;
-            (version.check)(binary_path, &identity, scratch)?;
-            let binary =
-                std::fs::read(binary_path).map_err(|e| Error::io("read", binary_path, e))?;
+            (version.check)(&host.path, &identity, scratch)?;
+            let mut binaries = Vec::new();
+            for b in extras.binaries {
+                let bytes = std::fs::read(&b.path).map_err(|e| Error::io("read", &b.path, e))?;
+                binaries.push(((version.platform_dir)(b.platform), b.platform, bytes));
+            }
+            binaries.sort_by_key(|b| b.1);
             let path = out_dir.join(format!("{}.fmu", model.info.model_identifier));
             let contents = FmuContents {
                 model_identifier: &model.info.model_identifier,
                 model_description: &xml,
-                binary: &binary,
+                binaries,
                 resources: resources.clone(),
                 documentation: vec![("index.html".into(), doc.into_bytes())],
+                icon: extras.icon,
             };
-            write_fmu_for(&path, version.platform, &contents)?;
+            write_fmu(&path, &contents)?;
             Ok((path, description))
         },
     )

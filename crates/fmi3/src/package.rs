@@ -1,19 +1,24 @@
 //! FMI 3.0 FMU packaging (FMI 3.0 §2.5): the FMI 2.0 layer's zip writer with the FMI 3.0
-//! layout — `modelDescription.xml`, `binaries/x86_64-linux/<modelIdentifier>.so`,
-//! `resources/`, `documentation/index.html` — and a check that the binary instantiates
-//! with the generated instantiation token before the FMU is written.
+//! layout — `modelDescription.xml`, `binaries/x86_64-linux/<modelIdentifier>.so` and
+//! `binaries/x86_64-windows/<modelIdentifier>.dll`, `resources/`,
+//! `documentation/index.html`, `model.png` — and a check that this platform's binary
+//! instantiates with the generated instantiation token before the FMU is written.
 
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use curvebridge_fmi2::package::{Version, pack};
+use curvebridge_fmi2::package::{Extras, Platform, PlatformBinary, Version, pack};
 use curvebridge_fmi2::{Constructor, Error, Result};
 
 use crate::types::*;
 
 /// FMI 3.0 platform tuple of this build (`binaries/<tuple>/`).
-pub const PLATFORM: &str = "x86_64-linux";
+pub const PLATFORM: &str = if cfg!(windows) {
+    "x86_64-windows"
+} else {
+    "x86_64-linux"
+};
 
 /// A packaged FMI 3.0 FMU.
 #[derive(Debug, Clone)]
@@ -34,12 +39,36 @@ pub fn build_fmu(
     binary_path: &Path,
     about_html: &str,
 ) -> Result<Packed> {
+    let binaries = [PlatformBinary {
+        platform: Platform::HOST,
+        path: binary_path.to_path_buf(),
+    }];
+    build_fmu_with(
+        out_dir,
+        construct,
+        resources,
+        &Extras {
+            binaries: &binaries,
+            about_html,
+            icon: None,
+        },
+    )
+}
+
+/// [`build_fmu`] with binaries for several platforms and an icon.
+pub fn build_fmu_with(
+    out_dir: &Path,
+    construct: Constructor,
+    resources: Vec<(String, Vec<u8>)>,
+    extras: &Extras<'_>,
+) -> Result<Packed> {
     let fmi3 = Version {
         scratch_prefix: "curvebridge-fmu3",
-        platform: PLATFORM,
+        platform_dir: Platform::fmi3_dir,
         check: check_binary,
     };
-    let (path, model_description) = pack(&fmi3, out_dir, construct, resources, binary_path, |m| {
+    let about_html = extras.about_html;
+    let (path, model_description) = pack(&fmi3, out_dir, construct, resources, extras, |m| {
         let md = crate::model_description::generate(&m.info, m.subsystem.as_ref())?;
         let doc =
             crate::documentation::index_html(&m.info, m.subsystem.as_ref(), &md.token, about_html)?;
@@ -129,8 +158,8 @@ pub fn check_binary(binary: &Path, token: &str, resources: &Path) -> Result<()> 
 pub fn resource_path(dir: &Path) -> String {
     let abs = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
     let mut s = abs.to_string_lossy().into_owned();
-    if !s.ends_with('/') {
-        s.push('/');
+    if !s.ends_with(std::path::MAIN_SEPARATOR) {
+        s.push(std::path::MAIN_SEPARATOR);
     }
     s
 }

@@ -1,5 +1,6 @@
 //! An FMU's shared library, opened with libloading (RTLD_LAZY | RTLD_LOCAL on unix, so two
-//! FMUs exporting the same `fmi2*` names do not see each other's symbols), and the FMI 2.0
+//! FMUs exporting the same `fmi2*` names do not see each other's symbols; LoadLibrary on
+//! Windows, where each DLL's exports stay its own), and the FMI 2.0
 //! functions the master calls, resolved once through the project's own C types
 //! (`curvebridge_fmi2::types`). All 34 common and co-simulation functions must be exported
 //! (FMI 2.0.5 §2.1, §4.2); a missing one is an error that names it.
@@ -101,12 +102,18 @@ impl Api {
 
 /// Load a shared library with RTLD_GLOBAL for the rest of the process, so FMUs that leave
 /// symbols to the host (PythonFMU FMUs expect libpython's `Py*` functions to be there) can
-/// resolve them.
+/// resolve them. On Windows a DLL's imports name their library, so loading it is enough.
 pub fn preload_global(path: &Path) -> crate::Result<()> {
-    use libloading::os::unix::{Library as UnixLibrary, RTLD_GLOBAL, RTLD_NOW};
+    #[cfg(unix)]
     // SAFETY: as for an FMU binary: the user asked for this library to be loaded.
-    let lib = unsafe { UnixLibrary::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }
-        .map_err(|e| Error::Load(format!("cannot preload {}: {e}", path.display())))?;
+    let lib = unsafe {
+        use libloading::os::unix::{Library as UnixLibrary, RTLD_GLOBAL, RTLD_NOW};
+        UnixLibrary::open(Some(path), RTLD_NOW | RTLD_GLOBAL)
+    };
+    #[cfg(not(unix))]
+    // SAFETY: as for an FMU binary: the user asked for this library to be loaded.
+    let lib = unsafe { Library::new(path) };
+    let lib = lib.map_err(|e| Error::Load(format!("cannot preload {}: {e}", path.display())))?;
     // Kept loaded until the process exits: FMUs may hold on to its symbols.
     std::mem::forget(lib);
     Ok(())
@@ -114,7 +121,13 @@ pub fn preload_global(path: &Path) -> crate::Result<()> {
 
 /// Whether the running process already has a symbol of this name (e.g. `Py_IsInitialized`).
 pub fn process_has_symbol(name: &str) -> bool {
+    #[cfg(unix)]
     let this = libloading::os::unix::Library::this();
+    // The executable's own exports (a DLL loaded later is not searched).
+    #[cfg(windows)]
+    let Ok(this) = libloading::os::windows::Library::this() else {
+        return false;
+    };
     // SAFETY: only looks the symbol up.
     unsafe { this.get::<*const c_void>(name) }.is_ok()
 }

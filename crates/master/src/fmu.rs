@@ -5,7 +5,8 @@
 //!
 //! Loading: the `.fmu` is unzipped to a temporary directory (removed on drop; an already
 //! unpacked FMU directory is used in place), modelDescription.xml is read
-//! ([`ModelDescription`]), `binaries/linux64/<modelIdentifier>.so` is opened RTLD_LOCAL
+//! ([`ModelDescription`]), `binaries/linux64/<modelIdentifier>.so` (`win64/….dll` on
+//! Windows) is opened RTLD_LOCAL
 //! ([`Api`]) and instantiated with the C logger shim ([`crate::logger`]) and
 //! `calloc`/`free` as memory callbacks.
 //!
@@ -102,7 +103,8 @@ impl FmuSubsystem {
     ) -> crate::Result<Self> {
         let (unpacked, dir) = crate::archive::unpack(path, "curvebridge-fmu-")?;
         let id = &md.co_simulation.model_identifier;
-        let binary = binary_path(path, &dir, "linux64", id)?;
+        let platform = curvebridge_fmi2::package::Platform::HOST.fmi2_dir();
+        let binary = binary_path(path, &dir, platform, id)?;
         let python_fmu = md
             .generation_tool
             .as_deref()

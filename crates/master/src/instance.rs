@@ -276,11 +276,17 @@ pub struct FmuInstance<B: Binding> {
 unsafe impl<B: Binding> Send for FmuInstance<B> {}
 
 /// Where an FMU's unpacked directory holds its binary for this platform, checked to exist.
+/// `platform` is the directory under `binaries/` (`linux64`, `win64`, `x86_64-linux`, …),
+/// the library `<id>.so` on Linux, `<id>.dll` on Windows.
 pub fn binary_path(origin: &Path, dir: &Path, platform: &str, id: &str) -> crate::Result<PathBuf> {
-    let binary = dir.join("binaries").join(platform).join(format!("{id}.so"));
+    let ext = curvebridge_fmi2::package::Platform::HOST.extension();
+    let binary = dir
+        .join("binaries")
+        .join(platform)
+        .join(format!("{id}.{ext}"));
     if !binary.is_file() {
         return Err(Error::Load(format!(
-            "{}: no binary for this platform (expected binaries/{platform}/{id}.so)",
+            "{}: no binary for this platform (expected binaries/{platform}/{id}.{ext})",
             origin.display()
         )));
     }
