@@ -1,5 +1,6 @@
 //! `curvebridge fmu`: write `bridge.fmu` and `train.fmu` (FMI 2.0 co-simulation, or
-//! FMI 3.0 with `--fmi-version 3`).
+//! FMI 3.0 with `--fmi-version 3`), with Linux and Windows binaries, and with
+//! `--cross-check` the FMI Cross-Check cases of both.
 //!
 //! Each FMU is the built cdylib of its crate (`fmu/bridge`, `fmu/train`) plus its
 //! resources, its modelDescription.xml and its documentation. The model description is
@@ -8,15 +9,20 @@
 //! `fmi2Instantiate`; `curvebridge_fmi2::package::build_fmu` then loads the binary once to
 //! check that it accepts that GUID.
 //!
-//! Binaries: taken from `--lib-dir` (default: the directory of this executable, i.e.
-//! `target/release` after `cargo build --release --workspace`); when missing there and
+//! Binaries: Linux ones taken from `--lib-dir` (default: the directory of this executable,
+//! i.e. `target/release` after `cargo build --release --workspace`); when missing there and
 //! this executable runs from a source checkout, they are built with `cargo build
-//! --release -p curvebridge-fmu-bridge -p curvebridge-fmu-train`.
+//! --release -p curvebridge-fmu-bridge -p curvebridge-fmu-train`. Windows ones
+//! (`binaries/win64`, FMI 3.0 `x86_64-windows`): `<lib-dir>/<crate>.dll` if there, else, in
+//! a checkout, cross-built with `cargo build --release --target x86_64-pc-windows-gnu`
+//! (`platforms`) whenever missing or older than the Linux binary.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
+use super::fmu_cross as cross;
+use curvebridge_fmi2::package::{Platform, PlatformBinary};
 use curvebridge_fmu_bridge_model as bridge_model;
 use curvebridge_fmu_train_model as train_model;
 
@@ -26,9 +32,12 @@ use curvebridge_fmu_train_model as train_model;
     curvebridge fmu --out build/fmu\n  \
     curvebridge fmu --train my_train.toml --bridge B17 --out build/fmu\n  \
     curvebridge fmu --inventory my_bridges.csv --route my_route.toml --bridge X1\n  \
-    curvebridge fmu --fmi-version 3 --out build/fmu3\n\n\
-    The FMUs load in any FMI 2.0 co-simulation master (fmpy, libcosim, OMSimulator...);\n\
-    examples/fmpy_cosim.py couples them with fmpy.")]
+    curvebridge fmu --fmi-version 3 --out build/fmu3\n  \
+    curvebridge fmu --platforms linux64 --out build/fmu\n\n\
+    The FMUs load in any FMI 2.0 or FMI 3.0 co-simulation master (fmpy, libcosim,\n\
+    OMSimulator, Simulink, Dymola...) on Linux and Windows (x86-64); examples/fmpy_cosim.py\n\
+    couples them with fmpy. Windows binaries need `rustup target add x86_64-pc-windows-gnu`\n\
+    and the MinGW-w64 linker (Debian: gcc-mingw-w64-x86-64).")]
 pub struct Args {
     /// Consist TOML of the train FMU [default: the embedded default train].
     #[arg(long)]
@@ -62,6 +71,27 @@ pub struct Args {
     /// the cdylibs of `fmu/bridge3`, `fmu/train3`; the same models).
     #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
     pub fmi_version: u8,
+    /// Platforms to carry binaries for, comma-separated: linux64, win64 (or their FMI 3.0
+    /// names x86_64-linux, x86_64-windows); one that cannot be built is an error
+    /// [default: linux64, and win64 when its toolchain is installed].
+    #[arg(long, value_delimiter = ',', value_parser = parse_platform)]
+    pub platforms: Vec<Platform>,
+    /// Also write FMI Cross-Check test cases of both FMUs into DIR
+    /// (`fmus/<2.0|3.0>/cs/<platform>/curvebridge/<version>/<model>/`: the .fmu, _in.csv
+    /// recorded from the coupled run at the FMUs' defaults, _ref.csv of the FMU run alone
+    /// from it, _ref.opt).
+    #[arg(long, value_name = "DIR")]
+    pub cross_check: Option<PathBuf>,
+}
+
+/// Length of the cross-check cases (s) and their communication step (s).
+const CROSS_CHECK_STOP_S: f64 = 2.0;
+const CROSS_CHECK_STEP_S: f64 = 1e-3;
+
+fn parse_platform(s: &str) -> Result<Platform, String> {
+    Platform::parse(s).ok_or_else(|| {
+        format!("unknown platform '{s}' (linux64, win64, x86_64-linux or x86_64-windows)")
+    })
 }
 
 /// One written FMU.
@@ -149,8 +179,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     .map_err(anyhow::Error::msg)?;
 
+    let binaries = binaries(&args, &lib_dir, &["bridge", "train"])?;
     let mut written = Vec::new();
-    for (name, construct, resources, about) in [
+    for ((name, construct, resources, about), binaries) in [
         (
             "bridge",
             bridge_model::build as curvebridge_fmi2::Constructor,
@@ -163,8 +194,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             train_resources,
             train_model::about_html(),
         ),
-    ] {
-        let packed = package(&args, &lib_dir, name, construct, resources, &about)?;
+    ]
+    .into_iter()
+    .zip(&binaries)
+    {
+        let packed = package(&args, binaries, name, construct, resources, &about)?;
         written.push(packed);
     }
     // system.ssp: both FMUs, every output connected to the input of the same name, every
@@ -216,14 +250,49 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         curvebridge_dynamics::SolverSettings::default().dt,
     )
     .with_context(|| format!("writing {}", osp.display()))?;
+    let cross = match &args.cross_check {
+        None => Vec::new(),
+        Some(dir) => {
+            let platforms = binaries[0]
+                .iter()
+                .map(|b| {
+                    if args.fmi_version == 3 {
+                        b.platform.fmi3_dir().to_string()
+                    } else {
+                        b.platform.fmi2_dir().to_string()
+                    }
+                })
+                .collect();
+            let case = curvebridge_master::cross_check::Case {
+                fmi_version: if args.fmi_version == 3 { "3.0" } else { "2.0" },
+                platforms,
+                tool: "curvebridge",
+                tool_version: env!("CARGO_PKG_VERSION"),
+                step: CROSS_CHECK_STEP_S,
+                stop_time: CROSS_CHECK_STOP_S,
+            };
+            curvebridge_master::cross_check::write(dir, &fmus, &case)
+                .map_err(anyhow::Error::msg)
+                .with_context(|| format!("writing the cross-check cases in {}", dir.display()))?
+        }
+    };
     if args.json {
-        crate::cli::print_json(&written)?;
+        if args.cross_check.is_some() {
+            crate::cli::print_json(&serde_json::json!({"fmus": &written, "cross_check": &cross}))?;
+        } else {
+            crate::cli::print_json(&written)?;
+        }
     } else {
         for w in &written {
             println!("{}  {}", w.path.display(), w.guid);
         }
         println!("{}", ssp.display());
         println!("{}", osp.display());
+        for c in &cross {
+            for d in &c.dirs {
+                println!("{}", d.display());
+            }
+        }
     }
     Ok(())
 }
@@ -278,31 +347,31 @@ fn standard_case(
     (params, Some((0.0, stop)))
 }
 
-/// Build one FMU of `args.fmi_version` from its cdylib (`curvebridge-fmu-<name>` for
-/// FMI 2.0, `curvebridge-fmu-<name>3` for FMI 3.0) and the model's constructor. `guid` of
-/// an FMI 3.0 FMU is its instantiation token.
+/// Build one FMU of `args.fmi_version` from its cdylibs (`curvebridge-fmu-<name>` for
+/// FMI 2.0, `curvebridge-fmu-<name>3` for FMI 3.0), one per platform, and the model's
+/// constructor. `guid` of an FMI 3.0 FMU is its instantiation token.
 fn package(
     args: &Args,
-    lib_dir: &Path,
+    binaries: &[PlatformBinary],
     name: &str,
     construct: curvebridge_fmi2::Constructor,
     resources: Vec<(String, Vec<u8>)>,
     about: &str,
 ) -> anyhow::Result<Written> {
-    let suffix = if args.fmi_version == 3 { "3" } else { "" };
-    let krate = format!("curvebridge-fmu-{name}{suffix}");
-    let so = find_or_build(
-        lib_dir,
-        &format!("libcurvebridge_fmu_{name}{suffix}.so"),
-        &krate,
-    )?;
+    let krate = crate_of(args, name);
     let context = || format!("building the FMU of {krate}");
+    let icon = super::fmu_icon::png(name);
+    let extras = curvebridge_fmi2::package::Extras {
+        binaries,
+        about_html: about,
+        icon: Some(&icon),
+    };
     let (path, guid) = if args.fmi_version == 3 {
-        let p = curvebridge_fmi3::package::build_fmu(&args.out, construct, resources, &so, about)
+        let p = curvebridge_fmi3::package::build_fmu_with(&args.out, construct, resources, &extras)
             .with_context(context)?;
         (p.path, p.model_description.token)
     } else {
-        let p = curvebridge_fmi2::package::build_fmu(&args.out, construct, resources, &so, about)
+        let p = curvebridge_fmi2::package::build_fmu_with(&args.out, construct, resources, &extras)
             .with_context(context)?;
         (p.path, p.model_description.guid)
     };
@@ -311,6 +380,63 @@ fn package(
         guid,
         model_identifier: name.to_string(),
     })
+}
+
+/// The cdylib crate of FMU `name` for the FMI version asked.
+fn crate_of(args: &Args, name: &str) -> String {
+    let suffix = if args.fmi_version == 3 { "3" } else { "" };
+    format!("curvebridge-fmu-{name}{suffix}")
+}
+
+/// The binaries of the FMUs `names`, per FMU, for the platforms asked (or every platform
+/// whose toolchain is there, with one warning line for those that are not).
+fn binaries(
+    args: &Args,
+    lib_dir: &Path,
+    names: &[&str],
+) -> anyhow::Result<Vec<Vec<PlatformBinary>>> {
+    let host = Platform::HOST;
+    let krates: Vec<String> = names.iter().map(|n| crate_of(args, n)).collect();
+    let mut out: Vec<Vec<PlatformBinary>> = Vec::new();
+    for krate in &krates {
+        let lib = host.library_file(&krate.replace('-', "_"));
+        out.push(vec![PlatformBinary {
+            platform: host,
+            path: find_or_build(lib_dir, &lib, krate)?,
+        }]);
+    }
+    let explicit = !args.platforms.is_empty();
+    let wanted: Vec<Platform> = if explicit {
+        if !args.platforms.contains(&host) {
+            bail!(
+                "--platforms must include {} (this platform's binary is checked before packing)",
+                host.fmi2_dir()
+            );
+        }
+        args.platforms.clone()
+    } else {
+        Platform::ALL.to_vec()
+    };
+    for platform in wanted.into_iter().filter(|p| *p != host) {
+        match cross::binaries(platform, lib_dir, &krates, &out) {
+            Ok(paths) => {
+                for (list, path) in out.iter_mut().zip(paths) {
+                    list.push(PlatformBinary { platform, path });
+                }
+            }
+            Err(cross::Missing::Toolchain(why)) if !explicit => eprintln!(
+                "warning: packaging {} only: no {} binaries ({why})",
+                host.fmi2_dir(),
+                platform.fmi2_dir()
+            ),
+            Err(cross::Missing::Toolchain(why)) => bail!(
+                "--platforms {}: cannot build it here: {why}",
+                platform.fmi2_dir()
+            ),
+            Err(cross::Missing::Failed(e)) => return Err(e),
+        }
+    }
+    Ok(out)
 }
 
 fn origin(path: &Option<PathBuf>, what: &str) -> String {

@@ -5,6 +5,8 @@ use clap::{Parser, Subcommand};
 
 pub mod cosim;
 pub mod fmu;
+pub mod fmu_cross;
+pub mod fmu_icon;
 pub mod inventory;
 pub mod irregularity;
 pub mod learn;
@@ -23,7 +25,7 @@ pub mod verify;
 #[command(
     name = "curvebridge",
     version,
-    about = "Train–curved-bridge coupled vibration, FMI 2.0 co-simulation units and a learned performance predictor",
+    about = "Train–curved-bridge coupled vibration, FMI 2.0 and FMI 3.0 co-simulation units and a learned performance predictor",
     long_about = None,
     after_help = "Examples:\n  curvebridge route --step 10 --csv\n  curvebridge modal --span 24 --pier-height 12 --radius 400 --json\n  curvebridge simulate --span 32 --pier-height 20 --radius 400 --speed 60 --json\n  curvebridge study\n  curvebridge fmu --out build/fmu"
 )]
@@ -45,9 +47,10 @@ pub enum Command {
     Simulate(simulate::Args),
     /// Run the built-in verification cases against closed-form and published references.
     Verify(verify::Args),
-    /// Build bridge.fmu, train.fmu and system.ssp (FMI 2.0 co-simulation).
+    /// Build bridge.fmu, train.fmu and system.ssp (FMI 2.0 or FMI 3.0 co-simulation, Linux
+    /// and Windows binaries).
     Fmu(fmu::Args),
-    /// Run FMI 2.0 co-simulation FMUs from an SSP system description.
+    /// Run FMI 2.0 and FMI 3.0 co-simulation FMUs from an SSP system description.
     Cosim(cosim::Args),
     /// Generate the seeded 80-bridge inventory along the route.
     Inventory(inventory::Args),
