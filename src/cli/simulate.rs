@@ -16,15 +16,16 @@ use std::path::PathBuf;
 /// Arguments of `curvebridge simulate`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  curvebridge simulate --span 32 --pier-height 20 --radius 400 --speed 60 --json\n  curvebridge simulate --bridge B07 --speed 80 --irregularity-class 5 --seed 3 --out history.csv\n  curvebridge simulate --span 24 --pier-height 12 --radius 500 --spans 3 --speed 40 --train my-train.toml"
+    after_help = "Examples:\n  curvebridge simulate --span 32 --pier-height 20 --radius 400 --speed 60 --json\n  curvebridge simulate --bridge B07 --speed 80 --irregularity-class 5 --seed 3 --out history.csv\n  curvebridge simulate --bridge R400 --json   # the shipped system's case (80 km/h, class 5, seed 1)\n  curvebridge simulate --span 24 --pier-height 12 --radius 500 --spans 3 --speed 40 --train my-train.toml"
 )]
 pub struct Args {
     /// The bridge: `--bridge ID` of the inventory or `--span …` on a test curve.
     #[command(flatten)]
     pub source: BridgeSource,
-    /// Train speed (km/h).
+    /// Train speed (km/h) [default for the shipped bridge R400: the shipped case's
+    /// 80 km/h; required otherwise].
     #[arg(long)]
-    pub speed: f64,
+    pub speed: Option<f64>,
     /// Consist TOML (default: DF4 + 10 loaded + 10 empty C62).
     #[arg(long)]
     pub train: Option<PathBuf>,
@@ -193,7 +194,7 @@ fn report(args: &Args, id: &str, consist: &Consist, o: &SimulationOutput) -> Rep
     let s = &o.safety;
     Report {
         bridge_id: id.to_string(),
-        speed_kmh: args.speed,
+        speed_kmh: args.speed.unwrap_or(f64::NAN),
         irregularity_class: args.irregularity_class,
         seed: args.seed,
         dt_s: args.dt,
@@ -244,8 +245,15 @@ fn write_history(path: &PathBuf, o: &SimulationOutput) -> anyhow::Result<()> {
 }
 
 /// Run `curvebridge simulate`.
-pub fn run(args: Args) -> anyhow::Result<()> {
-    let speed = Speed::from_kmh(args.speed).map_err(|e| anyhow::anyhow!("--speed: {e}"))?;
+pub fn run(mut args: Args) -> anyhow::Result<()> {
+    let shipped = curvebridge_fmu_bridge_model::SHIPPED_CASE;
+    let speed_kmh = match args.speed {
+        Some(v) => v,
+        None if args.source.is_shipped_bridge() => shipped.speed_kmh,
+        None => anyhow::bail!("--speed KMH is required (the shipped bridge R400 defaults to 80)"),
+    };
+    args.speed = Some(speed_kmh);
+    let speed = Speed::from_kmh(speed_kmh).map_err(|e| anyhow::anyhow!("--speed: {e}"))?;
     if args.irregularity_class > 6 {
         anyhow::bail!(
             "--irregularity-class {} is not 0 (none) or an FRA class 1–6",

@@ -82,11 +82,24 @@ pub struct TestCurve {
 }
 
 impl BridgeSource {
+    /// Whether this is the bridge of the shipped system (`--bridge R400` on the embedded
+    /// route), which every inventory gets as `curvebridge fmu` packs it.
+    pub fn is_shipped_bridge(&self) -> bool {
+        self.route.is_none()
+            && self.bridge.as_deref() == Some(curvebridge_fmu_bridge_model::DEFAULT_BRIDGE_ID)
+    }
+
     /// The bridge and the route it stands on; an error names the argument and its value.
     pub fn resolve(&self, defaults: &TestCurve) -> anyhow::Result<(BridgeSpec, Route)> {
         if let Some(id) = &self.bridge {
             let route = route(self.route.as_deref())?;
-            let row = inventory(self.inventory.as_deref())?.get(id)?.to_spec();
+            let inventory = inventory(self.inventory.as_deref())?;
+            // The shipped system's bridge (`curvebridge fmu`) stands on the embedded route
+            // beside any inventory, as `fmu` packs it.
+            if self.is_shipped_bridge() && inventory.find(id).is_none() {
+                return Ok((curvebridge_fmu_bridge_model::seed_case_bridge(), route));
+            }
+            let row = inventory.get(id)?.to_spec();
             return Ok((row, route));
         }
         let span = self.span.context("give either --bridge ID or --span")?;
