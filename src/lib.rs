@@ -1,5 +1,5 @@
-//! curvebridge: railway train–bridge dynamics on curved track, shipped as FMI 2.0
-//! co-simulation units.
+//! curvebridge: railway train–bridge dynamics on curved track, shipped as FMI 2.0 and FMI
+//! 3.0 co-simulation units (Linux and Windows binaries).
 //!
 //! This crate is the front door: it re-exports the workspace crates under short names and
 //! holds the command-line layer (`cli`). Each re-exported crate does one thing:
@@ -11,7 +11,8 @@
 //! | [`cosim`] | `curvebridge-cosim` | the `Subsystem` seam and the master algorithms |
 //! | [`dynamics`] | `curvebridge-dynamics` | vehicles, wheel–rail contact, the two subsystems, `simulate`, `verify` |
 //! | [`fmi2`] | `curvebridge-fmi2` | generic FMI 2.0 co-simulation export layer and packaging |
-//! | [`master`] | `curvebridge-master` | FMI 2.0 import and the SSP-driven co-simulation master |
+//! | [`fmi3`] | `curvebridge-fmi3` | generic FMI 3.0 co-simulation export layer and packaging |
+//! | [`master`] | `curvebridge-master` | FMI 2.0 and FMI 3.0 import and the SSP-driven co-simulation master |
 //! | [`study`] | `curvebridge-study` | inventory, code limits, the 400-case sweep, figures, report |
 //! | [`learn`] | `curvebridge-learn` | Fisher score, RBF SVM one-vs-rest, the six tasks, predictor |
 //! | [`plot`] | `curvebridge-plot` | figures (SVG and PNG) with an embedded font |
@@ -20,6 +21,7 @@ pub use curvebridge_bridge as bridge;
 pub use curvebridge_cosim as cosim;
 pub use curvebridge_dynamics as dynamics;
 pub use curvebridge_fmi2 as fmi2;
+pub use curvebridge_fmi3 as fmi3;
 pub use curvebridge_learn as learn;
 pub use curvebridge_master as master;
 pub use curvebridge_plot as plot;
