@@ -85,8 +85,24 @@ pub struct Args {
 }
 
 /// Length of the cross-check cases (s) and their communication step (s).
-const CROSS_CHECK_STOP_S: f64 = 2.0;
+const CROSS_CHECK_STOP_S: f64 = 3.0;
 const CROSS_CHECK_STEP_S: f64 = 1e-3;
+/// The default bridge of the cross-check cases' bridge FMU: [`cross_check_bridge`].
+const CROSS_CHECK_BRIDGE: &str = "XC";
+
+/// Two 20 m spans on a 10 m pier from chainage 10 m, on the embedded route's first
+/// tangent: the train, starting at chainage 0 at its default 60 km/h, has its first
+/// vehicles on it within the 3 s of a cross-check case.
+fn cross_check_bridge() -> curvebridge_bridge::BridgeSpec {
+    curvebridge_bridge::BridgeSpec {
+        id: CROSS_CHECK_BRIDGE.into(),
+        start_chainage_m: 10.0,
+        n_spans: 2,
+        span_m: 20.0,
+        pier_heights_m: vec![10.0],
+        ..bridge_model::seed_case_bridge()
+    }
+}
 
 fn parse_platform(s: &str) -> Result<Platform, String> {
     Platform::parse(s).ok_or_else(|| {
@@ -198,7 +214,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     .into_iter()
     .zip(&binaries)
     {
-        let packed = package(&args, binaries, name, construct, resources, &about)?;
+        let packed = package(&args, &args.out, binaries, name, construct, resources, &about)?;
         written.push(packed);
     }
     // system.ssp: both FMUs, every output connected to the input of the same name, every
@@ -253,6 +269,39 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let cross = match &args.cross_check {
         None => Vec::new(),
         Some(dir) => {
+            // The cases run at the FMUs' defaults: the train from chainage 0, so the bridge
+            // FMU of the cases has its default bridge near there (the same FMU otherwise).
+            let scratch = std::env::temp_dir().join(format!(
+                "curvebridge-cross-check-{}",
+                std::process::id()
+            ));
+            std::fs::create_dir_all(&scratch)
+                .with_context(|| format!("cannot create {}", scratch.display()))?;
+            let bridge_fmu = match &args.analytic_beam {
+                Some(_) => written[0].path.clone(),
+                None => {
+                    let mut list = bridges.clone();
+                    list.push(cross_check_bridge());
+                    let resources = bridge_model::resources(
+                        &route_toml,
+                        &origin(&args.route, "route"),
+                        &list,
+                        CROSS_CHECK_BRIDGE,
+                        n_wheelsets,
+                    )
+                    .map_err(anyhow::Error::msg)?;
+                    package(
+                        &args,
+                        &scratch,
+                        &binaries[0],
+                        "bridge",
+                        bridge_model::build,
+                        resources,
+                        &bridge_model::about_html(),
+                    )?
+                    .path
+                }
+            };
             let platforms = binaries[0]
                 .iter()
                 .map(|b| {
@@ -271,7 +320,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 step: CROSS_CHECK_STEP_S,
                 stop_time: CROSS_CHECK_STOP_S,
             };
-            curvebridge_master::cross_check::write(dir, &fmus, &case)
+            let pair = [
+                ("bridge", bridge_fmu.as_path()),
+                ("train", written[1].path.as_path()),
+            ];
+            let result = curvebridge_master::cross_check::write(dir, &pair, &case);
+            let _ = std::fs::remove_dir_all(&scratch);
+            result
                 .map_err(anyhow::Error::msg)
                 .with_context(|| format!("writing the cross-check cases in {}", dir.display()))?
         }
@@ -352,6 +407,7 @@ fn standard_case(
 /// constructor. `guid` of an FMI 3.0 FMU is its instantiation token.
 fn package(
     args: &Args,
+    out: &Path,
     binaries: &[PlatformBinary],
     name: &str,
     construct: curvebridge_fmi2::Constructor,
@@ -367,11 +423,11 @@ fn package(
         icon: Some(&icon),
     };
     let (path, guid) = if args.fmi_version == 3 {
-        let p = curvebridge_fmi3::package::build_fmu_with(&args.out, construct, resources, &extras)
+        let p = curvebridge_fmi3::package::build_fmu_with(out, construct, resources, &extras)
             .with_context(context)?;
         (p.path, p.model_description.token)
     } else {
-        let p = curvebridge_fmi2::package::build_fmu_with(&args.out, construct, resources, &extras)
+        let p = curvebridge_fmi2::package::build_fmu_with(out, construct, resources, &extras)
             .with_context(context)?;
         (p.path, p.model_description.guid)
     };

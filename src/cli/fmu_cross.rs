@@ -44,7 +44,6 @@ pub fn binaries(
         )));
     }
     let target = platform.rust_target();
-    let linker = toolchain(target).map_err(Missing::Toolchain)?;
     let target_dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
@@ -63,6 +62,7 @@ pub fn binaries(
     if fresh {
         return Ok(built);
     }
+    let linker = toolchain(target).map_err(Missing::Toolchain)?;
     let mut args = vec!["build", "--release", "--target", target];
     for k in krates {
         args.extend(["-p", k.as_str()]);

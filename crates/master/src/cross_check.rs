@@ -306,36 +306,35 @@ fn standalone(
     let out_vrs: Vec<u32> = port.outputs.iter().map(|o| o.1).collect();
     let mut y = vec![0.0; out_vrs.len()];
     let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
+    // FMPy's order: enter initialisation, inputs at the start, exit, outputs at the start;
+    // then per step the inputs at its start, the step, the outputs at its end.
     f.setup(0.0, Some(case.stop_time))
         .map_err(|e| sim(e, &what("set-up")))?;
-    let n = times.len() - 1;
+    interpolate(times[0], in_t, in_rows, &mut u);
+    if !vrs.is_empty() {
+        f.set_real(&vrs, &u).map_err(|e| sim(e, &what("inputs")))?;
+    }
+    f.initialize().map_err(|e| sim(e, &what("initialise")))?;
     let mut next_sample = 0;
     for (k, &t) in times.iter().enumerate() {
+        if k > 0 {
+            let t0 = times[k - 1];
+            interpolate(t0, in_t, in_rows, &mut u);
+            if !vrs.is_empty() {
+                f.set_real(&vrs, &u).map_err(|e| sim(e, &what("inputs")))?;
+            }
+            f.do_step(t0, t - t0)
+                .map_err(|e| sim(e, &what(&format!("step at {t0} s"))))?;
+        }
         if next_sample < in_t.len() && (t - in_t[next_sample]).abs() <= 1e-9 {
             f.get_real(&out_vrs, &mut y)
                 .map_err(|e| sim(e, &what("outputs")))?;
             samples.push((t, y.clone()));
             next_sample += 1;
         }
-        if k == n {
-            break;
-        }
-        interpolate(t, in_t, in_rows, &mut u);
-        if !vrs.is_empty() {
-            f.set_real(&vrs, &u).map_err(|e| sim(e, &what("inputs")))?;
-        }
-        if k == 0 {
-            f.initialize().map_err(|e| sim(e, &what("initialise")))?;
-        }
-        f.do_step(t, times[k + 1] - t)
-            .map_err(|e| sim(e, &what(&format!("step at {t} s"))))?;
     }
     drop(f);
-    // The first outputs that vary, then (if fewer) the first others.
-    let varies = |j: usize| samples.iter().any(|s| s.1[j] != samples[0].1[j]);
-    let mut chosen: Vec<usize> = (0..out_vrs.len()).filter(|&j| varies(j)).collect();
-    chosen.extend((0..out_vrs.len()).filter(|&j| !varies(j)));
-    chosen.truncate(MAX_REFERENCE_VARIABLES);
+    let chosen = reference_variables(&port.outputs, &samples);
     let mut text = String::from("time");
     for &j in &chosen {
         write!(text, ",{}", port.outputs[j].0).ok();
@@ -354,6 +353,58 @@ fn standalone(
         )));
     }
     Ok((text, chosen.iter().map(|&j| port.outputs[j].0.clone()).collect()))
+}
+
+/// The reference variables: of the outputs that vary, the first of each kind (the name
+/// with its indices removed, `wheelset[3].rail_y` → `wheelset[].rail_y`), at most
+/// [`MAX_REFERENCE_VARIABLES`] spread evenly over the kinds in variable order; outputs
+/// that do not vary only when too few do.
+fn reference_variables(outputs: &[(String, u32)], samples: &[(f64, Vec<f64>)]) -> Vec<usize> {
+    let varies = |j: usize| samples.iter().any(|s| s.1[j] != samples[0].1[j]);
+    let kind = |name: &str| {
+        let mut k = String::new();
+        let mut depth = 0;
+        for c in name.chars() {
+            match c {
+                '[' => {
+                    depth += 1;
+                    k.push(c);
+                }
+                ']' => {
+                    depth -= 1;
+                    k.push(c);
+                }
+                _ if depth > 0 => {}
+                _ => k.push(c),
+            }
+        }
+        k
+    };
+    let mut kinds: Vec<String> = Vec::new();
+    let mut first: Vec<usize> = Vec::new();
+    for j in (0..outputs.len()).filter(|&j| varies(j)) {
+        let k = kind(&outputs[j].0);
+        if !kinds.contains(&k) {
+            kinds.push(k);
+            first.push(j);
+        }
+    }
+    let m = MAX_REFERENCE_VARIABLES;
+    let mut chosen: Vec<usize> = if first.len() <= m {
+        first
+    } else {
+        (0..m).map(|i| first[i * first.len() / m]).collect()
+    };
+    for j in 0..outputs.len() {
+        if chosen.len() >= m {
+            break;
+        }
+        if !chosen.contains(&j) && (varies(j) || chosen.len() < m) {
+            chosen.push(j);
+        }
+    }
+    chosen.sort_unstable();
+    chosen
 }
 
 #[cfg(test)]
