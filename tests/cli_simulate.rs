@@ -69,6 +69,43 @@ fn simulate_json_has_peaks_in_mm_and_history_csv_has_units() {
     assert!(text.lines().count() > 1000);
 }
 
+/// `simulate --bridge R400` is the shipped system's case (`curvebridge fmu`): the seed-case
+/// bridge beside the embedded inventory at 80 km/h over FRA class 5 of seed 1, the same
+/// run as with those settings given; another bridge still needs `--speed`.
+#[test]
+fn simulate_bridge_r400_runs_the_shipped_case() {
+    let run = |args: &[&str]| {
+        let out = bin().args(args).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v.as_object_mut().unwrap().remove("wall_time_s");
+        v
+    };
+    let shipped = run(&["simulate", "--bridge", "R400", "--json"]);
+    assert_eq!(shipped["bridge_id"], "R400");
+    assert_eq!(shipped["speed_kmh"], 80.0);
+    assert_eq!(shipped["irregularity_class"], 5);
+    assert_eq!(shipped["seed"], 1);
+    assert_eq!(shipped["spans"].as_array().unwrap().len(), 3);
+    let explicit = run(&[
+        "simulate",
+        "--bridge",
+        "R400",
+        "--speed",
+        "80",
+        "--irregularity-class",
+        "5",
+        "--seed",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(shipped, explicit);
+    let out = bin().args(["simulate", "--bridge", "B07"]).output().unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--speed") && err.lines().count() == 1, "{err}");
+}
+
 #[test]
 fn simulate_rejects_bad_input_with_one_line_errors() {
     let out = bin().args(["simulate", "--speed", "60"]).output().unwrap();

@@ -24,7 +24,7 @@ pub struct Args {
     pub source: BridgeSource,
     /// Train speed (km/h) [default for the shipped bridge R400: the shipped case's
     /// 80 km/h; required otherwise].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Consist TOML (default: DF4 + 10 loaded + 10 empty C62).
     #[arg(long)]
