@@ -46,11 +46,18 @@ fn fmu_writes_both_fmus_matching_the_kept_model_descriptions() {
             "deflate only: {entries:?}"
         );
         let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
-        for want in ["modelDescription.xml", "documentation/index.html", "model.png"] {
+        for want in [
+            "modelDescription.xml",
+            "documentation/index.html",
+            "model.png",
+        ] {
             assert!(names.contains(&want), "{id}: no {want}");
         }
         let png = curvebridge::fmi2::package::read_entry(&fmu, "model.png").unwrap();
-        assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "{id}: model.png is no PNG");
+        assert!(
+            png.starts_with(b"\x89PNG\r\n\x1a\n"),
+            "{id}: model.png is no PNG"
+        );
         // Windows binaries, unless the command said it had no toolchain for them.
         let linux_only = String::from_utf8_lossy(&run.stderr).contains("packaging linux64 only");
         if !linux_only {

@@ -76,7 +76,11 @@ fn simulate_json_has_peaks_in_mm_and_history_csv_has_units() {
 fn simulate_bridge_r400_runs_the_shipped_case() {
     let run = |args: &[&str]| {
         let out = bin().args(args).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         v.as_object_mut().unwrap().remove("wall_time_s");
         v
@@ -100,7 +104,10 @@ fn simulate_bridge_r400_runs_the_shipped_case() {
         "--json",
     ]);
     assert_eq!(shipped, explicit);
-    let out = bin().args(["simulate", "--bridge", "B07"]).output().unwrap();
+    let out = bin()
+        .args(["simulate", "--bridge", "B07"])
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--speed") && err.lines().count() == 1, "{err}");

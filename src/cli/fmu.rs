@@ -214,7 +214,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     .into_iter()
     .zip(&binaries)
     {
-        let packed = package(&args, &args.out, binaries, name, construct, resources, &about)?;
+        let packed = package(
+            &args, &args.out, binaries, name, construct, resources, &about,
+        )?;
         written.push(packed);
     }
     // system.ssp: both FMUs, every output connected to the input of the same name, every
@@ -271,10 +273,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(dir) => {
             // The cases run at the FMUs' defaults: the train from chainage 0, so the bridge
             // FMU of the cases has its default bridge near there (the same FMU otherwise).
-            let scratch = std::env::temp_dir().join(format!(
-                "curvebridge-cross-check-{}",
-                std::process::id()
-            ));
+            let scratch = std::env::temp_dir()
+                .join(format!("curvebridge-cross-check-{}", std::process::id()));
             std::fs::create_dir_all(&scratch)
                 .with_context(|| format!("cannot create {}", scratch.display()))?;
             let bridge_fmu = match &args.analytic_beam {

@@ -114,17 +114,15 @@ fn toolchain(target: &str) -> Result<String, String> {
     let has_std = libdir
         .and_then(|d| std::fs::read_dir(d).ok())
         .is_some_and(|mut d| {
-            d.any(|e| {
-                e.is_ok_and(|e| e.file_name().to_string_lossy().starts_with("libstd-"))
-            })
+            d.any(|e| e.is_ok_and(|e| e.file_name().to_string_lossy().starts_with("libstd-")))
         });
     if !has_std {
         return Err(format!(
             "the Rust target is not installed: rustup target add {target}"
         ));
     }
-    let linker = std::env::var(linker_var(target))
-        .unwrap_or_else(|_| "x86_64-w64-mingw32-gcc".to_string());
+    let linker =
+        std::env::var(linker_var(target)).unwrap_or_else(|_| "x86_64-w64-mingw32-gcc".to_string());
     if !on_path(&linker) {
         return Err(format!(
             "no linker '{linker}' (Debian: apt-get install gcc-mingw-w64-x86-64)"
@@ -138,7 +136,6 @@ fn on_path(program: &str) -> bool {
     if p.components().count() > 1 {
         return p.is_file();
     }
-    std::env::var_os("PATH").is_some_and(|path| {
-        std::env::split_paths(&path).any(|d| d.join(program).is_file())
-    })
+    std::env::var_os("PATH")
+        .is_some_and(|path| std::env::split_paths(&path).any(|d| d.join(program).is_file()))
 }

@@ -11,7 +11,7 @@ pub fn png(name: &str) -> Vec<u8> {
         for x in 0..N {
             let sky = [150 + (y * 80 / N) as u8, 190 + (y * 50 / N) as u8, 235];
             let deck = (30..35).contains(&y);
-            let pier = y >= 35 && y < 56 && [20usize, 43].iter().any(|&p| x.abs_diff(p) <= 2);
+            let pier = (35..56).contains(&y) && [20usize, 43].iter().any(|&p| x.abs_diff(p) <= 2);
             let ground = y >= 56;
             let wagon = name == "train" && (18..30).contains(&y) && (12..52).contains(&x);
             let wheel = name == "train"

@@ -74,7 +74,11 @@ impl Platform {
         Platform::ALL.into_iter().find(|p| {
             s == p.fmi2_dir()
                 || s == p.fmi3_dir()
-                || s == (if *p == Platform::Linux64 { "linux" } else { "windows" })
+                || s == (if *p == Platform::Linux64 {
+                    "linux"
+                } else {
+                    "windows"
+                })
         })
     }
 }

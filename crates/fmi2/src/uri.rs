@@ -268,7 +268,10 @@ mod tests {
     #[test]
     fn windows_paths_round_trip() {
         for (path, uri) in [
-            (r"C:\fmu dir\résumé", "file:///C:/fmu%20dir/r%C3%A9sum%C3%A9"),
+            (
+                r"C:\fmu dir\résumé",
+                "file:///C:/fmu%20dir/r%C3%A9sum%C3%A9",
+            ),
             (r"\\?\Z:\tmp\x", "file:///Z:/tmp/x"),
             (r"\\server\share\x", "file://server/share/x"),
         ] {

@@ -24,7 +24,10 @@ fn run() -> Result<(), String> {
         .ok_or("usage: cosim_peaks SYSTEM.ssp [PATTERN] [STOP_S]")?;
     let pattern = args.next().unwrap_or_else(|| "bridge.*_peak".into());
     let stop = match args.next() {
-        Some(s) => Some(s.parse::<f64>().map_err(|e| format!("stop time '{s}': {e}"))?),
+        Some(s) => Some(
+            s.parse::<f64>()
+                .map_err(|e| format!("stop time '{s}': {e}"))?,
+        ),
         None => None,
     };
     let mut settings = Settings {

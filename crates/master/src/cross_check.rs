@@ -104,7 +104,7 @@ fn sim(e: curvebridge_cosim::SubsystemError, what: &str) -> Error {
 pub fn write(root: &Path, fmus: &[(&str, &Path)], case: &Case<'_>) -> crate::Result<Vec<Written>> {
     let h = case.step;
     let n = (case.stop_time / h).round() as usize;
-    if !(h > 0.0) || n == 0 || ((n as f64) * h - case.stop_time).abs() > 1e-9 {
+    if h.is_nan() || h <= 0.0 || n == 0 || ((n as f64) * h - case.stop_time).abs() > 1e-9 {
         return Err(err(format!(
             "cross-check: stop time {} s is not a whole number of {h} s steps",
             case.stop_time
@@ -154,7 +154,11 @@ pub fn write(root: &Path, fmus: &[(&str, &Path)], case: &Case<'_>) -> crate::Res
             for ((_, vr, start), w) in port[i].inputs.iter().zip(&wiring[i]) {
                 let v = match w {
                     Some((j, ovr)) => {
-                        let o = port[*j].outputs.iter().position(|x| x.1 == *ovr).unwrap_or(0);
+                        let o = port[*j]
+                            .outputs
+                            .iter()
+                            .position(|x| x.1 == *ovr)
+                            .unwrap_or(0);
                         out_now[*j][o]
                     }
                     None => *start,
@@ -189,7 +193,15 @@ pub fn write(root: &Path, fmus: &[(&str, &Path)], case: &Case<'_>) -> crate::Res
             .filter(|&c| history[i].iter().any(|r| r[c] != port[i].inputs[c].2))
             .collect();
         let (in_csv, in_times, in_rows) = input_file(&port[i], &kept, &history[i], &times)?;
-        let (ref_csv, reference) = standalone(fmu, model, &port[i], &kept, case, &times, (&in_times, &in_rows))?;
+        let (ref_csv, reference) = standalone(
+            fmu,
+            model,
+            &port[i],
+            &kept,
+            case,
+            &times,
+            (&in_times, &in_rows),
+        )?;
         let opt = format!(
             "StepSize,{h:e}\nStartTime,0\nStopTime,{}\nRelTol,1e-4\n",
             case.stop_time
@@ -208,7 +220,8 @@ pub fn write(root: &Path, fmus: &[(&str, &Path)], case: &Case<'_>) -> crate::Res
                 .map_err(|e| err(format!("cannot create {}: {e}", dir.display())))?;
             let put = |name: String, bytes: &[u8]| {
                 let p = dir.join(name);
-                std::fs::write(&p, bytes).map_err(|e| err(format!("cannot write {}: {e}", p.display())))
+                std::fs::write(&p, bytes)
+                    .map_err(|e| err(format!("cannot write {}: {e}", p.display())))
             };
             let fmu_bytes = std::fs::read(fmu)
                 .map_err(|e| err(format!("cannot read {}: {e}", fmu.display())))?;
@@ -239,7 +252,7 @@ fn input_file(
     times: &[f64],
 ) -> crate::Result<(String, Vec<f64>, Vec<Vec<f64>>)> {
     let n = times.len() - 1;
-    for m in (1..=n).filter(|m| n % m == 0) {
+    for m in (1..=n).filter(|&m| n.is_multiple_of(m)) {
         let mut text = String::from("time");
         for &c in kept {
             write!(text, ",{}", port.inputs[c].0).ok();
@@ -255,7 +268,9 @@ fn input_file(
             text.push_str(&line);
             text.push('\n');
             // The numbers an importer reads.
-            let mut parts = line.split(',').map(|s| s.parse::<f64>().unwrap_or(f64::NAN));
+            let mut parts = line
+                .split(',')
+                .map(|s| s.parse::<f64>().unwrap_or(f64::NAN));
             rows_t.push(parts.next().unwrap_or(f64::NAN));
             rows.push(parts.collect());
             if text.len() > MAX_FILE_BYTES {
@@ -352,7 +367,10 @@ fn standalone(
             "cross-check: the reference of {model} exceeds {MAX_FILE_BYTES} bytes"
         )));
     }
-    Ok((text, chosen.iter().map(|&j| port.outputs[j].0.clone()).collect()))
+    Ok((
+        text,
+        chosen.iter().map(|&j| port.outputs[j].0.clone()).collect(),
+    ))
 }
 
 /// The reference variables: of the outputs that vary, the first of each kind (the name
@@ -418,7 +436,15 @@ mod tests {
         let t = [0.0, 1.0, 3.0];
         let rows = vec![vec![1.0], vec![3.0], vec![-1.0]];
         let mut o = [0.0];
-        for (at, want) in [(-1.0, 1.0), (0.0, 1.0), (0.5, 2.0), (1.0, 3.0), (2.0, 1.0), (3.0, -1.0), (9.0, -1.0)] {
+        for (at, want) in [
+            (-1.0, 1.0),
+            (0.0, 1.0),
+            (0.5, 2.0),
+            (1.0, 3.0),
+            (2.0, 1.0),
+            (3.0, -1.0),
+            (9.0, -1.0),
+        ] {
             interpolate(at, &t, &rows, &mut o);
             assert_eq!(o[0], want, "at {at}");
         }

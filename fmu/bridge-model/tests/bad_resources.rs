@@ -25,7 +25,9 @@ unsafe extern "C" fn log2(
     arg: *const c_char,
 ) {
     let log = unsafe { &*(env as *const Log) };
-    let text = unsafe { CStr::from_ptr(arg) }.to_string_lossy().into_owned();
+    let text = unsafe { CStr::from_ptr(arg) }
+        .to_string_lossy()
+        .into_owned();
     log.0
         .lock()
         .unwrap()
@@ -39,7 +41,9 @@ unsafe extern "C" fn log3(
     message: t3::fmi3String,
 ) {
     let log = unsafe { &*(env as *const Log) };
-    let text = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+    let text = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
     log.0
         .lock()
         .unwrap()
@@ -72,7 +76,8 @@ fn try2(lib: &libloading::Library, guid: &str, dir: &Path) -> (bool, Vec<(bool, 
     let guid = CString::new(guid).unwrap();
     let uri = CString::new(curvebridge_fmi2::uri::file_uri(dir)).unwrap();
     unsafe {
-        let inst: libloading::Symbol<t2::fmi2InstantiateTYPE> = lib.get(b"fmi2Instantiate").unwrap();
+        let inst: libloading::Symbol<t2::fmi2InstantiateTYPE> =
+            lib.get(b"fmi2Instantiate").unwrap();
         let free: libloading::Symbol<t2::fmi2FreeInstanceTYPE> =
             lib.get(b"fmi2FreeInstance").unwrap();
         let c = inst(
@@ -129,7 +134,10 @@ fn spoilers(original: &[u8]) -> Vec<(&'static str, Option<Vec<u8>>)> {
     vec![
         ("missing", None),
         ("cut in half", Some(original[..original.len() / 2].to_vec())),
-        ("not text", Some(vec![0xff, 0xfe, 0x00, 0x9c, 0x80, 0x00, 0x01])),
+        (
+            "not text",
+            Some(vec![0xff, 0xfe, 0x00, 0x9c, 0x80, 0x00, 0x01]),
+        ),
         (
             "wrong shape",
             Some(b"[[[ {\"wheelsets\": \"many\"} = 3 ]]]\n".to_vec()),
@@ -182,8 +190,14 @@ fn spoiled_resources_are_refused_with_the_file_named_in_both_fmi_versions() {
             unsafe { libloading::Library::new(library(&format!("curvebridge-fmu-{name}3"))) }
                 .unwrap();
         // The unspoiled resources instantiate.
-        assert!(!try2(&lib2, &guid, good.path()).0, "{name}: good resources refused");
-        assert!(!try3(&lib3, &token, good.path()).0, "{name}: good resources refused");
+        assert!(
+            !try2(&lib2, &guid, good.path()).0,
+            "{name}: good resources refused"
+        );
+        assert!(
+            !try3(&lib3, &token, good.path()).0,
+            "{name}: good resources refused"
+        );
         for (file, bytes) in &files {
             for (how, content) in spoilers(bytes) {
                 let dir = tempfile::tempdir().unwrap();
@@ -202,7 +216,8 @@ fn spoiled_resources_are_refused_with_the_file_named_in_both_fmi_versions() {
                     let what = format!("{name} {version}, {file} {how}");
                     assert!(refused, "{what}: instantiated");
                     assert!(
-                        log.iter().any(|(error, m)| *error && m.contains(file.as_str())),
+                        log.iter()
+                            .any(|(error, m)| *error && m.contains(file.as_str())),
                         "{what}: no Error message naming the file: {log:?}"
                     );
                     if how == "wrong shape" && cases < 4 {

@@ -197,9 +197,7 @@ impl Abi for Fmi2 {
         unsafe { (self.f.free)(c) }
     }
     fn setup(&self, c: C, start: f64, stop: Option<f64>) -> St {
-        st2(unsafe {
-            (self.f.setup)(c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0))
-        })
+        st2(unsafe { (self.f.setup)(c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) })
     }
     fn enter_init(&self, c: C, _start: f64, _stop: Option<f64>) -> St {
         st2(unsafe { (self.f.enter)(c) })
@@ -315,9 +313,7 @@ impl Abi for Fmi3 {
         unreachable!("FMI 3.0 has no separate set-up")
     }
     fn enter_init(&self, c: C, start: f64, stop: Option<f64>) -> St {
-        st3(unsafe {
-            (self.f.enter)(c, false, 0.0, start, stop.is_some(), stop.unwrap_or(0.0))
-        })
+        st3(unsafe { (self.f.enter)(c, false, 0.0, start, stop.is_some(), stop.unwrap_or(0.0)) })
     }
     fn exit_init(&self, c: C) -> St {
         st3(unsafe { (self.f.exit)(c) })
@@ -429,10 +425,22 @@ struct Real {
 
 fn reals(vars: &[Variable]) -> Vec<Real> {
     let mut out = Vec::new();
-    let real: Vec<&Variable> = vars.iter().filter(|v| v.var_type == VarType::Real).collect();
-    let params = real.iter().filter(|v| v.causality == Causality::Parameter).take(4);
-    let inputs = real.iter().filter(|v| v.causality == Causality::Input).take(4);
-    let outputs = real.iter().filter(|v| v.causality == Causality::Output).take(3);
+    let real: Vec<&Variable> = vars
+        .iter()
+        .filter(|v| v.var_type == VarType::Real)
+        .collect();
+    let params = real
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .take(4);
+    let inputs = real
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .take(4);
+    let outputs = real
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .take(3);
     for v in params.chain(inputs).chain(outputs) {
         let initial = v.initial.or(match v.causality {
             Causality::Parameter => Some(Initial::Exact),
@@ -461,16 +469,7 @@ fn reals(vars: &[Variable]) -> Vec<Real> {
     out
 }
 
-const VALUES: &[f64] = &[
-    0.0,
-    0.5,
-    1.0,
-    -1.0,
-    80.0,
-    1000.0,
-    f64::NAN,
-    f64::INFINITY,
-];
+const VALUES: &[f64] = &[0.0, 0.5, 1.0, -1.0, 80.0, 1000.0, f64::NAN, f64::INFINITY];
 
 /// The communication step the FMUs take (their default experiment's).
 const H: f64 = 1e-3;
@@ -555,10 +554,9 @@ impl<A: Abi> Run<'_, A> {
             "NullInstance" => (abi.do_step(null_mut(), 0.0, H), true),
             "SetupExperiment" | "EnterInit" if f == "SetupExperiment" || !A::SEPARATE_SETUP => {
                 let start = r.pick(&[0.0, 0.0, 0.0, 1.0, f64::NAN]);
-                let stop = r
-                    .chance(0.5)
-                    .then(|| r.pick(&[2.0, 50.0, 0.5, f64::NAN]));
-                let bad = !start.is_finite() || stop.is_some_and(|s| !(s.is_finite() && s >= start));
+                let stop = r.chance(0.5).then(|| r.pick(&[2.0, 50.0, 0.5, f64::NAN]));
+                let bad =
+                    !start.is_finite() || stop.is_some_and(|s| !(s.is_finite() && s >= start));
                 let st = if A::SEPARATE_SETUP {
                     abi.setup(c, start, stop)
                 } else {
@@ -643,7 +641,11 @@ impl<A: Abi> Run<'_, A> {
                 let pv = if null_vr { null() } else { vrs.as_ptr() };
                 let unknown = picked.iter().any(|p| !p.known);
                 if f == "GetReal" {
-                    let pval = if null_v { null_mut() } else { vals.as_mut_ptr() };
+                    let pval = if null_v {
+                        null_mut()
+                    } else {
+                        vals.as_mut_ptr()
+                    };
                     (abi.get_real(c, pv, n, pval), null_vr || null_v || unknown)
                 } else {
                     let pval = if null_v { null() } else { vals.as_ptr() };
@@ -764,8 +766,8 @@ impl<A: Abi> Run<'_, A> {
                     null(),
                 ])];
                 let n = r.below(2) as usize;
-                let bad = n == 1
-                    && (cats[0].is_null() || unsafe { CStr::from_ptr(cats[0]) } == c"bogus");
+                let bad =
+                    n == 1 && (cats[0].is_null() || unsafe { CStr::from_ptr(cats[0]) } == c"bogus");
                 (abi.debug_logging(c, r.below(2) == 1, n, cats.as_ptr()), bad)
             }
             "Unsupported" => (abi.unsupported(c), true),
@@ -893,7 +895,11 @@ fn chaos<A: Abi>(abi: &A, vars: &[Variable], seed: u64, what: &str) -> usize {
         victim.step(abi);
     }
     assert!(
-        victim.ys.iter().zip(&alone.ys).all(|(a, b)| a.to_bits() == b.to_bits()),
+        victim
+            .ys
+            .iter()
+            .zip(&alone.ys)
+            .all(|(a, b)| a.to_bits() == b.to_bits()),
         "{what}: the victim's results changed"
     );
     for sh in shadows {
@@ -904,7 +910,11 @@ fn chaos<A: Abi>(abi: &A, vars: &[Variable], seed: u64, what: &str) -> usize {
         "{what}: {} calls, {} of them had to fail, {} succeeded ({} steps)",
         run.calls, run.must_error, run.ok_calls, run.ok_steps
     );
-    assert!(run.must_error > CALLS / 6, "{what}: too few illegal calls: {}", run.must_error);
+    assert!(
+        run.must_error > CALLS / 6,
+        "{what}: too few illegal calls: {}",
+        run.must_error
+    );
     assert!(
         run.ok_calls > CALLS / 5 && run.ok_steps > 200,
         "{what}: too few legal calls ({} ok, {} steps)",
@@ -958,7 +968,10 @@ fn resources() -> (tempfile::TempDir, tempfile::TempDir) {
     .unwrap();
     let t = curvebridge_fmu_train_model::resources(SHORT_TRAIN, "train", None).unwrap();
     let write = |files: Vec<(String, Vec<u8>)>| {
-        let d = tempfile::Builder::new().prefix("random calls ").tempdir().unwrap();
+        let d = tempfile::Builder::new()
+            .prefix("random calls ")
+            .tempdir()
+            .unwrap();
         for (name, bytes) in files {
             std::fs::write(d.path().join(name), bytes).unwrap();
         }
@@ -987,9 +1000,10 @@ fn random_calls_on_both_fmus_in_both_fmi_versions_answer_every_illegal_call_with
     ] {
         let model = build(dir).unwrap();
         let vars = model.subsystem.variables().to_vec();
-        let guid = curvebridge_fmi2::model_description::generate(&model.info, model.subsystem.as_ref())
-            .unwrap()
-            .guid;
+        let guid =
+            curvebridge_fmi2::model_description::generate(&model.info, model.subsystem.as_ref())
+                .unwrap()
+                .guid;
         let token =
             curvebridge_fmi3::model_description::generate(&model.info, model.subsystem.as_ref())
                 .unwrap()
@@ -1020,6 +1034,9 @@ fn random_calls_on_both_fmus_in_both_fmi_versions_answer_every_illegal_call_with
         total += chaos(&fmi3, &vars, seed + 1, &format!("{name} FMI 3.0"));
         eprintln!("  {:.2} s", t0.elapsed().as_secs_f64());
     }
-    eprintln!("{total} calls in all, {} messages logged", LOGGED.lock().unwrap());
+    eprintln!(
+        "{total} calls in all, {} messages logged",
+        LOGGED.lock().unwrap()
+    );
     assert!(total >= 4 * CALLS);
 }
