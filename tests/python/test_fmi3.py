@@ -55,6 +55,24 @@ def test_fmpy_validates_both_fmi3_fmus(fmi3):
         assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
         with zipfile.ZipFile(fmu) as z:
             assert f"binaries/x86_64-linux/{name}.so" in z.namelist()
+            assert "model.png" in z.namelist()
+
+
+def test_fmi3_fmus_carry_windows_binaries():
+    import os
+    import platform
+    import tempfile
+
+    if platform.system() != "Linux" or platform.machine() != "x86_64":
+        pytest.skip("the Windows binaries are cross-built on x86-64 Linux")
+    with tempfile.TemporaryDirectory() as d:
+        r = subprocess.run([BIN, "fmu", "--fmi-version", "3", "--platforms", "x86_64-linux,x86_64-windows",
+                            "--out", d], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        for name in ("bridge", "train"):
+            with zipfile.ZipFile(os.path.join(d, f"{name}.fmu")) as z:
+                dll = z.read(f"binaries/x86_64-windows/{name}.dll")
+                assert dll[:2] == b"MZ", name
 
 
 def test_fmi3_and_fmi2_model_descriptions_agree_on_every_float64(fmi2, fmi3):
