@@ -35,6 +35,11 @@ if [ "$(uname -s)-$(uname -m)" = "Linux-x86_64" ]; then
     echo "== rustup target add x86_64-pc-windows-gnu"
     rustup target add x86_64-pc-windows-gnu || echo "warning: the Rust target x86_64-pc-windows-gnu could not be added"
   fi
+  # Without the Rust target the builds below are left to the wine test, which then fails
+  # with cargo's message.
+  if command -v rustup >/dev/null && ! rustup target list --installed | grep -qx x86_64-pc-windows-gnu; then
+    windows=0
+  fi
 fi
 
 # The release profile's fat LTO and single code generation unit (Cargo.toml) make the

@@ -1,11 +1,13 @@
 """The Windows binaries of the FMUs under wine: the project's own master, cross-compiled for
 Windows (the `cosim_peaks` example of curvebridge-master, x86_64-pc-windows-gnu), runs the
-shipped system.ssp from the FMUs' binaries/win64 DLLs, and every monitored peak of the
-bridge equals that of the same master built for Linux on binaries/linux64.
+shipped system.ssp from the FMUs' Windows DLLs (FMI 2.0 binaries/win64, FMI 3.0
+binaries/x86_64-windows), and every monitored peak of the bridge equals that of the same
+master built for Linux on the Linux binaries.
 
-The Windows master unpacks each FMU into wine's temporary directory and hands the DLL the
-resource URI a Windows master passes, `file:///C:/users/.../resources`: the run shows the
-FMUs map drive-letter URIs to Windows paths.
+The Windows master unpacks each FMU into wine's temporary directory and hands the FMI 2.0
+DLL the resource URI a Windows master passes, `file:///C:/users/.../resources` (FMI 3.0:
+the path `C:\\users\\...\\resources\\`): the run shows the FMUs map drive-letter URIs to
+Windows paths.
 
 Wine 8.0 (Debian 12) lacks `bcryptprimitives.dll`, from which Rust's standard library on
 Windows imports `ProcessPrng`: the test builds a stand-in with MinGW from
@@ -53,16 +55,17 @@ def peaks(text):
     return out
 
 
-@pytest.fixture(scope="module")
-def shipped(tmp_path_factory):
-    out = tmp_path_factory.mktemp("fmu_win")
-    r = subprocess.run([BIN, "fmu", "--platforms", "linux64,win64", "--out", str(out)],
-                       capture_output=True, text=True)
+@pytest.fixture(scope="module", params=["2", "3"], ids=["fmi2", "fmi3"])
+def shipped(request, tmp_path_factory):
+    out = tmp_path_factory.mktemp(f"fmu_win{request.param}")
+    platforms = "linux64,win64" if request.param == "2" else "x86_64-linux,x86_64-windows"
+    r = subprocess.run([BIN, "fmu", "--fmi-version", request.param, "--platforms", platforms,
+                        "--out", str(out)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     return out
 
 
-def test_windows_master_runs_the_shipped_system_from_the_win64_binaries(shipped, tmp_path):
+def test_windows_master_runs_the_shipped_system_from_the_windows_binaries(shipped, tmp_path):
     gcc = shutil.which("x86_64-w64-mingw32-gcc")
     assert gcc, "MinGW-w64 is not installed (Debian: apt-get install gcc-mingw-w64-x86-64)"
     wine = wine64()
@@ -103,7 +106,7 @@ def test_windows_master_runs_the_shipped_system_from_the_win64_binaries(shipped,
             differ.append(name)
         if value != 0.0:
             worst = max(worst, abs(wv - value) / abs(value))
-    print(f"\nwine vs Linux: {len(l)} monitored peaks, {len(differ)} not bit-identical, "
+    print(f"\n{shipped.name}: wine vs Linux: {len(l)} monitored peaks, {len(differ)} not bit-identical, "
           f"largest relative difference {worst:.3e}" + (f" ({', '.join(differ)})" if differ else ""))
     print("linux master:", lin.stderr.strip().splitlines()[-1])
     print("wine master:", win.stderr.strip().splitlines()[-1])

@@ -1,6 +1,6 @@
 //! Seeded random FMI call sequences on the shipped binaries: the bridge and the train
 //! FMU, FMI 2.0 and FMI 3.0 (the cdylibs `curvebridge-fmu-{bridge,train}{,3}` built in
-//! this target directory; small resources: one span, two vehicles), 22,000 calls each over
+//! this target directory; small resources: one span, two vehicles), 25,000 calls each over
 //! four instances, with random arguments
 //! (NULL pointers, calls in the wrong state, unknown value references, non-finite values,
 //! bad times and steps, foreign and junk FMU states). Checked against an independent model
@@ -9,8 +9,8 @@
 //! is illegal in the current state or has a bad argument returns Error, and a fifth
 //! instance stepped in between gives bit for bit the results it gives alone.
 //!
-//! Together with the oscillator's 12,000 calls of `crates/fmi2/tests/random_calls.rs`
-//! these are more than 10⁵ calls.
+//! 10⁵ calls over the four binaries, besides the oscillator's 12,000 calls of
+//! `crates/fmi2/tests/random_calls.rs`.
 
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::{Path, PathBuf};
@@ -22,7 +22,7 @@ use curvebridge_fmi2::types as t2;
 use curvebridge_fmi3::types as t3;
 
 /// Calls per FMU and FMI version.
-const CALLS: usize = 22_000;
+const CALLS: usize = 25_000;
 
 /// SplitMix64.
 struct Rng(u64);
