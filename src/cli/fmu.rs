@@ -33,7 +33,8 @@ use curvebridge_fmu_train_model as train_model;
     curvebridge fmu --train my_train.toml --bridge B17 --out build/fmu\n  \
     curvebridge fmu --inventory my_bridges.csv --route my_route.toml --bridge X1\n  \
     curvebridge fmu --fmi-version 3 --out build/fmu3\n  \
-    curvebridge fmu --platforms linux64 --out build/fmu\n\n\
+    curvebridge fmu --platforms linux64 --out build/fmu\n  \
+    curvebridge fmu --out build/fmu --cross-check build/cross-check\n\n\
     The FMUs load in any FMI 2.0 or FMI 3.0 co-simulation master (fmpy, libcosim,\n\
     OMSimulator, Simulink, Dymola...) on Linux and Windows (x86-64); examples/fmpy_cosim.py\n\
     couples them with fmpy. Windows binaries need `rustup target add x86_64-pc-windows-gnu`\n\
@@ -60,8 +61,8 @@ pub struct Args {
     /// Output directory (created if missing).
     #[arg(long, default_value = "fmu")]
     pub out: PathBuf,
-    /// Directory holding libcurvebridge_fmu_{bridge,train}.so [default: next to this
-    /// executable].
+    /// Directory holding libcurvebridge_fmu_{bridge,train}.so (and, for Windows,
+    /// curvebridge_fmu_{bridge,train}.dll) [default: next to this executable].
     #[arg(long)]
     pub lib_dir: Option<PathBuf>,
     /// Print a JSON summary (paths, GUIDs, variable counts).
