@@ -15,6 +15,7 @@ pub mod predict;
 pub mod route;
 pub mod simulate;
 pub mod source;
+pub mod stability;
 pub mod study;
 pub mod verify;
 
@@ -59,8 +60,11 @@ pub enum Command {
     Plot(plot::Args),
     /// Train the performance-level predictor (Fisher ranking, RBF SVM, six tasks).
     Learn(learn::Args),
-    /// Predict the performance level of bridges without simulating them.
+    /// Predict the level, evaluation value with its interval, P(> 100 %) and governing
+    /// response of bridges or designs without simulating them.
     Predict(predict::Args),
+    /// Seed-to-seed agreement of the labels of two study folders for N realisations.
+    Stability(stability::Args),
 }
 
 /// Dispatch one parsed command line.
@@ -79,6 +83,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Plot(a) => plot::run(a),
         Command::Learn(a) => learn::run(a),
         Command::Predict(a) => predict::run(a),
+        Command::Stability(a) => stability::run(a),
     }
 }
 

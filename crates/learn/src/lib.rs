@@ -8,6 +8,9 @@
 //!   shared kernel matrix, checked against linfa-svm in the tests);
 //! - [`cv`]: stratified k-fold cross-validation over a logarithmic C–γ grid;
 //! - [`tasks`]: the six tasks of seed Table 2 and accuracy against the number of features;
+//! - [`regress`]: the regression of ln(evaluation value) (gradient boosting or a Gaussian
+//!   process, chosen by cross-validation) with its calibrated 80 % interval, P(> 100 %)
+//!   and the governing response;
 //! - [`model`]: the model file and the fast predictor;
 //! - [`run`]: `run_learning` and the summary; `outputs` writes the CSVs, figures and model.
 
@@ -18,6 +21,7 @@ pub mod fisher;
 pub mod input;
 pub mod model;
 mod outputs;
+pub mod regress;
 pub mod run;
 pub mod scaler;
 pub mod svm;

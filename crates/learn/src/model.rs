@@ -3,20 +3,24 @@
 //! The file holds everything needed to predict without the training data: the selected
 //! features (in input order), the scaler fitted with them, the RBF γ and C, the classes and
 //! the support vectors with their dual coefficients and ρ per class, plus a `schema` name
-//! and `schema_version`. A file of another schema or version is refused with a clear error.
+//! and `schema_version`. Version 2 adds `regression` (the regressor of ln(evaluation value),
+//! its interval, the governing-response regressors: [`crate::regress`]); a version-1 file
+//! (level only) is still read. A file of another schema or version is refused with a clear
+//! error.
 
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{LearnError, Result, io_err};
+use crate::regress::RegressionModel;
 use crate::scaler::Scaler;
 use crate::svm::ovr::{SvmModel, argmax_class};
 
 /// Schema name written in every model file.
 pub const MODEL_SCHEMA: &str = "curvebridge-learn-model";
 /// Current schema version.
-pub const MODEL_SCHEMA_VERSION: u32 = 1;
+pub const MODEL_SCHEMA_VERSION: u32 = 2;
 
 /// How the model was trained (for the record; not used to predict).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -54,6 +58,10 @@ pub struct ModelFile {
     pub svm: SvmModel,
     /// Training record.
     pub training: TrainingInfo,
+    /// The regression of ln(evaluation value) (absent in version 1, or when the dataset has
+    /// no `max_ratio` column).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub regression: Option<RegressionModel>,
 }
 
 #[derive(Deserialize)]
@@ -82,10 +90,10 @@ impl ModelFile {
         let head: Header =
             serde_json::from_str(&text).map_err(|e| bad(format!("not a model file: {e}")))?;
         match (head.schema.as_deref(), head.schema_version) {
-            (Some(MODEL_SCHEMA), Some(MODEL_SCHEMA_VERSION)) => {}
+            (Some(MODEL_SCHEMA), Some(1 | MODEL_SCHEMA_VERSION)) => {}
             (Some(MODEL_SCHEMA), Some(v)) => {
                 return Err(bad(format!(
-                    "model schema version {v}, but this curvebridge reads version {MODEL_SCHEMA_VERSION}: retrain with `curvebridge learn`"
+                    "model schema version {v}, but this curvebridge reads versions 1 and {MODEL_SCHEMA_VERSION}: retrain with `curvebridge learn`"
                 )));
             }
             (s, _) => {
@@ -148,6 +156,9 @@ impl ModelFile {
             && self.scaler.std.iter().all(|v| v.is_finite() && *v > 0.0);
         if !ok {
             return Err("svm: non-finite or non-positive parameters".into());
+        }
+        if let Some(r) = &self.regression {
+            r.check()?;
         }
         Ok(())
     }

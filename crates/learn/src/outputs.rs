@@ -63,6 +63,9 @@ pub(crate) fn write_outputs(
     tasks_csv(&mut out, ds, tasks)?;
     splits_csv(&mut out, ds, tasks)?;
     let heatmaps = confusion_csvs(&mut out, ds, tasks)?;
+    if let Some(reg) = &learned.regression {
+        regression_csvs(&mut out, reg)?;
+    }
     let model_path = dir.join("model.json");
     learned.model.save(&model_path)?;
     out.files.push(model_path.display().to_string());
@@ -136,6 +139,89 @@ fn tasks_csv(out: &mut Out, ds: &Dataset, tasks: &[TaskResult]) -> Result<()> {
         }
     }
     out.csv("tasks.csv", &header, &rows)
+}
+
+/// `regression.csv` (every candidate's CV RMSE of ln r on all samples, `chosen`),
+/// `regression_tasks.csv` (per task: chosen regressor, CV and test RMSE, 80 % coverage) and
+/// `regression_predictions.csv` (per task and test row — 1-based, as in `splits.csv` —
+/// the predicted ln r and its interval).
+fn regression_csvs(out: &mut Out, reg: &crate::run::RegressionOutcome) -> Result<()> {
+    use crate::regress::Spec;
+    let params = |s: &Spec| match *s {
+        Spec::Boosting {
+            depth,
+            trees,
+            learning_rate,
+            trend,
+        } => (
+            if trend.is_some() {
+                "boosting_ln_speed_trend"
+            } else {
+                "boosting"
+            },
+            format!("depth={depth};trees={trees};learning_rate={learning_rate}"),
+        ),
+        Spec::Gp { gamma, lambda } => ("gp", format!("gamma={gamma};lambda={lambda}")),
+    };
+    let header = strings(["family", "parameters", "cv_rmse_ln", "chosen"]);
+    let rows: Vec<Vec<String>> = reg
+        .candidates
+        .iter()
+        .map(|c| {
+            let (f, p) = params(&c.spec);
+            vec![
+                f.to_string(),
+                p,
+                format!("{:.6}", c.cv_rmse),
+                (c.spec == reg.chosen).to_string(),
+            ]
+        })
+        .collect();
+    out.csv("regression.csv", &header, &rows)?;
+    let header = strings([
+        "task",
+        "family",
+        "parameters",
+        "cv_rmse_ln",
+        "test_rmse_ln",
+        "coverage_80",
+        "banded_level_accuracy",
+        "governing_accuracy",
+        "n_test",
+    ]);
+    let rows: Vec<Vec<String>> = reg
+        .tasks
+        .iter()
+        .map(|t| {
+            let (f, p) = params(&t.spec);
+            vec![
+                t.task.to_string(),
+                f.to_string(),
+                p,
+                format!("{:.6}", t.cv_rmse),
+                format!("{:.6}", t.test_rmse),
+                format!("{:.6}", t.coverage),
+                format!("{:.6}", t.banded_level_accuracy),
+                format!("{:.6}", t.governing_accuracy),
+                t.n_test.to_string(),
+            ]
+        })
+        .collect();
+    out.csv("regression_tasks.csv", &header, &rows)?;
+    let header = strings(["task", "row", "ln_predicted", "ln_lower_80", "ln_upper_80"]);
+    let mut rows = Vec::new();
+    for t in &reg.tasks {
+        for &(i, p, lo, hi) in &t.predictions {
+            rows.push(vec![
+                t.task.to_string(),
+                (i + 1).to_string(),
+                format!("{p:.6}"),
+                format!("{lo:.6}"),
+                format!("{hi:.6}"),
+            ]);
+        }
+    }
+    out.csv("regression_predictions.csv", &header, &rows)
 }
 
 /// `splits.csv`: train/test membership of every row per task.

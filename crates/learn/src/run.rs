@@ -9,6 +9,7 @@
 //! | `confusion_task_N.csv` | confusion matrix of each task's best model |
 //! | `fisher.{svg,png}`, `accuracy.{svg,png}`, `confusion.{svg,png}` | the figures |
 //! | `model.json` | the predictor trained on all samples |
+//! | `regression.csv`, `regression_tasks.csv` | the regressor candidates' CV error; per task the interval's coverage |
 //! | `summary.json`, `summary.md` | [`LearnSummary`] |
 //!
 //! The final model uses the k of task 6's best accuracy (the random split covers all
@@ -27,6 +28,7 @@ use crate::dataset::Dataset;
 use crate::error::{LearnError, Result, io_err};
 use crate::fisher;
 use crate::model::{MODEL_SCHEMA, MODEL_SCHEMA_VERSION, ModelFile, TrainingInfo};
+use crate::regress::{self, RegressConfig, TaskRegression};
 use crate::scaler::Scaler;
 use crate::svm::{kernel, ovr};
 use crate::tasks::{self, SEED_BEST_ACCURACY_PCT, TaskResult};
@@ -48,6 +50,8 @@ pub struct LearnConfig {
     pub threads: usize,
     /// Draw the figures.
     pub figures: bool,
+    /// The regression of ln(evaluation value) (run when the dataset has `max_ratio`).
+    pub regress: RegressConfig,
 }
 
 impl LearnConfig {
@@ -65,6 +69,7 @@ impl LearnConfig {
             split_seed: 2024,
             threads: 0,
             figures: true,
+            regress: RegressConfig::default(),
         }
     }
 }
@@ -78,6 +83,21 @@ pub struct Learned {
     pub fisher_all: Vec<f64>,
     /// The final model.
     pub model: ModelFile,
+    /// The regression's evaluation, when the dataset has evaluation values.
+    pub regression: Option<RegressionOutcome>,
+}
+
+/// The regression's cross-validated choice on all samples and its evaluation per task.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RegressionOutcome {
+    /// Every candidate's CV RMSE of ln r on all samples.
+    pub candidates: Vec<regress::CandidateScore>,
+    /// The winner.
+    pub chosen: regress::Spec,
+    /// The best candidate of the other family (for the record).
+    pub runner_up_family: Option<regress::CandidateScore>,
+    /// Per task: selection on the training set, scores on the test set.
+    pub tasks: Vec<TaskRegression>,
 }
 
 /// Run the six tasks and train the final model on `ds`.
@@ -100,15 +120,45 @@ pub fn learn_dataset_with(
     let d = ds.feature_names.len();
     // The final model needs only the last task (its best k): it trains while the other
     // tasks finish.
-    let (results, model) =
+    let (results, mut model) =
         tasks::run_tasks_then(ds, &task_list, &cfg.cv, cfg.threads, &on_step, |last| {
             train_final(ds, &ranking[..last.map_or(d, |r| r.best().k)], &cfg.cv)
         })?;
+    let regression = match regress::read_targets(&ds.source)? {
+        Some(t) if t.ln_value.len() == ds.len() => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(cfg.threads)
+                .build()
+                .map_err(|e| LearnError::Config(format!("thread pool: {e}")))?;
+            let (m, sel, per_task) = pool.install(|| -> Result<_> {
+                let (m, sel) = regress::train(ds.x.view(), &ds.feature_names, &t, &cfg.regress)?;
+                let per_task = regress::evaluate_tasks(ds, &t, &task_list, &cfg.regress)?;
+                Ok((m, sel, per_task))
+            })?;
+            let chosen = sel.spec();
+            let is_boost = |s: &regress::Spec| matches!(s, regress::Spec::Boosting { .. });
+            let runner_up_family = sel
+                .candidates
+                .iter()
+                .filter(|c| is_boost(&c.spec) != is_boost(&chosen) && c.cv_rmse.is_finite())
+                .min_by(|a, b| a.cv_rmse.total_cmp(&b.cv_rmse))
+                .copied();
+            model.regression = Some(m);
+            Some(RegressionOutcome {
+                candidates: sel.candidates,
+                chosen,
+                runner_up_family,
+                tasks: per_task,
+            })
+        }
+        _ => None,
+    };
     progress(steps, steps);
     Ok(Learned {
         tasks: results,
         fisher_all,
         model,
+        regression,
     })
 }
 
@@ -141,6 +191,7 @@ pub fn train_final(ds: &Dataset, features: &[usize], cv_cfg: &CvConfig) -> Resul
             c_grid: cv_cfg.c_grid.clone(),
             gamma_grid: cv_cfg.gamma_grid.clone(),
         },
+        regression: None,
     })
 }
 
@@ -167,6 +218,16 @@ pub struct TaskSummary {
     pub gamma: f64,
     /// Test accuracy with all features (%).
     pub all_features_accuracy_pct: f64,
+    /// The k of the highest cross-validation accuracy on the training set (nested: the
+    /// test set plays no part in the choice of k, C or γ).
+    pub nested_k: usize,
+    /// Test accuracy at that k (%).
+    pub nested_accuracy_pct: f64,
+    /// Test accuracy of always predicting the training set's most frequent level (%).
+    pub majority_accuracy_pct: f64,
+    /// The regression on this task, when the dataset has evaluation values.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub regression: Option<TaskRegression>,
 }
 
 /// The final model's line of the summary.
@@ -184,6 +245,26 @@ pub struct ModelSummary {
     pub cv_accuracy_pct: f64,
     /// Number of support vectors (union over classes).
     pub support_vectors: usize,
+    /// The regressor of ln(evaluation value), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub regression: Option<RegressionSummary>,
+}
+
+/// The final model's regressor in the summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RegressionSummary {
+    /// What was chosen.
+    pub chosen: String,
+    /// Its cross-validated RMSE of ln r on all samples.
+    pub cv_rmse: f64,
+    /// The best of the other family, and its CV RMSE.
+    pub runner_up: Option<(String, f64)>,
+    /// The 80 % interval of ln r about the prediction.
+    pub interval_ln: (f64, f64),
+    /// σ_r of the realisations (0 for one).
+    pub realisation_ln_sigma: f64,
+    /// Realisations per case.
+    pub realisations: usize,
 }
 
 /// The summary of a learning run (for the study report).
@@ -208,30 +289,57 @@ pub struct LearnSummary {
 }
 
 impl LearnSummary {
-    /// The task table as Markdown (accuracy beside the seed's).
+    /// The task table as Markdown: the seed-style best over k beside the k chosen by nested
+    /// cross-validation, the majority-class baseline and the seed's accuracy.
     pub fn task_table_markdown(&self) -> String {
         let mut s = String::new();
-        s.push_str("| task | test set | train / test | best k | accuracy (%) | seed (%) | all 22 features (%) | C | γ |\n");
-        s.push_str("|---|---|---|---|---|---|---|---|---|\n");
+        s.push_str("| task | test set | train / test | best over k: k | accuracy (%) | nested: k | accuracy (%) | majority class (%) | seed (%) | all 22 features (%) | C | γ (best k) |\n");
+        s.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for t in &self.tasks {
-            let set = match t.test_speed_kmh {
-                Some(v) => format!("{v} km/h"),
-                None => "random 20 %".into(),
-            };
             let _ = writeln!(
                 s,
-                "| {} | {} | {} / {} | {} | {:.1} | {:.1} | {:.1} | {} | {} |",
+                "| {} | {} | {} / {} | {} | {:.1} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} |",
                 t.task,
-                set,
+                test_set(t),
                 t.n_train,
                 t.n_test,
                 t.best_k,
                 t.accuracy_pct,
+                t.nested_k,
+                t.nested_accuracy_pct,
+                t.majority_accuracy_pct,
                 t.seed_accuracy_pct,
                 t.all_features_accuracy_pct,
                 t.c,
                 t.gamma
             );
+        }
+        s
+    }
+
+    /// The regression's per-task table as Markdown (empty without evaluation values).
+    pub fn regression_table_markdown(&self) -> String {
+        let mut s = String::new();
+        if self.tasks.iter().all(|t| t.regression.is_none()) {
+            return s;
+        }
+        s.push_str("| task | test set | regressor (chosen on the training set) | CV RMSE of ln r | test RMSE of ln r | 80 % interval coverage (%) | level of the predicted value (%) | governing response (%) |\n");
+        s.push_str("|---|---|---|---|---|---|---|---|\n");
+        for t in &self.tasks {
+            if let Some(r) = &t.regression {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {:.1} |",
+                    t.task,
+                    test_set(t),
+                    r.spec.describe(),
+                    r.cv_rmse,
+                    r.test_rmse,
+                    100.0 * r.coverage,
+                    100.0 * r.banded_level_accuracy,
+                    100.0 * r.governing_accuracy
+                );
+            }
         }
         s
     }
@@ -250,6 +358,13 @@ impl LearnSummary {
         s.push_str(&counts.join(", "));
         s.push_str(".\n\n");
         s.push_str(&self.task_table_markdown());
+        s.push_str("\nBest over k: the k of the highest test accuracy (the seed's reading of its Fig. 16, optimistic). Nested: k, C and γ chosen by the 5-fold cross-validation accuracy on the training set alone. Majority class: always the training set's most frequent level.\n");
+        let reg = self.regression_table_markdown();
+        if !reg.is_empty() {
+            s.push_str("\n### Evaluation value: regression of ln r with its 80 % interval\n\n");
+            s.push_str(&reg);
+            s.push_str("\nPer task the regressor, its hyper-parameters and its interval (quantiles of its out-of-fold residuals) are chosen on the training set only; coverage is the share of test values inside the interval.\n");
+        }
         let top: Vec<String> = self
             .fisher_ranking
             .iter()
@@ -272,7 +387,40 @@ impl LearnSummary {
             self.model.cv_accuracy_pct,
             self.learning_time_s
         );
+        if let Some(r) = &self.model.regression {
+            let _ = write!(
+                s,
+                "\nRegressor of ln(evaluation value) in the model: {} (5-fold CV RMSE of ln r {:.3}",
+                r.chosen, r.cv_rmse
+            );
+            if let Some((other, e)) = &r.runner_up {
+                let _ = write!(s, "; best of the other family: {other}, {e:.3}");
+            }
+            let _ = writeln!(
+                s,
+                "); 80 % interval of ln r: [{:+.3}, {:+.3}] about the prediction ({:.0} % to {:.0} % of the predicted value){}.",
+                r.interval_ln.0,
+                r.interval_ln.1,
+                100.0 * r.interval_ln.0.exp(),
+                100.0 * r.interval_ln.1.exp(),
+                if r.realisations > 1 {
+                    format!(
+                        "; labels are means of {} realisations, whose spread σ(ln r) = {:.3} widens the interval of a single run",
+                        r.realisations, r.realisation_ln_sigma
+                    )
+                } else {
+                    String::new()
+                }
+            );
+        }
         s
+    }
+}
+
+fn test_set(t: &TaskSummary) -> String {
+    match t.test_speed_kmh {
+        Some(v) => format!("{v} km/h"),
+        None => "random 20 %".into(),
     }
 }
 
@@ -343,6 +491,7 @@ fn summarise(
         .iter()
         .map(|t| {
             let b = t.best();
+            let nk = t.nested();
             TaskSummary {
                 task: t.task.id,
                 test_speed_kmh: t.task.test_speed_kmh,
@@ -358,6 +507,13 @@ fn summarise(
                 gamma: b.choice.gamma,
                 all_features_accuracy_pct: 100.0
                     * t.per_k.last().map(|r| r.test_accuracy).unwrap_or(f64::NAN),
+                nested_k: nk.k,
+                nested_accuracy_pct: 100.0 * nk.test_accuracy,
+                majority_accuracy_pct: 100.0 * t.majority_accuracy(&ds.levels),
+                regression: learned
+                    .regression
+                    .as_ref()
+                    .and_then(|r| r.tasks.iter().find(|x| x.task == t.task.id).cloned()),
             }
         })
         .collect();
@@ -380,6 +536,18 @@ fn summarise(
             gamma: m.svm.gamma,
             cv_accuracy_pct: 100.0 * m.training.cv_accuracy,
             support_vectors: m.svm.support_vectors.len(),
+            regression: m.regression.as_ref().map(|r| RegressionSummary {
+                chosen: r.spec.describe(),
+                cv_rmse: r.cv_rmse,
+                runner_up: learned
+                    .regression
+                    .as_ref()
+                    .and_then(|o| o.runner_up_family)
+                    .map(|c| (c.spec.describe(), c.cv_rmse)),
+                interval_ln: r.interval_ln,
+                realisation_ln_sigma: r.realisation_ln_sigma,
+                realisations: r.realisations,
+            }),
         },
         learning_time_s,
         files,

@@ -143,6 +143,42 @@ impl TaskResult {
     }
 }
 
+impl TaskResult {
+    /// The entry of the highest cross-validation accuracy on the training set (ties: the
+    /// smallest k): k chosen by nested cross-validation, the test set unseen.
+    pub fn nested(&self) -> &KResult {
+        let mut best = &self.per_k[0];
+        for r in &self.per_k {
+            if r.choice.cv_accuracy > best.choice.cv_accuracy {
+                best = r;
+            }
+        }
+        best
+    }
+
+    /// Test accuracy of predicting the training set's most frequent level (ties: the lower
+    /// level) for every test sample.
+    pub fn majority_accuracy(&self, levels: &[u32]) -> f64 {
+        let mut counts = [0usize; 11];
+        for &i in &self.task.train {
+            counts[levels[i].min(10) as usize] += 1;
+        }
+        let mut top = 0;
+        for (l, &c) in counts.iter().enumerate() {
+            if c > counts[top] {
+                top = l;
+            }
+        }
+        let hit = self
+            .task
+            .test
+            .iter()
+            .filter(|&&i| levels[i] as usize == top)
+            .count();
+        hit as f64 / self.task.test.len().max(1) as f64
+    }
+}
+
 /// Select rows and columns of the feature matrix.
 pub fn select(x: &Array2<f64>, rows: &[usize], cols: &[usize]) -> Array2<f64> {
     x.select(Axis(0), rows).select(Axis(1), cols)

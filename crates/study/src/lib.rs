@@ -1,7 +1,8 @@
 //! The study of seed §4: the 80-bridge inventory on the S-curve (`inventory`), the code
 //! limits and performance levels of seed §3.1 (`assess`), the resumable, shardable
 //! 400-case sweep (`case`, `config`, `store`, `sweep`, `runner`), figures (`figures`) and
-//! the Markdown report (`report`).
+//! the Markdown report (`report`), and the seed-to-seed stability of the labels
+//! (`stability`).
 //!
 //! Everything here is library code: the `curvebridge inventory | study | merge | plot`
 //! commands are thin layers over it.
@@ -20,6 +21,7 @@ pub mod results;
 pub mod runner;
 pub mod setup;
 pub mod spectrum;
+pub mod stability;
 pub mod store;
 pub mod sweep;
 

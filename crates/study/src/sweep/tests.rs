@@ -310,3 +310,40 @@ fn figures_are_written_as_svg_and_png() {
     let report = std::fs::read_to_string(t.path().join("report.md")).unwrap();
     assert!(report.contains("figures/fig13_max_ratio_by_bridge.svg"));
 }
+
+#[test]
+fn label_stability_compares_the_first_n_realisations_of_two_seeds() {
+    // Definitions (stability module): a folder against itself agrees everywhere with
+    // σ = 0; against another seed, N = 1 compares realisation 0's evaluation values, and
+    // N larger than the realisations held is left out.
+    let (ta, tb) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let mut a = small_study(3);
+    a.config.irregularity_samples = 4;
+    let mut b = small_study(3);
+    b.config.irregularity_samples = 4;
+    b.config.seed = 2;
+    run_all(&a, ta.path(), 2, false, &synthetic);
+    run_all(&b, tb.path(), 2, false, &synthetic);
+    let ra = StudyResults::load(&OutDir::open(ta.path()).unwrap()).unwrap();
+    let rb = StudyResults::load(&OutDir::open(tb.path()).unwrap()).unwrap();
+    let same = crate::stability::compare(&ra, &ra, &[1, 2, 4, 8]).unwrap();
+    assert_eq!(same.rows.iter().map(|r| r.n).collect::<Vec<_>>(), [1, 2, 4]);
+    assert!(
+        same.rows
+            .iter()
+            .all(|r| r.same_level == 1.0 && r.sigma_ln_ratio == 0.0 && r.cases == 9)
+    );
+    let st = crate::stability::compare(&ra, &rb, &[1, 2, 4, 8]).unwrap();
+    assert_eq!(st.seeds, (1, 2));
+    let d: Vec<f64> = ra
+        .records
+        .iter()
+        .zip(&rb.records)
+        .map(|(x, y)| (y.assessment.max_ratio / x.assessment.max_ratio).ln())
+        .collect();
+    let m = d.iter().sum::<f64>() / 9.0;
+    let sd = (d.iter().map(|x| (x - m).powi(2)).sum::<f64>() / 8.0).sqrt();
+    assert!((st.rows[0].sigma_ln_ratio - sd).abs() < 1e-12);
+    assert!(st.sigma_one_realisation > 0.0);
+    assert!(st.to_markdown().contains("| 4 |"));
+}
