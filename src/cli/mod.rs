@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+pub mod compare;
 pub mod cosim;
 pub mod fmu;
 pub mod inventory;
@@ -63,6 +64,8 @@ pub enum Command {
     /// Predict the level, evaluation value with its interval, P(> 100 %) and governing
     /// response of bridges or designs without simulating them.
     Predict(predict::Args),
+    /// Several campaigns' learning summaries side by side with the seed's accuracies.
+    Compare(compare::Args),
     /// Seed-to-seed agreement of the labels of two study folders for N realisations.
     Stability(stability::Args),
 }
@@ -84,6 +87,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Learn(a) => learn::run(a),
         Command::Predict(a) => predict::run(a),
         Command::Stability(a) => stability::run(a),
+        Command::Compare(a) => compare::run(a),
     }
 }
 

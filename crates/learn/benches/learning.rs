@@ -1,5 +1,8 @@
 //! Benchmarks of the learning stage on the committed 400-row fixture:
 //! - `predict_one`: one prediction with the final model (target ≤ 10 µs);
+//! - `predict_value`: the regression part of one prediction (value, 80 % interval,
+//!   P(> 100 %), governing response), the regressor chosen and trained on the committed
+//!   campaign `docs/results/dataset.csv` (the fixture has no evaluation values);
 //! - `binary_fit/{own_smo,linfa_svm}`: one binary RBF C-SVC on a 320-sample task training
 //!   set, kernel included (why the grid search uses its own SMO);
 //! - `learning_stage`: the whole stage (6 tasks × 22 feature counts × the 5 × 5 C–γ grid
@@ -52,6 +55,30 @@ fn bench_predict(c: &mut Criterion) {
     );
 }
 
+fn bench_predict_value(c: &mut Criterion) {
+    let names: Vec<String> = FEATURE_NAMES.iter().map(|s| s.to_string()).collect();
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/results/dataset.csv");
+    let ds = Dataset::from_csv_path(&p, &names).expect("campaign dataset");
+    let t = curvebridge_learn::regress::read_targets(&p)
+        .expect("targets")
+        .expect("max_ratio column");
+    let (m, _) = curvebridge_learn::regress::train(
+        ds.x.view(),
+        &names,
+        &t,
+        &curvebridge_learn::regress::RegressConfig::default(),
+    )
+    .expect("regressor");
+    let xs: Vec<Vec<f64>> = (0..ds.len()).map(|i| ds.x.row(i).to_vec()).collect();
+    let mut i = 0;
+    c.bench_function(&format!("predict_value ({})", m.spec.describe()), |b| {
+        b.iter(|| {
+            i = (i + 1) % xs.len();
+            black_box(m.predict(black_box(&xs[i])))
+        })
+    });
+}
+
 fn bench_binary(c: &mut Criterion) {
     let ds = fixture();
     let rows: Vec<usize> = (0..320).collect();
@@ -94,5 +121,11 @@ fn bench_stage(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_predict, bench_binary, bench_stage);
+criterion_group!(
+    benches,
+    bench_predict,
+    bench_predict_value,
+    bench_binary,
+    bench_stage
+);
 criterion_main!(benches);

@@ -553,3 +553,106 @@ fn summarise(
         files,
     }
 }
+
+/// Several campaigns' learning summaries side by side, with the seed's accuracies (§4):
+/// per task the best-over-k, nested and majority-class accuracies and the 80 % interval's
+/// coverage, then each campaign's top Fisher features and regressor.
+pub fn comparison_markdown(campaigns: &[(String, LearnSummary)]) -> String {
+    let mut s = String::new();
+    s.push_str("Accuracy (%) per task: best over k / nested k / majority class; 80 % interval coverage of the evaluation value (%).\n\n| task | test set | seed (best over k) |");
+    for (name, _) in campaigns {
+        let _ = write!(s, " {name}: accuracy | {name}: coverage |");
+    }
+    s.push_str("\n|---|---|---|");
+    for _ in campaigns {
+        s.push_str("---|---|");
+    }
+    s.push('\n');
+    let n_tasks = campaigns
+        .iter()
+        .map(|(_, c)| c.tasks.len())
+        .max()
+        .unwrap_or(0);
+    for i in 0..n_tasks {
+        let first = campaigns.iter().find_map(|(_, c)| c.tasks.get(i));
+        let Some(t0) = first else { continue };
+        let _ = write!(
+            s,
+            "| {} | {} | {:.1} |",
+            t0.task,
+            test_set(t0),
+            t0.seed_accuracy_pct
+        );
+        for (_, c) in campaigns {
+            match c.tasks.get(i) {
+                Some(t) => {
+                    let cov = t
+                        .regression
+                        .as_ref()
+                        .map_or("–".to_string(), |r| format!("{:.1}", 100.0 * r.coverage));
+                    let _ = write!(
+                        s,
+                        " {:.1} / {:.1} / {:.1} | {cov} |",
+                        t.accuracy_pct, t.nested_accuracy_pct, t.majority_accuracy_pct
+                    );
+                }
+                None => s.push_str(" – | – |"),
+            }
+        }
+        s.push('\n');
+    }
+    s.push_str("\nTop eight features by mean Fisher score over the six tasks:\n\n| rank |");
+    for (name, _) in campaigns {
+        let _ = write!(s, " {name} |");
+    }
+    s.push_str("\n|---|");
+    for _ in campaigns {
+        s.push_str("---|");
+    }
+    s.push('\n');
+    for r in 0..8 {
+        let _ = write!(s, "| {} |", r + 1);
+        for (_, c) in campaigns {
+            match c.fisher_ranking.get(r) {
+                Some((f, v)) => {
+                    let _ = write!(s, " `{f}` ({v:.3}) |");
+                }
+                None => s.push_str(" – |"),
+            }
+        }
+        s.push('\n');
+    }
+    s.push_str("\nLevels and regressor:\n\n");
+    for (name, c) in campaigns {
+        let counts: Vec<String> = c
+            .level_counts
+            .iter()
+            .map(|(l, n)| format!("{l}: {n}"))
+            .collect();
+        let _ = write!(
+            s,
+            "- {name} (`{}`, {} samples): levels {}; final model {} features, CV accuracy {:.1} %",
+            c.dataset,
+            c.samples,
+            counts.join(", "),
+            c.model.features.len(),
+            c.model.cv_accuracy_pct
+        );
+        if let Some(r) = &c.model.regression {
+            let _ = write!(
+                s,
+                "; regressor: {}, CV RMSE of ln r {:.3}, 80 % interval of ln r [{:+.3}, {:+.3}]",
+                r.chosen, r.cv_rmse, r.interval_ln.0, r.interval_ln.1
+            );
+            if r.realisations > 1 {
+                let _ = write!(
+                    s,
+                    ", {} realisations per case (σ of ln r of one: {:.3})",
+                    r.realisations, r.realisation_ln_sigma
+                );
+            }
+        }
+        s.push_str(".\n");
+    }
+    s
+}

@@ -216,13 +216,19 @@ fn model_of_another_schema_version_is_refused() {
     m.save(&p).unwrap();
     let text = std::fs::read_to_string(&p)
         .unwrap()
-        .replace("\"schema_version\": 1", "\"schema_version\": 2");
+        .replace("\"schema_version\": 2", "\"schema_version\": 3");
     let p2 = write(dir.path(), "m2.json", &text);
     let e = ModelFile::load(&p2).unwrap_err().to_string();
     assert!(
-        e.contains("m2.json") && e.contains("schema version 2"),
+        e.contains("m2.json") && e.contains("schema version 3"),
         "{e}"
     );
+    // A version-1 file (level only, no regression) is still read.
+    let v1 = std::fs::read_to_string(&p)
+        .unwrap()
+        .replace("\"schema_version\": 2", "\"schema_version\": 1");
+    let p1 = write(dir.path(), "m1.json", &v1);
+    assert!(ModelFile::load(&p1).unwrap().regression.is_none());
     let p3 = write(dir.path(), "m3.json", "{\"hello\": 1}");
     assert!(
         ModelFile::load(&p3)
@@ -231,4 +237,104 @@ fn model_of_another_schema_version_is_refused() {
             .contains("`schema`")
     );
     assert!(ModelFile::load(&p).unwrap() == m);
+}
+
+/// A regression problem with a known noise: y = sin(x₀) + 0.5 x₁ + 0.3 ln x₂ + ε,
+/// ε ~ N(0, σ²) (Box–Muller from a seeded ChaCha8), x₂ the "speed" (40–80).
+fn noisy_problem(n: usize, sigma: f64, seed: u64) -> (ndarray::Array2<f64>, Vec<f64>) {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut v = Vec::with_capacity(3 * n);
+    let mut y = Vec::with_capacity(n);
+    for _ in 0..n {
+        let (a, b): (f64, f64) = (rng.random_range(0.0..6.0), rng.random_range(-1.0..1.0));
+        let speed = [40.0, 50.0, 60.0, 70.0, 80.0][rng.random_range(0..5)];
+        let (u1, u2): (f64, f64) = (rng.random_range(1e-12..1.0), rng.random_range(0.0..1.0));
+        let e = sigma * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+        v.extend([speed, a, b]);
+        y.push(a.sin() + 0.5 * b + 0.3 * f64::ln(speed) + e);
+    }
+    (ndarray::Array2::from_shape_vec((n, 3), v).unwrap(), y)
+}
+
+#[test]
+fn the_80_percent_interval_covers_80_percent_of_fresh_data() {
+    // Reference: with Gaussian noise σ = 0.1, an 80 % interval from out-of-fold residuals
+    // must cover 80 % of new draws (binomial σ of the share over 4000 draws: 0.6 pp; the
+    // regression error adds a little width): 76–84 % accepted, and its half-width near
+    // z₀.₉₀ σ = 0.128 (within 35 %, the fit's own error widens it).
+    use curvebridge_learn::regress::{self, RegressConfig, Targets};
+    let (x, y) = noisy_problem(400, 0.1, 7);
+    let names: Vec<String> = ["speed_kmh", "a", "b"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let t = Targets {
+        ln_value: y.clone(),
+        ln_responses: vec![
+            y.clone(),
+            y.iter().map(|v| v - 1.0).collect(),
+            y.iter().map(|v| v - 2.0).collect(),
+            y.iter().map(|v| v - 3.0).collect(),
+        ],
+        realisations: 1,
+        realisation_ln_sigma: 0.0,
+    };
+    let cfg = RegressConfig {
+        gp_gammas: vec![0.1, 0.3],
+        gp_lambdas: vec![0.01, 0.1],
+        ..RegressConfig::default()
+    };
+    let (m, sel) = regress::train(x.view(), &names, &t, &cfg).unwrap();
+    assert!(m.check().is_ok());
+    assert_eq!(sel.candidates.len(), 2 * 3 * 4 + 2 * 2);
+    let (xt, yt) = noisy_problem(4000, 0.1, 8);
+    let mut inside = 0;
+    for i in 0..4000 {
+        let p = m.predict(xt.row(i).as_slice().unwrap());
+        let v = yt[i].exp();
+        inside += usize::from(p.interval.0 <= v && v <= p.interval.1);
+        assert_eq!(p.governing, 0, "response 0 is always the largest here");
+    }
+    let cov = inside as f64 / 4000.0;
+    assert!((0.76..=0.84).contains(&cov), "coverage {cov}");
+    let half = 0.5 * (m.interval_ln.1 - m.interval_ln.0);
+    assert!((half / 0.128 - 1.0).abs() < 0.35, "half-width {half}");
+    // Round trip through JSON: the same predictions to the bit.
+    let text = serde_json::to_string(&m).unwrap();
+    let back: regress::RegressionModel = serde_json::from_str(&text).unwrap();
+    let row = xt.row(3).to_vec();
+    assert_eq!(back.predict(&row), m.predict(&row));
+}
+
+#[test]
+fn the_regression_runs_on_the_committed_campaign_and_the_model_file_keeps_it() {
+    // The committed docs/results/dataset.csv has evaluation values: `learn` fits the
+    // regressor, every task gets a coverage, and the saved model predicts as in memory.
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/results/dataset.csv");
+    let ds = Dataset::from_csv_path(&p, &names()).unwrap();
+    let mut cfg = LearnConfig::new(&FEATURE_NAMES);
+    cfg.cv.c_grid = vec![10.0];
+    cfg.cv.gamma_grid = vec![0.1];
+    let learned = learn_dataset(&ds, &cfg).unwrap();
+    let reg = learned
+        .regression
+        .as_ref()
+        .expect("evaluation values present");
+    assert_eq!(reg.tasks.len(), 6);
+    assert!(
+        reg.tasks
+            .iter()
+            .all(|t| (0.0..=1.0).contains(&t.coverage) && t.n_test == t.predictions.len())
+    );
+    let m = learned.model.regression.as_ref().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("model.json");
+    learned.model.save(&path).unwrap();
+    let back = ModelFile::load(&path).unwrap();
+    let r = back.regression.as_ref().unwrap();
+    for i in (0..ds.len()).step_by(7) {
+        let x = ds.x.row(i).to_vec();
+        assert_eq!(r.predict(&x), m.predict(&x));
+    }
 }

@@ -53,9 +53,37 @@ pub fn render(res: &StudyResults, figures: &[PathBuf], root: &Path, extra: &str)
             s.push_str(&part);
         }
     }
+    s.push_str(&included(root));
     s.push_str(extra);
     s
 }
+
+/// Sections kept beside the campaign: the seed-to-seed label stability
+/// (`stability.md` in the campaign folder or its parent, written by `curvebridge
+/// stability --out`) and the comparison with other campaigns (`comparison.md` in the
+/// campaign folder, written by `curvebridge compare --out`).
+fn included(root: &Path) -> String {
+    let mut s = String::new();
+    let read = |p: &Path| std::fs::read_to_string(p).ok();
+    let stability = read(&root.join(STABILITY_FILE))
+        .or_else(|| root.parent().and_then(|p| read(&p.join(STABILITY_FILE))));
+    if let Some(t) = stability {
+        s.push_str("\n## Label stability seed to seed (`stability.md`)\n\n");
+        s.push_str(t.trim_end());
+        s.push('\n');
+    }
+    if let Some(t) = read(&root.join(COMPARISON_FILE)) {
+        s.push_str("\n## Beside the other campaign and the seed (`comparison.md`)\n\n");
+        s.push_str(t.trim_end());
+        s.push('\n');
+    }
+    s
+}
+
+/// The stability table's file name ([`included`]).
+pub const STABILITY_FILE: &str = "stability.md";
+/// The comparison's file name ([`included`]).
+pub const COMPARISON_FILE: &str = "comparison.md";
 
 /// Title, campaign size and set-up.
 fn header(res: &StudyResults) -> String {

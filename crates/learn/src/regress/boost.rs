@@ -11,7 +11,7 @@
 //! the first feature, then the lowest threshold).
 //!
 //! Trees are stored complete (2^depth − 1 split nodes, 2^depth leaves, breadth first); a
-//! node that cannot split sends every sample left (threshold +∞). Prediction walks `depth`
+//! node that cannot split sends every sample left (threshold `f64::MAX`, which JSON keeps). Prediction walks `depth`
 //! comparisons per tree: a few µs for hundreds of trees.
 
 use ndarray::ArrayView2;
@@ -56,7 +56,7 @@ pub struct Boosted {
     pub depth: usize,
     /// Split feature of every node, tree after tree (2^depth − 1 per tree).
     pub feature: Vec<u32>,
-    /// Split threshold of every node: x > threshold goes right (+∞: every sample left).
+    /// Split threshold of every node: x > threshold goes right (`f64::MAX`: every sample left).
     pub threshold: Vec<f64>,
     /// Leaf values, learning rate included (2^depth per tree).
     pub leaf: Vec<f64>,
@@ -73,21 +73,39 @@ impl Boosted {
         self.predict_trees(x, self.trees())
     }
 
-    /// The prediction of the first `m` trees.
+    /// The prediction of the first `m` trees. Four trees are walked side by side (their
+    /// loads are independent, so their latencies overlap); the sum is taken in tree order
+    /// all the same.
     pub fn predict_trees(&self, x: &[f64], m: usize) -> f64 {
         let internal = (1usize << self.depth) - 1;
         let mut f = self.base;
         if let Some((j, b)) = self.trend {
             f += b * x[j as usize].ln();
         }
-        for t in 0..m {
-            let feat = &self.feature[t * internal..(t + 1) * internal];
-            let thr = &self.threshold[t * internal..(t + 1) * internal];
+        let step = |t: usize, node: usize| {
+            let k = t * internal + node;
+            2 * node + 1 + usize::from(x[self.feature[k] as usize] > self.threshold[k])
+        };
+        let leaf = |t: usize, node: usize| self.leaf[(t << self.depth) + node - internal];
+        let mut t = 0;
+        while t + 4 <= m {
+            let mut n = [0usize; 4];
+            for _ in 0..self.depth {
+                for (l, nl) in n.iter_mut().enumerate() {
+                    *nl = step(t + l, *nl);
+                }
+            }
+            for (l, &nl) in n.iter().enumerate() {
+                f += leaf(t + l, nl);
+            }
+            t += 4;
+        }
+        for t in t..m {
             let mut node = 0usize;
             for _ in 0..self.depth {
-                node = 2 * node + 1 + usize::from(x[feat[node] as usize] > thr[node]);
+                node = step(t, node);
             }
-            f += self.leaf[(t << self.depth) + node - internal];
+            f += leaf(t, node);
         }
         f
     }
@@ -145,7 +163,7 @@ pub fn fit(x: ArrayView2<f64>, y: &[f64], cfg: &BoostConfig) -> Boosted {
     let width = 1usize << depth;
     let (mut tot_s, mut tot_n) = (vec![0.0; width], vec![0usize; width]);
     let (mut ls, mut ln, mut last) = (vec![0.0; width], vec![0usize; width], vec![0.0; width]);
-    let mut best: Vec<(f64, u32, f64)> = vec![(f64::NEG_INFINITY, 0, f64::INFINITY); width];
+    let mut best: Vec<(f64, u32, f64)> = vec![(f64::NEG_INFINITY, 0, f64::MAX); width];
     for _ in 0..cfg.trees {
         for i in 0..n {
             r[i] = y[i] - f[i];
@@ -159,7 +177,7 @@ pub fn fit(x: ArrayView2<f64>, y: &[f64], cfg: &BoostConfig) -> Boosted {
                 tot_s[node_of[i]] += r[i];
                 tot_n[node_of[i]] += 1;
             }
-            best[..nn].fill((f64::NEG_INFINITY, 0, f64::INFINITY));
+            best[..nn].fill((f64::NEG_INFINITY, 0, f64::MAX));
             for (j, o) in order.iter().enumerate() {
                 let c = &cols[j];
                 ls[..nn].fill(0.0);

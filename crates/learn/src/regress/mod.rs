@@ -22,7 +22,8 @@
 //!
 //! The governing response is the largest of four boosted predictions, one per checked
 //! ratio (`ratio_midspan_lateral_disp`, `ratio_pier_top_lateral_disp`, `ratio_lateral_acc`,
-//! `ratio_vertical_acc`, realisation 0), with the best boosting candidate's settings.
+//! `ratio_vertical_acc`, realisation 0), with the best boosting candidate's settings (at
+//! most [`GOVERNING_TREES`] trees).
 
 pub mod boost;
 pub mod gp;
@@ -56,6 +57,8 @@ pub const RESPONSE_NAMES: [&str; 4] = [
     "deck lateral acceleration",
     "deck vertical acceleration",
 ];
+/// Most trees of a governing-response regressor.
+pub const GOVERNING_TREES: usize = 100;
 /// Fewest residuals of a speed group (else the residuals are pooled).
 pub const MIN_GROUP: usize = 20;
 /// Standard normal 90 % quantile (the 80 % central interval's half-width in σ).
@@ -465,7 +468,7 @@ impl RegressionModel {
                     && b.feature.iter().all(|&f| (f as usize) < d)
                     && b.base.is_finite()
                     && finite(&b.leaf)
-                    && b.threshold.iter().all(|t| !t.is_nan())
+                    && finite(&b.threshold)
                     && b.trend
                         .is_none_or(|(j, s)| (j as usize) < d && s.is_finite())
             }
@@ -630,7 +633,22 @@ pub fn train(
     let sel = select(x, names, &t.ln_value, cfg)?;
     let spec = sel.spec();
     let value = fit_spec(x, &t.ln_value, &spec)?;
-    let gov_spec = sel.candidates[sel.best_boosting].spec;
+    // The governing response needs only the largest of four: the best boosting settings
+    // with at most GOVERNING_TREES trees keep the prediction fast.
+    let gov_spec = match sel.candidates[sel.best_boosting].spec {
+        Spec::Boosting {
+            depth,
+            trees,
+            learning_rate,
+            trend,
+        } => Spec::Boosting {
+            depth,
+            trees: trees.min(GOVERNING_TREES),
+            learning_rate,
+            trend,
+        },
+        other => other,
+    };
     let responses = t
         .ln_responses
         .par_iter()
