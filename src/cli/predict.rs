@@ -142,12 +142,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .transpose()?;
     let model = ModelFile::load(&args.model)?;
     let predictor = Predictor::new(&model);
-    let reg = model.regression.as_ref();
+    let mut reg = model.regression.as_ref();
     let names: Vec<String> = FEATURE_NAMES.iter().map(|s| s.to_string()).collect();
     let mut sensitivity = Vec::new();
     let (rows, modal_ms) = match (&args.features, &args.inventory, &args.bridge, args.span) {
         (Some(path), _, _, _) => {
-            // Read every feature the level and the value need.
+            // Read every feature the level and the value need; a file with the level's
+            // inputs only gets the level only.
             let mut need = predictor.features.clone();
             if let Some(r) = reg {
                 for f in &r.features {
@@ -156,20 +157,36 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                     }
                 }
             }
-            let mut all = FeatureRows {
-                ids: Vec::new(),
-                values: Vec::new(),
+            let read = |need: &[String]| -> curvebridge_learn::Result<FeatureRows> {
+                let mut all = FeatureRows {
+                    ids: Vec::new(),
+                    values: Vec::new(),
+                };
+                for s in speeds
+                    .clone()
+                    .map_or(vec![None], |v| v.into_iter().map(Some).collect())
+                {
+                    let r = read_feature_csv(path, need, s.map(|v| (SPEED, v)))?;
+                    all.ids.extend(r.ids);
+                    all.values.extend(r.values);
+                }
+                Ok(all)
             };
-            for s in speeds
-                .clone()
-                .map_or(vec![None], |v| v.into_iter().map(Some).collect())
-            {
-                let fixed = s.map(|v| (SPEED, v));
-                let r = read_feature_csv(path, &need, fixed)?;
-                all.ids.extend(r.ids);
-                all.values.extend(r.values);
-            }
-            (remap(all, &need, &names)?, None)
+            let rows = match read(&need) {
+                Err(curvebridge_learn::LearnError::MissingColumn { column, .. })
+                    if reg.is_some() && !predictor.features.contains(&column) =>
+                {
+                    eprintln!(
+                        "note: {} has no column `{column}`: the level only (the value needs all 22 features)",
+                        path.display()
+                    );
+                    reg = None;
+                    need = predictor.features.clone();
+                    read(&need)?
+                }
+                other => other?,
+            };
+            (remap(rows, &need, &names)?, None)
         }
         (None, None, None, None) => bail!(
             "give the bridges to predict: --features CSV, --bridge ID, --inventory FILE or a design (--span …)"

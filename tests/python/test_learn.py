@@ -1,5 +1,8 @@
 """`curvebridge learn` / `predict` against scikit-learn on the committed synthetic fixture
-(crates/learn/tests/fixtures/study_like_400.csv: 400 rows, 22 features, 5 levels).
+(crates/learn/tests/fixtures/study_like_400.csv: 400 rows, 22 features, 5 levels), and on
+the committed campaigns' learning outputs (docs/results/learn, docs/results/design/learn):
+the SVM's test accuracies per task and k, and the regressor of ln(evaluation value)
+against scikit-learn's `GradientBoostingRegressor`.
 
 Reference: for every task and k, scikit-learn's
 `OneVsRestClassifier(SVC(kernel="rbf", C=C, gamma=gamma, tol=1e-3))` trained on the same
@@ -21,13 +24,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sklearn.ensemble import GradientBoostingRegressor
+from sklearn.linear_model import LinearRegression
 from sklearn.multiclass import OneVsRestClassifier
-from sklearn.preprocessing import StandardScaler
+from sklearn.pipeline import make_pipeline
+from sklearn.preprocessing import FunctionTransformer, StandardScaler
 from sklearn.svm import SVC
 
 ROOT = Path(__file__).resolve().parents[2]
 BIN = os.environ.get("CURVEBRIDGE_BIN", str(ROOT / "target" / "release" / "curvebridge"))
 FIXTURE = ROOT / "crates" / "learn" / "tests" / "fixtures" / "study_like_400.csv"
+CAMPAIGNS = [ROOT / "docs" / "results", ROOT / "docs" / "results" / "design"]
 # A 3 x 3 grid keeps the test to a few seconds; the default 5 x 5 grid runs in the bench.
 GRID = ["--c-grid", "1,10,100", "--gamma-grid", "0.01,0.1,1"]
 
@@ -48,16 +55,15 @@ def learned(tmp_path_factory):
     return out, json.loads(r.stdout)
 
 
-def test_accuracies_match_scikit_learn(learned):
-    out, summary = learned
-    data = read_csv(FIXTURE)
-    splits = read_csv(out / "splits.csv")
-    assert len(splits) == len(data) == 400
+def check_against_scikit_learn(data, tasks_rows, splits):
+    """Every task and k of tasks.csv refitted by scikit-learn on the same split, features
+    and C, gamma; returns (differences without ties, [(task, k, tied share)], worst)."""
+    assert len(splits) == len(data)
     y = np.array([int(r["level"]) for r in data])
     worst = 0.0
     diffs = []
     ties = []
-    for row in read_csv(out / "tasks.csv"):
+    for row in tasks_rows:
         t = row["task"]
         feats = row["features"].split(";")
         x = np.array([[float(r[f]) for f in feats] for r in data])
@@ -77,6 +83,14 @@ def test_accuracies_match_scikit_learn(learned):
             worst = max(worst, diff)
         assert diff <= 0.02 + tied + 1e-9, (
             f"task {t}, k = {row['k']}: curvebridge {row['test_accuracy']}, sklearn {acc:.4f}, tied {tied}")
+    return diffs, ties, worst
+
+
+def test_accuracies_match_scikit_learn(learned):
+    out, summary = learned
+    data = read_csv(FIXTURE)
+    assert len(data) == 400
+    diffs, ties, worst = check_against_scikit_learn(data, read_csv(out / "tasks.csv"), read_csv(out / "splits.csv"))
     assert len(diffs) + len(ties) == 6 * 22
     assert len(diffs) >= 100, f"too many cases with ties: {ties}"
     print(f"{len(diffs)} cases without ties; with ties (task, k, tied share) {ties}; max |accuracy difference| = "
@@ -84,10 +98,88 @@ def test_accuracies_match_scikit_learn(learned):
     assert [t["task"] for t in summary["tasks"]] == [1, 2, 3, 4, 5, 6]
 
 
+def committed(campaign):
+    learn = campaign / "learn"
+    if not (learn / "tasks.csv").exists() or not (campaign / "dataset.csv").exists():
+        pytest.skip(f"{campaign} has no committed learning outputs")
+    return learn
+
+
+@pytest.mark.parametrize("campaign", CAMPAIGNS, ids=["default", "design"])
+def test_committed_campaign_accuracies_match_scikit_learn(campaign):
+    # The same check as on the fixture, on the committed campaign's own tasks.csv and
+    # splits.csv (the 5 x 5 grid's chosen C, gamma per task and k).
+    learn = committed(campaign)
+    data = read_csv(campaign / "dataset.csv")
+    diffs, ties, worst = check_against_scikit_learn(data, read_csv(learn / "tasks.csv"), read_csv(learn / "splits.csv"))
+    assert len(diffs) + len(ties) == 6 * 22
+    print(f"{campaign.name}: {len(diffs)} cases without ties, {sum(d == 0 for d in diffs)} identical; "
+          f"ties {ties}; max |difference| {100 * worst:.2f} pp")
+
+
+def tree_predictions(reg, x):
+    """The model file's boosted regressor evaluated in NumPy (breadth-first complete
+    trees: x > threshold goes right)."""
+    depth = reg["depth"]
+    internal = 2 ** depth - 1
+    feat = np.array(reg["feature"]).reshape(-1, internal)
+    thr = np.array(reg["threshold"]).reshape(-1, internal)
+    leaf = np.array(reg["leaf"]).reshape(-1, 2 ** depth)
+    f = np.full(len(x), reg["base"])
+    if reg.get("trend"):
+        j, b = reg["trend"]
+        f += b * np.log(x[:, int(j)])
+    rows = np.arange(len(x))
+    for t in range(len(leaf)):
+        node = np.zeros(len(x), dtype=int)
+        for _ in range(depth):
+            right = x[rows, feat[t, node]] > thr[t, node]
+            node = 2 * node + 1 + right
+        f += leaf[t, node - internal]
+    return f
+
+
+@pytest.mark.parametrize("campaign", CAMPAIGNS, ids=["default", "design"])
+def test_committed_regressor_matches_scikit_learn_gradient_boosting(campaign):
+    # Reference: scikit-learn's GradientBoostingRegressor (squared error, same number of
+    # trees, depth, learning rate, min_samples_leaf = 1, no subsampling; for the ln-speed
+    # trend a LinearRegression on ln(speed) as `init`) fitted on the same 400 rows. Both
+    # grow the same least-squares trees, so the in-sample predictions agree except where
+    # two splits tie (or scikit-learn's float32 inputs merge two values): 95 % of the rows
+    # within 1e-6 of ln r, every row within 1e-3 (on the campaign before the seed fix:
+    # median 1.6e-8, max 9.0e-8, the float32 rounding of scikit-learn's inputs).
+    learn = committed(campaign)
+    model = json.loads((learn / "model.json").read_text())
+    reg = model.get("regression")
+    if reg is None or reg["value"]["family"] != "boosting":
+        pytest.skip("no boosted regressor in the model file")
+    data = read_csv(campaign / "dataset.csv")
+    x = np.array([[float(r[f]) for f in reg["features"]] for r in data])
+    y = np.log(np.array([float(r["max_ratio"]) for r in data]))
+    ours = tree_predictions(reg["value"], x)
+    spec = reg["spec"]
+    if spec.get("trend") is not None:
+        j = int(spec["trend"])
+        init = make_pipeline(FunctionTransformer(lambda a: np.log(a[:, [j]])), LinearRegression())
+    else:
+        init = None
+    gbr = GradientBoostingRegressor(loss="squared_error", learning_rate=spec["learning_rate"],
+                                    n_estimators=spec["trees"], max_depth=spec["depth"],
+                                    subsample=1.0, min_samples_leaf=1,
+                                    init=init, random_state=0)
+    gbr.fit(x, y)
+    theirs = gbr.predict(x)
+    d = np.abs(ours - theirs)
+    print(f"{campaign.name}: {spec}: median |difference| {np.median(d):.2e}, 95th percentile "
+          f"{np.quantile(d, 0.95):.2e}, max {d.max():.2e}; in-sample RMSE ours "
+          f"{np.sqrt(np.mean((ours - y) ** 2)):.4f}, scikit-learn {np.sqrt(np.mean((theirs - y) ** 2)):.4f}")
+    assert np.mean(d < 1e-6) >= 0.95 and d.max() < 1e-3
+
+
 def test_predict_reproduces_the_model_on_its_training_rows(learned, tmp_path):
     out, summary = learned
     model = json.loads((out / "model.json").read_text())
-    assert model["schema"] == "curvebridge-learn-model" and model["schema_version"] == 1
+    assert model["schema"] == "curvebridge-learn-model" and model["schema_version"] == 2
     r = run("predict", "--model", str(out / "model.json"), "--features", str(FIXTURE), "--json")
     pred = json.loads(r.stdout)
     assert len(pred["predictions"]) == 400

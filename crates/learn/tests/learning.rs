@@ -290,9 +290,9 @@ fn the_80_percent_interval_covers_80_percent_of_fresh_data() {
     assert_eq!(sel.candidates.len(), 2 * 3 * 4 + 2 * 2);
     let (xt, yt) = noisy_problem(4000, 0.1, 8);
     let mut inside = 0;
-    for i in 0..4000 {
+    for (i, y) in yt.iter().enumerate() {
         let p = m.predict(xt.row(i).as_slice().unwrap());
-        let v = yt[i].exp();
+        let v = y.exp();
         inside += usize::from(p.interval.0 <= v && v <= p.interval.1);
         assert_eq!(p.governing, 0, "response 0 is always the largest here");
     }

@@ -287,7 +287,9 @@ pub fn select(
             jobs.push((f, Job::Gamma(g)));
         }
     }
-    let results: Vec<(usize, Vec<(Spec, Vec<f64>)>)> = jobs
+    // (fold, [(candidate, its predictions of the fold's validation rows)]) per job.
+    type FoldPredictions = (usize, Vec<(Spec, Vec<f64>)>);
+    let results: Vec<FoldPredictions> = jobs
         .par_iter()
         .map(|(f, job)| {
             let tr: Vec<usize> = (0..n).filter(|&i| fold[i] != *f).collect();
@@ -488,12 +490,14 @@ impl RegressionModel {
         if !reg_ok(&self.value) || self.responses.len() != 4 || !self.responses.iter().all(reg_ok) {
             return Err("regression: a regressor's arrays do not match its features".into());
         }
-        if self.residuals.is_empty()
-            || !finite(&self.residuals)
-            || !self.residuals.is_sorted()
-            || !(self.interval_ln.0.is_finite() && self.interval_ln.1.is_finite())
-            || !(self.realisation_ln_sigma.is_finite() && self.realisation_ln_sigma >= 0.0)
-        {
+        let residuals_ok = !self.residuals.is_empty()
+            && finite(&self.residuals)
+            && self.residuals.is_sorted()
+            && self.interval_ln.0.is_finite()
+            && self.interval_ln.1.is_finite()
+            && self.realisation_ln_sigma.is_finite()
+            && self.realisation_ln_sigma >= 0.0;
+        if !residuals_ok {
             return Err("regression: residuals must be finite and ascending".into());
         }
         if self.group_feature.is_some_and(|j| j >= d)
