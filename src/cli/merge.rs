@@ -19,12 +19,21 @@ pub struct Args {
     /// Do not run the learning stage on the merged dataset.
     #[arg(long)]
     pub no_learn: bool,
+    /// Do not rerun the learning stage: the report takes the section from the
+    /// OUT/learn/summary.json a previous run left (to re-render report.md after adding
+    /// stability.md or comparison.md beside it).
+    #[arg(long, conflicts_with = "no_learn")]
+    pub reuse_learn: bool,
 }
 
 /// Run `curvebridge merge`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let (results, _) = curvebridge_study::merge::merge(&args.dirs, &args.out, "")?;
-    let extra = super::study::learning_stage(&results, &args.out, !args.no_learn);
+    let extra = if args.reuse_learn {
+        super::study::reused_learning_stage(&args.out)
+    } else {
+        super::study::learning_stage(&results, &args.out, !args.no_learn)
+    };
     let outputs = results.write_outputs(&args.out, &extra)?;
     println!(
         "{} of {} cases{}; dataset: {}; report: {}",

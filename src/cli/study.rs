@@ -183,6 +183,30 @@ fn rayon_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
+/// The report's section of a learning summary.
+pub fn learned_section(summary: &curvebridge_learn::LearnSummary) -> String {
+    format!(
+        "\n{}\nSeed (Fig. 16): best accuracies 76.3, 79.2, 80.6, 81.1, 75.0 and 86.9 % for tasks 1–6. Outputs in `learn/`.\n",
+        summary.to_markdown()
+    )
+}
+
+/// The report's section from the summary a previous learning stage left in `OUT/learn/`
+/// (`merge --reuse-learn`), or a note that there is none.
+pub fn reused_learning_stage(out: &Path) -> String {
+    let path = out.join("learn").join("summary.json");
+    let summary = std::fs::read_to_string(&path)
+        .ok()
+        .and_then(|t| serde_json::from_str::<curvebridge_learn::LearnSummary>(&t).ok());
+    match summary {
+        Some(s) => learned_section(&s),
+        None => format!(
+            "\n## Learning stage\n\nNot run: no readable {} to reuse.\n",
+            path.display()
+        ),
+    }
+}
+
 /// The learning stage (`curvebridge_learn::run_learning`) on a complete campaign's
 /// `dataset.csv`, into `OUT/learn/`; returns the report's section. A partial campaign (or
 /// `--no-learn`) skips it with a note.
@@ -205,10 +229,7 @@ pub fn learning_stage(results: &StudyResults, out: &Path, enabled: bool) -> Stri
         crate::cli::learn::run_learning_with_bar(&dataset, &learn_dir, &cfg)
             .map_err(|e| e.to_string())
     }) {
-        Ok(summary) => format!(
-            "\n{}\nSeed (Fig. 16): best accuracies 76.3, 79.2, 80.6, 81.1, 75.0 and 86.9 % for tasks 1–6. Outputs in `learn/`.\n",
-            summary.to_markdown()
-        ),
+        Ok(summary) => learned_section(&summary),
         Err(e) => {
             eprintln!("learning stage failed: {e}");
             format!("\n## Learning stage\n\nFailed: {e}\n")
