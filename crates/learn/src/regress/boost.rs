@@ -44,6 +44,9 @@ impl Default for BoostConfig {
     }
 }
 
+/// Trees walked side by side in [`Boosted::predict_trees`].
+pub const LANES: usize = 8;
+
 /// A fitted ensemble (on raw, unscaled inputs).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Boosted {
@@ -73,39 +76,43 @@ impl Boosted {
         self.predict_trees(x, self.trees())
     }
 
-    /// The prediction of the first `m` trees. Four trees are walked side by side (their
-    /// loads are independent, so their latencies overlap); the sum is taken in tree order
-    /// all the same.
+    /// The prediction of the first `m` trees. [`LANES`] trees are walked side by side
+    /// (their loads are independent, so their latencies overlap); the sum is taken in tree
+    /// order all the same.
     pub fn predict_trees(&self, x: &[f64], m: usize) -> f64 {
         let internal = (1usize << self.depth) - 1;
         let mut f = self.base;
         if let Some((j, b)) = self.trend {
             f += b * x[j as usize].ln();
         }
-        let step = |t: usize, node: usize| {
-            let k = t * internal + node;
-            2 * node + 1 + usize::from(x[self.feature[k] as usize] > self.threshold[k])
-        };
-        let leaf = |t: usize, node: usize| self.leaf[(t << self.depth) + node - internal];
+        let (feature, threshold) = (
+            &self.feature[..m * internal],
+            &self.threshold[..m * internal],
+        );
+        let leaf = &self.leaf[..m << self.depth];
         let mut t = 0;
-        while t + 4 <= m {
-            let mut n = [0usize; 4];
+        // Node k of tree t is at t · internal + k; `internal` and the slices bound every index.
+        while t + LANES <= m {
+            let mut n = [0usize; LANES];
             for _ in 0..self.depth {
                 for (l, nl) in n.iter_mut().enumerate() {
-                    *nl = step(t + l, *nl);
+                    let k = (t + l) * internal + *nl;
+                    let go_right = x[feature[k] as usize] > threshold[k];
+                    *nl = 2 * *nl + 1 + usize::from(go_right);
                 }
             }
             for (l, &nl) in n.iter().enumerate() {
-                f += leaf(t + l, nl);
+                f += leaf[((t + l) << self.depth) + nl - internal];
             }
-            t += 4;
+            t += LANES;
         }
         for t in t..m {
             let mut node = 0usize;
             for _ in 0..self.depth {
-                node = step(t, node);
+                let k = t * internal + node;
+                node = 2 * node + 1 + usize::from(x[feature[k] as usize] > threshold[k]);
             }
-            f += leaf(t, node);
+            f += leaf[(t << self.depth) + node - internal];
         }
         f
     }
