@@ -147,13 +147,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         None if !args.json => Some(Box::new(std::io::BufWriter::new(std::io::stdout().lock()))),
         None => None,
     };
+    let sink = || {
+        args.out
+            .as_ref()
+            .map_or("stdout".into(), |p| p.display().to_string())
+    };
     let mut stream = CsvStream::new(out, sim.columns())
         .map_err(anyhow::Error::msg)
-        .with_context(|| {
-            args.out
-                .as_ref()
-                .map_or("stdout".into(), |p| p.display().to_string())
-        })?;
+        .with_context(sink)?;
     interrupt::install();
     let bar = progress_bar(&sim);
     let start = sim.time_span().0;
@@ -178,11 +179,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let rec = stream
         .finish()
         .map_err(anyhow::Error::msg)
-        .with_context(|| {
-            args.out
-                .as_ref()
-                .map_or("stdout".into(), |p| p.display().to_string())
-        })?;
+        .with_context(sink)?;
     let name = match args.algorithm {
         AlgorithmArg::Jacobi => "jacobi",
         AlgorithmArg::GaussSeidel => "gauss-seidel",

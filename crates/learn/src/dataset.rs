@@ -33,6 +33,27 @@ pub struct Dataset {
     pub bridge_ids: Vec<String>,
 }
 
+/// A CSV reader over `reader` (fields trimmed) and its header row; `source` names the file
+/// in errors. Every CSV the learner reads opens through it.
+pub(crate) fn csv_with_headers<R: std::io::Read>(
+    reader: R,
+    source: &Path,
+) -> Result<(csv::Reader<R>, csv::StringRecord)> {
+    let mut rdr = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(reader);
+    let headers = rdr.headers().map_err(csv_error(source))?.clone();
+    Ok((rdr, headers))
+}
+
+/// A CSV error of the file `source`.
+pub(crate) fn csv_error(source: &Path) -> impl Fn(csv::Error) -> LearnError + Copy + '_ {
+    move |e| LearnError::Csv {
+        path: source.to_path_buf(),
+        message: e.to_string(),
+    }
+}
+
 impl Dataset {
     /// Read a dataset CSV, keeping the named feature columns in the given order.
     pub fn from_csv_path(path: &Path, feature_names: &[String]) -> Result<Dataset> {
@@ -46,14 +67,8 @@ impl Dataset {
         source: &Path,
         feature_names: &[String],
     ) -> Result<Dataset> {
-        let csv_err = |e: csv::Error| LearnError::Csv {
-            path: source.to_path_buf(),
-            message: e.to_string(),
-        };
-        let mut rdr = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .from_reader(reader);
-        let headers = rdr.headers().map_err(csv_err)?.clone();
+        let csv_err = csv_error(source);
+        let (mut rdr, headers) = csv_with_headers(reader, source)?;
         let col = |name: &str| headers.iter().position(|h| h == name);
         let missing = |name: &str| LearnError::MissingColumn {
             path: source.to_path_buf(),

@@ -563,14 +563,8 @@ pub struct Targets {
 /// Read the targets from the dataset CSV at `path` (the same rows as its [`Dataset`]).
 pub fn read_targets(path: &Path) -> Result<Option<Targets>> {
     let file = std::fs::File::open(path).map_err(io_err(path))?;
-    let csv_err = |e: csv::Error| LearnError::Csv {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    };
-    let mut rdr = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(file);
-    let headers = rdr.headers().map_err(csv_err)?.clone();
+    let csv_err = crate::dataset::csv_error(path);
+    let (mut rdr, headers) = crate::dataset::csv_with_headers(file, path)?;
     let col = |n: &str| headers.iter().position(|h| h == n);
     let Some(vc) = col(VALUE_COLUMN) else {
         return Ok(None);
