@@ -63,6 +63,13 @@ impl DesignFeatures {
             .map(|i| self.0[i])
     }
 
+    /// The same features at another train speed (feature (1), `speed_kmh`; the others
+    /// are the bridge's own).
+    pub fn at_speed(mut self, speed_kmh: f64) -> Self {
+        self.0[0] = speed_kmh;
+        self
+    }
+
     /// `(name, value)` pairs in schema order.
     pub fn named(&self) -> impl Iterator<Item = (&'static str, f64)> + '_ {
         FEATURE_NAMES.iter().copied().zip(self.0.iter().copied())

@@ -1,7 +1,7 @@
 //! One case of the study (a bridge at a speed), its deterministic seed, what a runner
 //! returns for it, and the record stored per case (`OUT/cases/<bridge>@<speed>kmh.json`).
 
-use curvebridge_bridge::FEATURE_NAMES;
+use curvebridge_bridge::{DesignFeatures, FEATURE_NAMES};
 use serde::{Deserialize, Serialize};
 
 use crate::Result;
@@ -102,8 +102,8 @@ pub struct Responses {
 /// What a case runner returns.
 #[derive(Debug, Clone)]
 pub struct CaseOutput {
-    /// The 22 design features in [`FEATURE_NAMES`] order.
-    pub features: [f64; 22],
+    /// The 22 design features.
+    pub features: DesignFeatures,
     /// Responses on realisation 0.
     pub responses: Responses,
     /// Responses on realisations 1.. (empty with one realisation).
@@ -247,6 +247,7 @@ impl CaseRecord {
         };
         if let Some((i, v)) = output
             .features
+            .0
             .iter()
             .enumerate()
             .find(|(_, v)| !v.is_finite())
@@ -266,7 +267,7 @@ impl CaseRecord {
             irregularity_seed: case.irregularity_seed,
             dt_s: case.dt_s,
             feature_names: FEATURE_NAMES.iter().map(|s| s.to_string()).collect(),
-            features: output.features.to_vec(),
+            features: output.features.0.to_vec(),
             responses: output.responses,
             assessment,
             other_reading,

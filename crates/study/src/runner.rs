@@ -5,6 +5,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 use crate::case::{Case, CaseOutput, Peak, Responses, fnv1a};
 use crate::{Result, StudyError};
+use curvebridge_bridge::DesignFeatures;
 
 /// A deterministic pseudo-response of a case in microseconds: quasi-static curving offset
 /// plus a speed-growing dynamic part, with a scatter from each realisation's seed. Its
@@ -20,7 +21,7 @@ pub fn synthetic(case: &Case) -> Result<CaseOutput> {
 }
 
 /// [`synthetic`] on the realisation of irregularity seed `seed`.
-fn synthetic_on(case: &Case, seed: u64) -> ([f64; 22], Responses) {
+fn synthetic_on(case: &Case, seed: u64) -> (DesignFeatures, Responses) {
     let row = &case.row;
     let v = case.speed_kmh / 3.6;
     let radius = row.radius_m.unwrap_or(1e5);
@@ -71,7 +72,7 @@ fn synthetic_on(case: &Case, seed: u64) -> ([f64; 22], Responses) {
         steps: (1000.0 * (300.0 + row.length_m()) / v) as usize,
         wall_time_s: 1e-6,
     };
-    (features, responses)
+    (DesignFeatures(features), responses)
 }
 
 /// A bridge solved once for all its speeds: the design features (feature 0, the speed,
@@ -83,7 +84,7 @@ fn synthetic_on(case: &Case, seed: u64) -> ([f64; 22], Responses) {
 /// models and runs.
 #[derive(Debug)]
 struct SolvedBridge {
-    features: [f64; 22],
+    features: DesignFeatures,
     modes: curvebridge_dynamics::BridgeModes,
     /// The bridge's window of the route, and the row placed in it.
     window: curvebridge_track::Route,
@@ -214,7 +215,7 @@ impl SolverRunner {
             let features = curvebridge_bridge::features::features_of(&analysis, &spec, 0.0)
                 .map_err(|e| format!("bridge {}: modal analysis: {e}", case.row.id))?;
             Ok(Arc::new(SolvedBridge {
-                features: features.0,
+                features,
                 modes: curvebridge_dynamics::BridgeModes::Fe(analysis.basis),
                 window,
                 local_row,
@@ -225,10 +226,8 @@ impl SolverRunner {
     }
 
     /// The 22 design features of the case's bridge at the case's speed.
-    pub fn features(&self, case: &Case) -> Result<[f64; 22]> {
-        let mut features = self.solved(case)?.features;
-        features[0] = case.speed_kmh;
-        Ok(features)
+    pub fn features(&self, case: &Case) -> Result<DesignFeatures> {
+        Ok(self.solved(case)?.features.at_speed(case.speed_kmh))
     }
 
     /// Run one case on each of its realisations.
