@@ -5,8 +5,8 @@ communication step (docs/cosim.md, "Any communication step").
     python3 scripts/comm_step_table.py BIN FMU_DIR [--steps 1,2,5,10,20] [--masters 0,1,2,3] [--runs 1]
 
 FMU_DIR is what `curvebridge fmu --out FMU_DIR` wrote (system.ssp, bridge.fmu). The
-reference is `curvebridge simulate` of the same case (the R400 row of the bridge FMU's
-resources/bridges.json as a one-row inventory, 80 km/h, FRA class 5, seed 1, dt 1 ms).
+reference is `curvebridge simulate` of the same case (`--bridge` the bridge FMU's default
+bridge, R400, 80 km/h, FRA class 5, seed 1, dt 1 ms).
 For every step and master (Jacobi with quadratic, linear and no input extrapolation, the
 iterative master) it prints the worst deviation of the bridge's peak
 displacements and the train's safety peaks from simulate's, of the bridge's peak deck
@@ -20,7 +20,6 @@ import csv
 import json
 import resource
 import subprocess
-import tempfile
 import time
 import zipfile
 from pathlib import Path
@@ -38,19 +37,10 @@ def timed(cmd):
     return r.stdout, wall, cpu
 
 
-def r400_inventory(fmu_dir, out):
+def packed_bridge(fmu_dir):
+    """The bridge FMU's default bridge: R400, or the inventory bridge `fmu --bridge` packed."""
     with zipfile.ZipFile(fmu_dir / "bridge.fmu") as z:
-        interface = json.loads(z.read("resources/interface.json"))
-        bridges = json.loads(z.read("resources/bridges.json"))
-    b = next(x for x in bridges if x["id"] == interface["bridge_id"])
-    with open(out, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["id", "start_chainage_m", "n_spans", "span_m", "pier_heights_m", "pier_type",
-                    "girder_b2_m", "pier_b2_m", "delta_h_m", "radius_m", "hand", "cant_mm", "alignment"])
-        w.writerow([b["id"], b["start_chainage_m"], b["n_spans"], b["span_m"],
-                    ";".join(str(h) for h in b["pier_heights_m"]), "round_ended_solid",
-                    b["girder_b2_m"], b["pier_b2_m"], b["delta_h_m"], 400.0, "left", 105.0, "arc"])
-    return b["id"]
+        return json.loads(z.read("resources/interface.json"))["bridge_id"]
 
 
 def reference_peaks(sim):
@@ -94,10 +84,7 @@ def main():
     ap.add_argument("--masters", default=",".join(str(i) for i in range(len(MASTERS))))
     ap.add_argument("--runs", type=int, default=1)
     a = ap.parse_args()
-    tmp = Path(tempfile.mkdtemp())
-    inv = tmp / "r400.csv"
-    bid = r400_inventory(a.fmu_dir, inv)
-    sim_cmd = [a.bin, "simulate", "--inventory", str(inv), "--bridge", bid, "--speed", "80",
+    sim_cmd = [a.bin, "simulate", "--bridge", packed_bridge(a.fmu_dir), "--speed", "80",
                "--irregularity-class", "5", "--seed", "1", "--dt", "0.001", "--json"]
     out, sw, sc = timed(sim_cmd)
     ref = reference_peaks(json.loads(out))

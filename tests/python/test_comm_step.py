@@ -52,29 +52,20 @@ def shipped3(tmp_path_factory):
     return out
 
 
-def r400_reference(shipped, tmp):
-    """`curvebridge simulate` of the shipped case: the packaged bridge as a one-row inventory."""
+def r400_reference(shipped):
+    """`curvebridge simulate` of the shipped case: the bridge FMU's default bridge (R400, or
+    any inventory bridge `fmu --bridge` packed), 80 km/h, FRA class 5, seed 1."""
     with zipfile.ZipFile(shipped / "bridge.fmu") as z:
         interface = json.loads(z.read("resources/interface.json"))
-        bridges = json.loads(z.read("resources/bridges.json"))
-    b = next(x for x in bridges if x["id"] == interface["bridge_id"])
-    inv = tmp / "inventory.csv"
-    with open(inv, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["id", "start_chainage_m", "n_spans", "span_m", "pier_heights_m", "pier_type",
-                    "girder_b2_m", "pier_b2_m", "delta_h_m", "radius_m", "hand", "cant_mm", "alignment"])
-        w.writerow([b["id"], b["start_chainage_m"], b["n_spans"], b["span_m"],
-                    ";".join(str(h) for h in b["pier_heights_m"]), "round_ended_solid",
-                    b["girder_b2_m"], b["pier_b2_m"], b["delta_h_m"], 400.0, "left", 105.0, "arc"])
-    r = subprocess.run([BIN, "simulate", "--inventory", str(inv), "--bridge", b["id"], "--speed", "80",
+    r = subprocess.run([BIN, "simulate", "--bridge", interface["bridge_id"], "--speed", "80",
                         "--irregularity-class", "5", "--seed", "1", "--dt", "0.001", "--json"],
                        capture_output=True, text=True, check=True)
     return json.loads(r.stdout)
 
 
 @pytest.fixture(scope="module")
-def simulated(shipped, tmp_path_factory):
-    return r400_reference(shipped, tmp_path_factory.mktemp("simulate"))
+def simulated(shipped):
+    return r400_reference(shipped)
 
 
 @pytest.fixture(scope="module")
